@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.16)
+project(mpsk VERSION 0.1.0 LANGUAGES C CXX) # C: FindHDF5 probes the C library
+
+option(MPSK_ENABLE_TESTS "Build the GoogleTest suite" ON)
+option(MPSK_ENABLE_PERF "Build the benchmarks in perf/" ON)
+
+# Kokkos sets the C++ standard, architecture and backend flags; we add none of our own.
+find_package(Kokkos REQUIRED)
+# Kokkos Kernels usually sits in the Kokkos prefix; KokkosKernels_ROOT overrides.
+find_package(KokkosKernels REQUIRED HINTS ${Kokkos_ROOT} $ENV{Kokkos_ROOT})
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+add_library(mpsk_core STATIC
+  src/deck_parser.cpp
+  src/effects.cpp
+  src/geometry.cpp
+  src/lattice.cpp
+  src/neighbours.cpp
+  src/operators.cpp
+  src/output.cpp
+  src/particles.cpp
+  src/ppe.cpp
+  src/pressure_solver.cpp
+  src/simulation.cpp)
+target_include_directories(mpsk_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mpsk_core PUBLIC Kokkos::kokkos Kokkos::kokkoskernels)
+target_link_libraries(mpsk_core PRIVATE tomlplusplus::tomlplusplus)
+target_include_directories(mpsk_core SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(mpsk_core PRIVATE ${HDF5_C_LIBRARIES})
+
+# toml++ does not compile through nvcc: the parser never includes Kokkos, so hand it to the host
+# compiler directly.
+if(Kokkos_ENABLE_CUDA)
+  set_source_files_properties(src/deck_parser.cpp PROPERTIES COMPILE_OPTIONS --host-only)
+endif()
+
+add_executable(mpsk src/main.cpp)
+target_link_libraries(mpsk PRIVATE mpsk_core CLI11::CLI11)
+
+if(MPSK_ENABLE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MPSK_ENABLE_PERF)
+  add_subdirectory(perf)
+endif()

@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# Installs mpsk's Debian packages and builds Kokkos + Kokkos Kernels 3.4.1 from Debian's
+# trilinos 13.2.0 source package into a cache outside the checkout (reused when present).
+#
+#   cmake/setup_dependencies.sh [FLAVOUR ...]
+#
+# FLAVOUR: openmp (default), openmp-debug (Kokkos bounds checking), cuda-sm90 (Hopper, H100),
+#          cuda-sm61 (Pascal, TITAN X; needs a CUDA <= 12 toolkit, CUDA 13 cannot target it).
+# Prefixes land in ${MPSK_DEPS_DIR:-$HOME/.cache/mpsk}/kokkos-3.4.1-FLAVOUR.
+set -euo pipefail
+
+DEPS_DIR=${MPSK_DEPS_DIR:-$HOME/.cache/mpsk}
+TRILINOS_VERSION=13.2.0-4
+KOKKOS_VERSION=3.4.1
+JOBS=${MPSK_JOBS:-$(nproc)}
+flavours=("$@")
+[ ${#flavours[@]} -gt 0 ] || flavours=(openmp)
+
+log() { printf '[setup] %s\n' "$*" >&2; }
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+install_debian_packages() {
+  local pkgs=(libhdf5-dev libcli11-dev libtomlplusplus-dev libgtest-dev cmake g++ ninja-build
+    python3-matplotlib python3-h5py python3-numpy dpkg-dev)
+  local missing=()
+  for p in "${pkgs[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return
+  log "installing Debian packages: ${missing[*]}"
+  as_root apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# apt needs a deb-src entry for `apt-get source`: derive it from the existing deb entries.
+ensure_deb_src() {
+  local list=/etc/apt/sources.list.d/mpsk-deb-src.sources
+  grep -rqs '^Types:.*deb-src' /etc/apt/sources.list.d/ && return
+  grep -qs '^deb-src' /etc/apt/sources.list && return
+  log "adding deb-src entries derived from /etc/apt/sources.list.d/debian.sources"
+  sed 's/^Types: deb$/Types: deb-src/' /etc/apt/sources.list.d/debian.sources | as_root tee "$list" >/dev/null
+  as_root apt-get update -qq
+}
+
+fetch_kokkos_sources() {
+  local src="$DEPS_DIR/src/trilinos-$TRILINOS_VERSION"
+  if [ -f "$src/.extracted" ]; then echo "$src"; return; fi
+  ensure_deb_src
+  mkdir -p "$DEPS_DIR/src/download"
+  (cd "$DEPS_DIR/src/download" && apt-get source --download-only "trilinos=$TRILINOS_VERSION" >&2)
+  local tarball
+  tarball=$(ls "$DEPS_DIR"/src/download/trilinos_*.orig.tar.* | head -n1)
+  local top
+  top=$(tar tf "$tarball" | head -n1 | cut -d/ -f1)
+  log "extracting packages/kokkos and packages/kokkos-kernels from $(basename "$tarball")"
+  rm -rf "$src" && mkdir -p "$src"
+  tar xf "$tarball" -C "$src" --strip-components=1 "$top/packages/kokkos" "$top/packages/kokkos-kernels"
+  touch "$src/.extracted"
+  echo "$src"
+}
+
+# The three CUDA 13 fixes of DEPENDENCIES.md plus a HOPPER90 arch option, on a private copy.
+patch_kokkos_for_cuda() {
+  local kokkos=$1 arch=$2
+  sed -i "s/^default_arch=\"sm_35\"/default_arch=\"$arch\"/" "$kokkos/bin/nvcc_wrapper"
+  # CUDA 13's __half conversions break half_t: exclude the CUDA half implementation as on Kepler.
+  sed -i 's/!(defined(KOKKOS_ARCH_KEPLER) ||/!(defined(KOKKOS_ENABLE_CUDA) || defined(KOKKOS_ARCH_KEPLER) ||/' \
+    "$kokkos/core/src/Cuda/Kokkos_Cuda_Half.hpp"
+  grep -q '(defined(KOKKOS_ENABLE_CUDA) || defined(KOKKOS_ARCH_KEPLER)' "$kokkos/core/src/Cuda/Kokkos_Cuda_Half.hpp" ||
+    { log "could not patch Kokkos_Cuda_Half.hpp"; exit 1; }
+  # cudaMemPrefetchAsync takes a cudaMemLocation and flags since CUDA 13.
+  python3 - "$kokkos/core/src/Cuda/Kokkos_CudaSpace.cpp" <<'EOF'
+import re, sys
+path = sys.argv[1]
+text = open(path).read()
+pattern = re.compile(r'(\s*)(CUDA_SAFE_CALL\(\s*cudaMemPrefetchAsync\((.*?)\)\);)', re.S)
+m = pattern.search(text)
+if not m:
+    sys.exit("cudaMemPrefetchAsync call not found")
+args = [a.strip() for a in m.group(3).split(',')]
+ptr, size, dev, stream = args
+new = (f"{m.group(1)}#if CUDART_VERSION >= 13000{m.group(1)}cudaMemLocation mpsk_loc{{}};"
+       f"{m.group(1)}mpsk_loc.type = cudaMemLocationTypeDevice;{m.group(1)}mpsk_loc.id = {dev};"
+       f"{m.group(1)}CUDA_SAFE_CALL(cudaMemPrefetchAsync({ptr}, {size}, mpsk_loc, 0, {stream}));"
+       f"{m.group(1)}#else{m.group(1)}{m.group(2)}{m.group(1)}#endif")
+open(path, 'w').write(text[:m.start()] + new + text[m.end():])
+EOF
+  # Hopper option: same grouping as AMPERE80.
+  local archc="$kokkos/cmake/kokkos_arch.cmake"
+  if ! grep -q HOPPER90 "$archc"; then
+    sed -i 's/^\(KOKKOS_ARCH_OPTION(AMPERE86 .*\)$/\1\nKOKKOS_ARCH_OPTION(HOPPER90       GPU      "NVIDIA Hopper generation CC 9.0")/' "$archc"
+    sed -i 's/^\(CHECK_CUDA_ARCH(AMPERE86 *sm_86)\)$/\1\nCHECK_CUDA_ARCH(HOPPER90  sm_90)/' "$archc"
+    sed -i 's/IF (KOKKOS_ARCH_AMPERE80 OR KOKKOS_ARCH_AMPERE86)/IF (KOKKOS_ARCH_AMPERE80 OR KOKKOS_ARCH_AMPERE86 OR KOKKOS_ARCH_HOPPER90)/' "$archc"
+    sed -i 's/^\(#cmakedefine KOKKOS_ARCH_AMPERE86\)$/\1\n#cmakedefine KOKKOS_ARCH_HOPPER90/' \
+      "$kokkos/cmake/KokkosCore_config.h.in"
+    grep -q 'CHECK_CUDA_ARCH(HOPPER90' "$archc" || { log "could not add HOPPER90 to $archc"; exit 1; }
+  fi
+}
+
+build_flavour() {
+  local flavour=$1 src=$2
+  local prefix="$DEPS_DIR/kokkos-$KOKKOS_VERSION-$flavour"
+  if [ -f "$prefix/.complete" ]; then log "$flavour: cached at $prefix"; return; fi
+  local work="$DEPS_DIR/build/$flavour"
+  rm -rf "$work" "$prefix" && mkdir -p "$work"
+  cp -r "$src/packages/kokkos" "$work/kokkos-src"
+  local kopts=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_STANDARD=17 -DKokkos_ENABLE_SERIAL=ON
+    -DCMAKE_INSTALL_PREFIX="$prefix" -DBUILD_SHARED_LIBS=OFF -DCMAKE_POSITION_INDEPENDENT_CODE=ON)
+  local cxx=g++
+  case $flavour in
+  openmp) kopts+=(-DKokkos_ENABLE_OPENMP=ON) ;;
+  openmp-debug)
+    kopts+=(-DKokkos_ENABLE_OPENMP=ON -DKokkos_ENABLE_DEBUG=ON -DKokkos_ENABLE_DEBUG_BOUNDS_CHECK=ON)
+    kopts[0]=-DCMAKE_BUILD_TYPE=RelWithDebInfo
+    ;;
+  cuda-sm90 | cuda-sm61)
+    local sm=${flavour#cuda-} arch
+    [ "$sm" = sm90 ] && arch=HOPPER90 || arch=PASCAL61
+    patch_kokkos_for_cuda "$work/kokkos-src" "sm_${sm#sm}"
+    cxx="$work/kokkos-src/bin/nvcc_wrapper"
+    export NVCC_WRAPPER_DEFAULT_COMPILER=g++
+    kopts+=(-DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON
+      "-DKokkos_ARCH_$arch=ON")
+    ;;
+  *) log "unknown flavour '$flavour' (expected openmp, openmp-debug, cuda-sm90, cuda-sm61)"; exit 2 ;;
+  esac
+  log "$flavour: building Kokkos $KOKKOS_VERSION"
+  cmake -S "$work/kokkos-src" -B "$work/kokkos-build" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" "${kopts[@]}" >"$work/kokkos.log"
+  cmake --build "$work/kokkos-build" -j "$JOBS" >>"$work/kokkos.log"
+  cmake --install "$work/kokkos-build" >>"$work/kokkos.log"
+  # The installed wrapper is the patched copy; later builds use it as their compiler.
+  [ "$cxx" != g++ ] && cxx="$prefix/bin/nvcc_wrapper"
+  log "$flavour: building Kokkos Kernels $KOKKOS_VERSION (no ETI: header-instantiated kernels)"
+  local kkopts=()
+  for opt in $(grep -ho 'KokkosKernels_INST_[A-Z0-9_]*' "$src/packages/kokkos-kernels/cmake/kokkoskernels_eti"*.cmake \
+    "$src/packages/kokkos-kernels/CMakeLists.txt" 2>/dev/null | sort -u); do
+    kkopts+=("-D$opt=OFF")
+  done
+  cmake -S "$src/packages/kokkos-kernels" -B "$work/kk-build" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" -DKokkos_ROOT="$prefix" \
+    -DKokkosKernels_ENABLE_TPL_CUSPARSE=OFF -DKokkosKernels_ENABLE_TPL_CUBLAS=OFF \
+    -DKokkosKernels_ENABLE_TESTS=OFF -DKokkosKernels_ENABLE_EXAMPLES=OFF "${kkopts[@]}" >"$work/kk.log"
+  cmake --build "$work/kk-build" -j "$JOBS" >>"$work/kk.log"
+  cmake --install "$work/kk-build" >>"$work/kk.log"
+  touch "$prefix/.complete"
+  rm -rf "$work/kokkos-build" "$work/kk-build"
+  log "$flavour: installed at $prefix"
+}
+
+install_debian_packages
+src=$(fetch_kokkos_sources)
+for f in "${flavours[@]}"; do build_flavour "$f" "$src"; done

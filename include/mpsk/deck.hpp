@@ -1,0 +1,90 @@
+#pragma once
+// The validated content of an input deck: plain data, no parser types (kernel code may include it).
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mpsk {
+
+using Vec3 = std::array<double, 3>; // unused trailing components are 0 in 2D
+
+struct FluidShape {
+  enum class Kind { Box, Sphere };
+  std::string name; // e.g. "geometry.fluid[0]"
+  Kind kind = Kind::Box;
+  Vec3 min{}, max{};  // box
+  Vec3 centre{};      // sphere / disc
+  double radius = 0.0;
+  Vec3 velocity{};
+};
+
+// An open or closed rectangular tank: `min`..`max` is the inside, walls are built outwards.
+struct TankShape {
+  std::string name;
+  Vec3 min{}, max{};
+  bool open_top = true;
+  int wall_layers = 2;
+  int dummy_layers = 2;
+};
+
+struct CollisionSettings {
+  double distance = 0.5;    // in l0
+  double restitution = 0.2; // coefficient e
+};
+
+enum class FailurePolicy { Stop, Warn };
+
+struct Deck {
+  std::string source; // file the deck came from
+
+  // [simulation]
+  int dim = 2;
+  double l0 = 0.0;
+  double end_time = 0.0;
+  double dt = 0.0;                // fixed step, or the largest step when courant is set
+  std::optional<double> courant;  // adaptive time step when present
+  double diffusion_number = 0.2;  // viscous limit dt <= diffusion_number l0^2 / nu
+  double max_speed = 0.0;         // runaway guard; 0 means derived from the scene
+  std::optional<std::array<Vec3, 2>> domain; // particles leaving it stop the run
+  int reorder_interval = 100;     // steps between locality sorts of the particles
+
+  // [fluid]
+  double density = 1000.0;
+  double viscosity = 0.0; // dynamic, Pa s
+
+  // [effects]
+  std::optional<Vec3> gravity;
+  bool viscosity_enabled = false;
+  std::optional<CollisionSettings> collision;
+
+  // [operators], radii in units of l0
+  double re_number_density = 2.1;
+  double re_gradient = 2.1;
+  double re_laplacian = 0.0; // default 4.0 (2D) / 3.1 (3D)
+  double surface_beta = 0.97;
+
+  // [pressure]
+  std::string source_term = "standard";
+  double gamma = 0.2;
+  double compressibility = 0.0; // alpha, 1/Pa
+  bool clip_negative = true;
+  std::string preconditioner = "jacobi";
+  double tolerance = 1e-8;
+  int max_iterations = 2000;
+  FailurePolicy on_failure = FailurePolicy::Stop;
+
+  // [output]
+  double output_interval = 0.0;
+  std::string output_directory = "results";
+  std::vector<std::string> extra_fields;
+  double progress_interval = 5.0; // wall seconds between progress lines; 0 = off
+
+  // [geometry]
+  std::vector<FluidShape> fluids;
+  std::vector<TankShape> tanks;
+
+  double largestRadius() const;
+};
+
+} // namespace mpsk

@@ -1,0 +1,43 @@
+#pragma once
+// Cell binning (count, scan, fill) and CRS neighbour lists, rebuilt every step: O(N).
+#include "mpsk/types.hpp"
+
+namespace mpsk {
+
+// Neighbours of particle i are indices(offsets(i)) .. indices(offsets(i+1)-1), self excluded,
+// ordered deterministically (by cell, then by particle index).
+struct NeighbourList {
+  Indices offsets;
+  Indices indices;
+  int particles = 0;
+  int pairs = 0;
+};
+
+template <int Dim> class NeighbourSearch {
+public:
+  NeighbourSearch(const Box<Dim>& domain, double cutoff);
+
+  // Bins the first n positions and lists all pairs closer than the cutoff. Returns the index
+  // of a particle outside the domain (nothing is built then), or -1.
+  int build(const Vectors<Dim>& x, int n);
+
+  const NeighbourList& list() const { return _list; }
+  // Particle indices sorted by cell: a permutation that improves memory locality.
+  const Indices& cellOrder() const { return _cell_particles; }
+  double cutoff() const { return _cutoff; }
+  int cells() const { return _total_cells; }
+  const Box<Dim>& domain() const { return _domain; }
+
+private:
+  Box<Dim> _domain;
+  double _cutoff;
+  Kokkos::Array<int, Dim> _cells_per_axis;
+  int _total_cells = 0;
+  Indices _cell_of;        // cell of each particle
+  Indices _cell_start;     // CRS offsets into _cell_particles
+  Indices _cell_fill;      // scratch cursor per cell
+  Indices _cell_particles; // particles grouped by cell
+  NeighbourList _list;
+};
+
+} // namespace mpsk

@@ -1,0 +1,74 @@
+#pragma once
+// Frames as HDF5 files plus an XDMF series for ParaView, and CSV time series. Every file is
+// written under a temporary name and renamed, so a crash never leaves a half-written frame.
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mpsk {
+
+// Host copy of one frame; vectors are N*dim, row-major.
+struct FrameData {
+  int dim = 0;
+  int step = 0;
+  double time = 0.0;
+  double l0 = 0.0;
+  std::vector<double> position, velocity, pressure, number_density;
+  std::vector<int> type;
+  struct Extra {
+    std::string name;
+    std::vector<double> values;
+  };
+  std::vector<Extra> extras;
+  std::size_t count() const { return type.size(); }
+};
+
+// Thrown when output cannot be written; the run stops with the I/O exit code.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void writeFrameHdf5(const std::string& path, const FrameData& f);
+// Reads a frame written by writeFrameHdf5 (contract datasets and attributes; extras by name).
+FrameData readFrameHdf5(const std::string& path, const std::vector<std::string>& extras = {});
+
+class FrameSeries {
+public:
+  explicit FrameSeries(std::string directory);
+  // Writes frame_NNNNNN.h5 and rewrites series.xdmf; returns the frame's path.
+  std::string write(const FrameData& f);
+  const std::string& directory() const { return _dir; }
+  int frames() const { return static_cast<int>(_entries.size()); }
+
+private:
+  struct Entry {
+    std::string file;
+    double time;
+    std::size_t count;
+    std::vector<std::string> extras;
+  };
+  void writeXdmf(int dim) const;
+  std::string _dir;
+  std::vector<Entry> _entries;
+};
+
+// A CSV file with a header row; rows are flushed so that a crash keeps what was written.
+class CsvSeries {
+public:
+  CsvSeries(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvSeries();
+  CsvSeries(const CsvSeries&) = delete;
+  CsvSeries& operator=(const CsvSeries&) = delete;
+  void row(const std::vector<double>& values);
+  void flush();
+
+private:
+  std::FILE* _file = nullptr;
+  std::size_t _columns;
+  std::string _path;
+};
+
+void ensureDirectory(const std::string& dir);
+
+} // namespace mpsk

@@ -1,0 +1,38 @@
+#pragma once
+// Particle state as a structure of arrays in device Views.
+#include "mpsk/types.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mpsk {
+
+// Host-side description of the initial particles, produced by geometry.
+struct ParticleSeed {
+  int dim = 0;
+  std::vector<double> position; // N*dim, row-major
+  std::vector<double> velocity; // N*dim
+  std::vector<int> type;
+  std::size_t count() const { return type.size(); }
+};
+
+template <int Dim> struct Particles {
+  int count = 0;
+  Vectors<Dim> position;
+  Vectors<Dim> velocity;
+  Scalars pressure;
+  Scalars number_density; // of the latest evaluation (n* within a step)
+  Indices type;
+  // 1 where the particle is on the free surface (Dirichlet P = 0), else 0.
+  Indices free_surface;
+
+  Particles() = default;
+  explicit Particles(int n);
+  static Particles fromSeed(const ParticleSeed& seed);
+
+  // Reorders every per-particle array so that new index k holds old index perm(k).
+  void permute(const Indices& perm);
+  int countOfType(ParticleType t) const;
+};
+
+} // namespace mpsk

@@ -1,0 +1,47 @@
+#pragma once
+// Assembles the pressure Poisson equation on the device as a symmetric positive definite CRS
+// matrix: one row per particle, identity rows for Dirichlet (free-surface) and dummy particles.
+#include "mpsk/lattice.hpp"
+#include "mpsk/neighbours.hpp"
+#include "mpsk/particles.hpp"
+#include "mpsk/pressure_solver.hpp"
+
+namespace mpsk {
+
+struct PpeSettings {
+  LatticeConstants laplacian;      // radius, n0 and lambda of the PPE Laplacian
+  double n0_source = 0.0;          // n0 of the number-density radius, for the source term
+  double density = 0.0;
+  double gamma = 0.2;              // relaxation of the standard source
+  double compressibility = 0.0;    // alpha in 1/Pa
+  double l0 = 0.0;
+};
+
+struct PpeStats {
+  int rows = 0;
+  int nonzeros = 0;
+  int dirichlet = 0;
+  int unconnected = 0; // interior particles with no path to a Dirichlet particle
+};
+
+template <int Dim> class PressurePoissonSystem {
+public:
+  explicit PressurePoissonSystem(const PpeSettings& s) : _s(s) {}
+
+  // Builds A and b for the current particles (number_density holds n*, free_surface set).
+  PpeStats assemble(const Particles<Dim>& p, const NeighbourList& nl, double dt);
+
+  const CrsMatrix& matrix() const { return _matrix; }
+  const Scalars& rhs() const { return _rhs; }
+
+  // Flags particles linked to a Dirichlet particle; returns how many are not (public for CUDA).
+  int markConnected(const Particles<Dim>& p, const NeighbourList& nl);
+
+private:
+  PpeSettings _s;
+  Indices _row_map, _entries, _connected;
+  Scalars _values, _rhs;
+  CrsMatrix _matrix;
+};
+
+} // namespace mpsk

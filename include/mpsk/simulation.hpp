@@ -1,0 +1,101 @@
+#pragma once
+// One semi-implicit MPS time step (MPS_SPEC.md section 2) and the run loop around it.
+#include "mpsk/deck.hpp"
+#include "mpsk/effects.hpp"
+#include "mpsk/lattice.hpp"
+#include "mpsk/neighbours.hpp"
+#include "mpsk/output.hpp"
+#include "mpsk/particles.hpp"
+#include "mpsk/ppe.hpp"
+#include "mpsk/pressure_solver.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mpsk {
+
+struct StepReport {
+  int step = 0;
+  double time = 0.0;
+  double dt = 0.0;
+  SolveResult solve;
+  PpeStats ppe;
+  int surface = 0;
+  double max_speed = 0.0;
+};
+
+struct RunSummary {
+  int steps = 0;
+  double time = 0.0;
+  double wall_seconds = 0.0;
+  double seconds_per_particle_step = 0.0;
+  double mean_cg_iterations = 0.0;
+  int max_cg_iterations = 0;
+  int frames = 0;
+  int solver_failures = 0; // non-converged solves accepted under on_failure = "warn"
+  std::string directory;
+};
+
+struct RunOptions {
+  std::string output_directory; // overrides the deck's when non-empty
+  bool progress = true;
+};
+
+template <int Dim> class Simulation {
+public:
+  Simulation(const Deck& deck, const ParticleSeed& seed);
+
+  // Advances one step; throws RunError for instability, solver failure or escaping particles.
+  StepReport step();
+  RunSummary run(const RunOptions& options);
+
+  Particles<Dim>& particles() { return _p; }
+  const Particles<Dim>& particles() const { return _p; }
+  double time() const { return _time; }
+  int stepIndex() const { return _step; }
+  double speedLimit() const { return _speed_limit; }
+  const LatticeConstants& numberDensityConstants() const { return _nd; }
+  const LatticeConstants& gradientConstants() const { return _grad; }
+  const LatticeConstants& laplacianConstants() const { return _lap; }
+  const NeighbourSearch<Dim>& neighbours() const { return _search; }
+  const PressurePoissonSystem<Dim>& ppe() const { return _ppe; }
+
+  // Rebuilds neighbours and number density at the current positions and copies a frame out.
+  FrameData frame();
+  // Kinetic and potential energy of the fluid (potential only with gravity).
+  std::pair<double, double> energies() const;
+
+  // The phases of a step; public only because CUDA lambdas may not live in private members.
+  void buildNeighbours();
+  double chooseTimeStep() const;
+  void explicitStep(double dt);
+  void pressureStep(double dt, StepReport& r);
+  void checkHealth(StepReport& r);
+
+private:
+
+  Deck _deck;
+  Particles<Dim> _p;
+  LatticeConstants _nd, _grad, _lap;
+  NeighbourSearch<Dim> _search;
+  std::vector<std::unique_ptr<ForceEffect<Dim>>> _forces;
+  std::optional<Collision<Dim>> _collision;
+  PressurePoissonSystem<Dim> _ppe;
+  std::unique_ptr<PressureSolver> _solver;
+  Vectors<Dim> _work; // accelerations, then the pressure gradient
+  double _time = 0.0;
+  int _step = 0;
+  double _max_speed = 0.0;
+  double _speed_limit = 0.0;
+  int _solver_failures = 0;
+};
+
+// Estimated device memory of a scene in bytes (what `mpsk check` reports).
+double estimateMemoryBytes(const Deck& deck, long particles);
+
+// Runs a deck of either dimension.
+RunSummary runDeck(const Deck& deck, const RunOptions& options);
+
+} // namespace mpsk

@@ -1,0 +1,167 @@
+// mpsk command line: run, check, --version. Kokkos consumes its --kokkos-* flags first.
+#include "mpsk/deck_parser.hpp"
+#include "mpsk/errors.hpp"
+#include "mpsk/geometry.hpp"
+#include "mpsk/lattice.hpp"
+#include "mpsk/output.hpp"
+#include "mpsk/simulation.hpp"
+#include "mpsk/version.hpp"
+
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+using namespace mpsk;
+
+std::string versionText() {
+  std::ostringstream s;
+  s << "mpsk " << MPSK_VERSION << " (Kokkos " << KOKKOS_VERSION / 10000 << "."
+    << KOKKOS_VERSION / 100 % 100 << "." << KOKKOS_VERSION % 100 << ", backend "
+    << ExecSpace::name() << ", concurrency " << ExecSpace().concurrency() << ")";
+  return s.str();
+}
+
+std::string vec(const Vec3& v, int dim) {
+  std::ostringstream s;
+  s << "(" << v[0] << ", " << v[1];
+  if (dim == 3)
+    s << ", " << v[2];
+  s << ")";
+  return s.str();
+}
+
+int check(const Deck& deck) {
+  const ParticleSeed seed = buildParticles(deck);
+  const SceneCounts c = countParticles(seed);
+  const auto dom = sceneDomain(deck, seed);
+  double u0 = 0.0;
+  for (std::size_t i = 0; i < seed.count(); ++i) {
+    double u2 = 0.0;
+    for (int d = 0; d < deck.dim; ++d)
+      u2 += seed.velocity[i * deck.dim + d] * seed.velocity[i * deck.dim + d];
+    u0 = std::max(u0, std::sqrt(u2));
+  }
+  double g = 0.0;
+  if (deck.gravity)
+    g = std::sqrt((*deck.gravity)[0] * (*deck.gravity)[0] + (*deck.gravity)[1] * (*deck.gravity)[1] +
+                  (*deck.gravity)[2] * (*deck.gravity)[2]);
+  const double fall = std::sqrt(u0 * u0 + 2.0 * g * (dom[1][deck.dim - 1] - dom[0][deck.dim - 1]));
+  std::printf("deck        %s (%dD)\n", deck.source.c_str(), deck.dim);
+  std::printf("particles   %ld: fluid %ld, wall %ld, dummy %ld\n", c.total(), c.fluid, c.wall,
+              c.dummy);
+  std::printf("l0          %g m\n", deck.l0);
+  const struct {
+    const char* what;
+    double re;
+  } radii[] = {{"number density", deck.re_number_density},
+               {"gradient", deck.re_gradient},
+               {"laplacian", deck.re_laplacian}};
+  for (const auto& r : radii) {
+    const LatticeConstants k = latticeConstants(deck.dim, r.re, deck.l0);
+    std::printf("radius      %-15s re = %.2f l0: n0 = %.6f, lambda = %.6f l0^2, %d neighbours\n",
+                r.what, r.re, k.n0, k.lambda / (deck.l0 * deck.l0), k.neighbours);
+  }
+  if (deck.courant)
+    std::printf("time step   adaptive: Courant %.3g, dt <= %g s\n", *deck.courant, deck.dt);
+  else
+    std::printf("time step   fixed dt = %g s (%ld steps to %g s)\n", deck.dt,
+                std::lround(deck.end_time / deck.dt), deck.end_time);
+  std::printf("Courant     %.3g at the initial speed %.3g m/s; %.3g at %.3g m/s (free fall "
+              "across the domain)\n",
+              u0 * deck.dt / deck.l0, u0, fall * deck.dt / deck.l0, fall);
+  if (deck.viscosity_enabled)
+    std::printf("viscous     dt limit %g s (diffusion number %.2g)\n",
+                deck.diffusion_number * deck.l0 * deck.l0 * deck.density / deck.viscosity,
+                deck.diffusion_number);
+  std::printf("domain      %s - %s m\n", vec(dom[0], deck.dim).c_str(),
+              vec(dom[1], deck.dim).c_str());
+  std::printf("memory      %.1f MiB estimated on the device\n",
+              estimateMemoryBytes(deck, c.total()) / (1024.0 * 1024.0));
+  std::string on, off;
+  auto effect = [&](bool enabled, const std::string& text) { (enabled ? on : off) += " " + text; };
+  effect(deck.gravity.has_value(),
+         deck.gravity ? "gravity" + vec(*deck.gravity, deck.dim) : std::string("gravity"));
+  effect(deck.viscosity_enabled, "viscosity");
+  effect(deck.collision.has_value(), "collision");
+  std::printf("effects     on:%s\n            off:%s\n", on.empty() ? " none" : on.c_str(),
+              off.empty() ? " none" : off.c_str());
+  std::printf("pressure    %s source, gamma %g, compressibility %g 1/Pa, CG (%s), tolerance %g, "
+              "at most %d iterations, on failure %s\n",
+              deck.source_term.c_str(), deck.gamma, deck.compressibility,
+              deck.preconditioner.c_str(), deck.tolerance, deck.max_iterations,
+              deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
+  std::printf("output      %s every %g s (%ld frames)\n", deck.output_directory.c_str(),
+              deck.output_interval, std::lround(deck.end_time / deck.output_interval) + 1);
+  return ExitOk;
+}
+
+int run(const Deck& deck, const std::string& out_dir) {
+  RunOptions options;
+  options.output_directory = out_dir;
+  const RunSummary s = runDeck(deck, options);
+  std::printf("mpsk: done: %d steps to t = %.6g s in %.2f s wall (%.3g s per particle-step), CG "
+              "iterations mean %.1f max %d, %d frames in %s\n",
+              s.steps, s.time, s.wall_seconds, s.seconds_per_particle_step, s.mean_cg_iterations,
+              s.max_cg_iterations, s.frames, s.directory.c_str());
+  if (s.solver_failures > 0)
+    std::printf("mpsk: warning: %d pressure solves did not converge (pressure.on_failure = warn)\n",
+                s.solver_failures);
+  return ExitOk;
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  // Thread binding the way Kokkos recommends, unless the user chose otherwise.
+  setenv("OMP_PROC_BIND", "spread", 0);
+  setenv("OMP_PLACES", "threads", 0);
+  Kokkos::initialize(argc, argv); // removes the --kokkos-* flags it understands
+  int code = ExitOk;
+  {
+    CLI::App app{"mpsk: incompressible free-surface flow by the MPS method, on Kokkos"};
+    app.set_version_flag("--version", versionText());
+    app.require_subcommand(1);
+    std::string deck_path, out_dir;
+    std::vector<std::string> overrides;
+    auto* run_cmd = app.add_subcommand("run", "run a deck and write frames and time series");
+    run_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
+    run_cmd->add_option("-o,--output", out_dir, "output directory (overrides output.directory)");
+    run_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
+    auto* check_cmd = app.add_subcommand("check", "validate a deck and print what a run would be");
+    check_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
+    check_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int status = app.exit(e);
+      code = status == 0 ? ExitOk : ExitUsage;
+      Kokkos::finalize();
+      return code;
+    }
+    try {
+      const Deck deck = loadDeck(deck_path, overrides);
+      code = run_cmd->parsed() ? run(deck, out_dir) : check(deck);
+    } catch (const DeckError& e) {
+      std::fprintf(stderr, "mpsk: error: %s\n", e.what());
+      code = ExitDeck;
+    } catch (const RunError& e) {
+      std::fprintf(stderr, "mpsk: error: %s\n", e.what());
+      code = e.code();
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "mpsk: error: output: %s\n", e.what());
+      code = ExitOutput;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mpsk: internal error: %s\n", e.what());
+      code = ExitInternal;
+    }
+  }
+  Kokkos::finalize();
+  return code;
+}

@@ -1,0 +1,264 @@
+#include "mpsk/output.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace mpsk {
+
+namespace fs = std::filesystem;
+
+void ensureDirectory(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw OutputError("cannot create output directory " + dir + ": " + ec.message());
+}
+
+namespace {
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0)
+    throw OutputError("HDF5: " + what);
+}
+
+void writeDataset(hid_t file, const char* name, hid_t type, const void* data, std::size_t rows,
+                  int cols) {
+  hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
+  const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
+  const hid_t set = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) {
+    H5Sclose(space);
+    throw OutputError(std::string("HDF5: cannot create dataset ") + name);
+  }
+  const herr_t status = rows ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
+  H5Dclose(set);
+  H5Sclose(space);
+  check(status, std::string("cannot write dataset ") + name);
+}
+
+template <class T> void writeAttribute(hid_t file, const char* name, hid_t type, T value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = H5Awrite(attr, type, &value);
+  H5Aclose(attr);
+  H5Sclose(space);
+  check(status, std::string("cannot write attribute ") + name);
+}
+
+// Writes `text` to `path` through a temporary file and an atomic rename.
+void writeTextAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out)
+      throw OutputError("cannot write " + tmp);
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec)
+    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+} // namespace
+
+void writeFrameHdf5(const std::string& path, const FrameData& f) {
+  const std::string tmp = path + ".tmp";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors become exceptions, not stderr dumps
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0)
+    throw OutputError("HDF5: cannot create " + tmp);
+  try {
+    const std::size_t n = f.count();
+    writeDataset(file, "position", H5T_NATIVE_DOUBLE, f.position.data(), n, f.dim);
+    writeDataset(file, "velocity", H5T_NATIVE_DOUBLE, f.velocity.data(), n, f.dim);
+    writeDataset(file, "pressure", H5T_NATIVE_DOUBLE, f.pressure.data(), n, 1);
+    writeDataset(file, "number_density", H5T_NATIVE_DOUBLE, f.number_density.data(), n, 1);
+    writeDataset(file, "type", H5T_NATIVE_INT, f.type.data(), n, 1);
+    for (const auto& e : f.extras)
+      writeDataset(file, e.name.c_str(), H5T_NATIVE_DOUBLE, e.values.data(), n, 1);
+    writeAttribute(file, "time", H5T_NATIVE_DOUBLE, f.time);
+    writeAttribute(file, "step", H5T_NATIVE_INT, f.step);
+    writeAttribute(file, "dim", H5T_NATIVE_INT, f.dim);
+    writeAttribute(file, "l0", H5T_NATIVE_DOUBLE, f.l0);
+  } catch (...) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw;
+  }
+  check(H5Fclose(file), "cannot close " + tmp);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec)
+    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+namespace {
+
+std::vector<hsize_t> datasetShape(hid_t file, const char* name) {
+  const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+  if (set < 0)
+    throw OutputError(std::string("HDF5: no dataset ") + name);
+  const hid_t space = H5Dget_space(set);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(rank > 0 ? rank : 0);
+  if (rank > 0)
+    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  H5Sclose(space);
+  H5Dclose(set);
+  return dims;
+}
+
+template <class T> std::vector<T> readDataset(hid_t file, const char* name, hid_t type) {
+  const auto dims = datasetShape(file, name);
+  std::size_t n = 1;
+  for (auto d : dims)
+    n *= d;
+  std::vector<T> data(n);
+  const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+  const herr_t status = n ? H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) : 0;
+  H5Dclose(set);
+  check(status, std::string("cannot read dataset ") + name);
+  return data;
+}
+
+template <class T> T readAttribute(hid_t file, const char* name, hid_t type) {
+  T value{};
+  const hid_t attr = H5Aopen(file, name, H5P_DEFAULT);
+  if (attr < 0)
+    throw OutputError(std::string("HDF5: no attribute ") + name);
+  const herr_t status = H5Aread(attr, type, &value);
+  H5Aclose(attr);
+  check(status, std::string("cannot read attribute ") + name);
+  return value;
+}
+
+} // namespace
+
+FrameData readFrameHdf5(const std::string& path, const std::vector<std::string>& extras) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0)
+    throw OutputError("HDF5: cannot open " + path);
+  FrameData f;
+  try {
+    f.dim = readAttribute<int>(file, "dim", H5T_NATIVE_INT);
+    f.step = readAttribute<int>(file, "step", H5T_NATIVE_INT);
+    f.time = readAttribute<double>(file, "time", H5T_NATIVE_DOUBLE);
+    f.l0 = readAttribute<double>(file, "l0", H5T_NATIVE_DOUBLE);
+    f.position = readDataset<double>(file, "position", H5T_NATIVE_DOUBLE);
+    f.velocity = readDataset<double>(file, "velocity", H5T_NATIVE_DOUBLE);
+    f.pressure = readDataset<double>(file, "pressure", H5T_NATIVE_DOUBLE);
+    f.number_density = readDataset<double>(file, "number_density", H5T_NATIVE_DOUBLE);
+    f.type = readDataset<int>(file, "type", H5T_NATIVE_INT);
+    for (const auto& e : extras)
+      f.extras.push_back({e, readDataset<double>(file, e.c_str(), H5T_NATIVE_DOUBLE)});
+    const auto shape = datasetShape(file, "position");
+    if (shape.size() != 2 || shape[1] != static_cast<hsize_t>(f.dim))
+      throw OutputError("HDF5: " + path + ": position is not N x dim");
+  } catch (...) {
+    H5Fclose(file);
+    throw;
+  }
+  H5Fclose(file);
+  return f;
+}
+
+FrameSeries::FrameSeries(std::string directory) : _dir(std::move(directory)) {
+  ensureDirectory(_dir);
+  // Frames of an earlier run in the same directory would mix with this run's in a file browser.
+  for (const auto& entry : fs::directory_iterator(_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".h5")
+      fs::remove(entry.path());
+  }
+}
+
+std::string FrameSeries::write(const FrameData& f) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06d.h5", frames());
+  const std::string path = (fs::path(_dir) / name).string();
+  writeFrameHdf5(path, f);
+  Entry e{name, f.time, f.count(), {}};
+  for (const auto& x : f.extras)
+    e.extras.push_back(x.name);
+  _entries.push_back(e);
+  writeXdmf(f.dim);
+  return path;
+}
+
+void FrameSeries::writeXdmf(int dim) const {
+  std::ostringstream x;
+  x.precision(17);
+  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+    << "<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& e : _entries) {
+    const std::string n = std::to_string(e.count);
+    auto item = [&](const std::string& set, const std::string& dims, const char* type,
+                    int precision) {
+      std::ostringstream s;
+      s << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\""
+        << precision << "\" Format=\"HDF\">" << e.file << ":/" << set << "</DataItem>";
+      return s.str();
+    };
+    auto scalar = [&](const std::string& set, const char* type, int precision) {
+      return "    <Attribute Name=\"" + set + "\" AttributeType=\"Scalar\" Center=\"Node\">" +
+             item(set, n, type, precision) + "</Attribute>\n";
+    };
+    const std::string vdims = n + " " + std::to_string(dim);
+    x << "   <Grid Name=\"" << e.file << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << e.time << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
+      << "\" NodesPerElement=\"1\"/>\n"
+      << "    <Geometry GeometryType=\"" << (dim == 3 ? "XYZ" : "XY") << "\">"
+      << item("position", vdims, "Float", 8) << "</Geometry>\n"
+      << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
+      << item("velocity", vdims, "Float", 8) << "</Attribute>\n"
+      << scalar("pressure", "Float", 8) << scalar("number_density", "Float", 8)
+      << scalar("type", "Int", 4);
+    for (const auto& extra : e.extras)
+      x << scalar(extra, "Float", 8);
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  writeTextAtomically((fs::path(_dir) / "series.xdmf").string(), x.str());
+}
+
+CsvSeries::CsvSeries(const std::string& path, const std::vector<std::string>& columns)
+    : _columns(columns.size()), _path(path) {
+  _file = std::fopen(path.c_str(), "w");
+  if (!_file)
+    throw OutputError("cannot create " + path);
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    std::fprintf(_file, "%s%s", c ? "," : "", columns[c].c_str());
+  std::fputc('\n', _file);
+  std::fflush(_file);
+}
+
+CsvSeries::~CsvSeries() {
+  if (_file)
+    std::fclose(_file);
+}
+
+void CsvSeries::row(const std::vector<double>& values) {
+  if (values.size() != _columns)
+    throw std::logic_error("CSV row of " + std::to_string(values.size()) + " values for " +
+                           std::to_string(_columns) + " columns in " + _path);
+  for (std::size_t c = 0; c < values.size(); ++c)
+    std::fprintf(_file, "%s%.10g", c ? "," : "", values[c]);
+  std::fputc('\n', _file);
+}
+
+void CsvSeries::flush() {
+  if (std::fflush(_file) != 0)
+    throw OutputError("cannot write " + _path);
+}
+
+} // namespace mpsk

@@ -1,0 +1,76 @@
+#include "mpsk/particles.hpp"
+
+#include <stdexcept>
+
+namespace mpsk {
+
+template <int Dim>
+Particles<Dim>::Particles(int n)
+    : count(n), position("mpsk::Particles::position", n),
+      velocity("mpsk::Particles::velocity", n), pressure("mpsk::Particles::pressure", n),
+      number_density("mpsk::Particles::number_density", n), type("mpsk::Particles::type", n),
+      free_surface("mpsk::Particles::free_surface", n) {}
+
+template <int Dim> Particles<Dim> Particles<Dim>::fromSeed(const ParticleSeed& seed) {
+  if (seed.dim != Dim)
+    throw std::logic_error("particle seed dimension does not match the solver");
+  const int n = static_cast<int>(seed.count());
+  Particles p(n);
+  auto x = Kokkos::create_mirror_view(p.position);
+  auto u = Kokkos::create_mirror_view(p.velocity);
+  auto t = Kokkos::create_mirror_view(p.type);
+  for (int i = 0; i < n; ++i) {
+    for (int d = 0; d < Dim; ++d) {
+      x(i, d) = seed.position[i * Dim + d];
+      u(i, d) = seed.velocity[i * Dim + d];
+    }
+    t(i) = seed.type[i];
+  }
+  Kokkos::deep_copy(p.position, x);
+  Kokkos::deep_copy(p.velocity, u);
+  Kokkos::deep_copy(p.type, t);
+  return p;
+}
+
+namespace detail {
+template <class V> V permuted(const V& src, const Indices& perm) {
+  V dst(Kokkos::view_alloc(Kokkos::WithoutInitializing, src.label()), src.extent(0));
+  const int rank2 = V::rank > 1 ? static_cast<int>(src.extent(1)) : 1;
+  if constexpr (V::rank == 1) {
+    Kokkos::parallel_for(
+        "mpsk::Particles::permute", Kokkos::RangePolicy<ExecSpace>(0, src.extent(0)),
+        KOKKOS_LAMBDA(int k) { dst(k) = src(perm(k)); });
+  } else {
+    Kokkos::parallel_for(
+        "mpsk::Particles::permute", Kokkos::RangePolicy<ExecSpace>(0, src.extent(0)),
+        KOKKOS_LAMBDA(int k) {
+          for (int d = 0; d < rank2; ++d)
+            dst(k, d) = src(perm(k), d);
+        });
+  }
+  return dst;
+}
+} // namespace detail
+
+template <int Dim> void Particles<Dim>::permute(const Indices& perm) {
+  position = detail::permuted(position, perm);
+  velocity = detail::permuted(velocity, perm);
+  pressure = detail::permuted(pressure, perm);
+  number_density = detail::permuted(number_density, perm);
+  type = detail::permuted(type, perm);
+  free_surface = detail::permuted(free_surface, perm);
+}
+
+template <int Dim> int Particles<Dim>::countOfType(ParticleType t) const {
+  int n = 0;
+  auto ty = type;
+  Kokkos::parallel_reduce(
+      "mpsk::Particles::countOfType", Kokkos::RangePolicy<ExecSpace>(0, count),
+      KOKKOS_LAMBDA(int i, int& acc) { acc += ty(i) == t ? 1 : 0; }, n);
+  return n;
+}
+
+template struct Particles<2>;
+template struct Particles<3>;
+
+} // namespace mpsk

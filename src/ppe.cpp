@@ -1,0 +1,169 @@
+#include "mpsk/ppe.hpp"
+
+#include "mpsk/weight.hpp"
+
+namespace mpsk {
+
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+namespace detail {
+// A row is an unknown of the PPE when it is fluid or wall and not on the free surface.
+KOKKOS_INLINE_FUNCTION bool isUnknown(int type, int surface) { return type != Dummy && !surface; }
+} // namespace detail
+
+// Textbook MPS flags interior particles that no chain of neighbours links to a Dirichlet
+// particle: their block of the matrix would be singular (an enclosed splash droplet).
+template <int Dim>
+int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const NeighbourList& nl) {
+  const int n = p.count;
+  auto type = p.type;
+  auto surface = p.free_surface;
+  auto x = p.position;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  auto connected = _connected;
+  const double re2 = _s.laplacian.re * _s.laplacian.re;
+  Kokkos::parallel_for(
+      "mpsk::PPE::seedConnected", Policy(0, n),
+      KOKKOS_LAMBDA(int i) { connected(i) = type(i) != Dummy && surface(i) ? 1 : 0; });
+  // In-place sweeps, alternating direction, until no flag changes: on CPUs a sweep carries the
+  // flag far along the index order, on GPUs each sweep reaches at least one more ring.
+  int unresolved = 0;
+  for (int sweep = 0;; ++sweep) {
+    const bool reverse = sweep % 2 == 1;
+    int changed = 0;
+    Kokkos::parallel_reduce(
+        "mpsk::PPE::propagateConnected", Policy(0, n),
+        KOKKOS_LAMBDA(int k, int& acc) {
+          const int i = reverse ? n - 1 - k : k;
+          if (connected(i) || type(i) == Dummy)
+            return;
+          for (int m = off(i); m < off(i + 1); ++m) {
+            const int j = nb(m);
+            if (type(j) != Dummy && *static_cast<volatile int*>(&connected(j)) &&
+                separation<Dim>(x, i, j).norm2() < re2) {
+              Kokkos::atomic_exchange(&connected(i), 1);
+              ++acc;
+              return;
+            }
+          }
+        },
+        changed);
+    if (changed == 0)
+      break;
+  }
+  Kokkos::parallel_reduce(
+      "mpsk::PPE::countUnconnected", Policy(0, n),
+      KOKKOS_LAMBDA(int i, int& acc) { acc += type(i) != Dummy && !connected(i) ? 1 : 0; },
+      unresolved);
+  return unresolved;
+}
+
+template <int Dim>
+PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const NeighbourList& nl,
+                                              double dt) {
+  const int n = p.count;
+  if (static_cast<int>(_rhs.extent(0)) < n) {
+    _rhs = Scalars("mpsk::PPE::rhs", n);
+    _row_map = Indices("mpsk::PPE::row_map", n + 1);
+    _connected = Indices("mpsk::PPE::connected", n);
+  }
+  PpeStats stats;
+  stats.unconnected = markConnected(p, nl);
+
+  auto type = p.type;
+  auto surface = p.free_surface;
+  auto x = p.position;
+  auto nd = p.number_density;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  auto row_map = _row_map;
+  auto rhs = _rhs;
+  auto connected = _connected;
+  const double re2 = _s.laplacian.re * _s.laplacian.re;
+  const Weight w(_s.laplacian.re, _s.l0);
+
+  // Row lengths: the diagonal plus every unknown neighbour inside the Laplacian radius.
+  Kokkos::parallel_for(
+      "mpsk::PPE::countRow", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        int len = 1;
+        if (detail::isUnknown(type(i), surface(i)))
+          for (int k = off(i); k < off(i + 1); ++k) {
+            const int j = nb(k);
+            if (detail::isUnknown(type(j), surface(j)) && separation<Dim>(x, i, j).norm2() < re2)
+              ++len;
+          }
+        row_map(i) = len;
+      });
+  int nnz = 0;
+  Kokkos::parallel_scan(
+      "mpsk::PPE::rowOffsets", Policy(0, n + 1),
+      KOKKOS_LAMBDA(int i, int& sum, bool final) {
+        const int len = i < n ? row_map(i) : 0;
+        if (final)
+          row_map(i) = sum;
+        sum += len;
+      },
+      nnz);
+  if (static_cast<int>(_entries.extent(0)) < nnz) {
+    _entries = Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::PPE::entries"),
+                       nnz + nnz / 8);
+    _values = Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::PPE::values"),
+                      nnz + nnz / 8);
+  }
+  auto entries = _entries;
+  auto values = _values;
+  const double coef = 2.0 * Dim / (_s.density * _s.laplacian.lambda * _s.laplacian.n0);
+  const double compress = _s.compressibility / (dt * dt);
+  const double source = _s.gamma / (dt * dt);
+  const double n0 = _s.n0_source;
+  int dirichlet = 0;
+  Kokkos::parallel_reduce(
+      "mpsk::PPE::fillRows", Policy(0, n),
+      KOKKOS_LAMBDA(int i, int& acc) {
+        int k = row_map(i);
+        entries(k) = i;
+        if (!detail::isUnknown(type(i), surface(i))) {
+          values(k) = 1.0;
+          rhs(i) = 0.0;
+          acc += type(i) != Dummy;
+          return;
+        }
+        double diag = 0.0;
+        for (int m = off(i); m < off(i + 1); ++m) {
+          const int j = nb(m);
+          if (type(j) == Dummy)
+            continue;
+          const double r2 = separation<Dim>(x, i, j).norm2();
+          if (r2 >= re2)
+            continue;
+          const double a = coef * w(math::sqrt(r2));
+          diag += a;
+          if (detail::isUnknown(type(j), surface(j))) {
+            ++k;
+            entries(k) = j;
+            values(k) = -a;
+          }
+        }
+        // Textbook remedy for a singular block: strengthen the diagonal of unlinked particles.
+        if (!connected(i))
+          diag *= 2.0;
+        values(row_map(i)) = diag + compress;
+        rhs(i) = source * (nd(i) - n0) / n0;
+      },
+      dirichlet);
+
+  auto e = Kokkos::subview(entries, Kokkos::make_pair(0, nnz));
+  auto v = Kokkos::subview(values, Kokkos::make_pair(0, nnz));
+  auto rm = Kokkos::subview(row_map, Kokkos::make_pair(0, n + 1));
+  _matrix = CrsMatrix("mpsk::PPE::matrix", n, n, nnz, v, rm, e);
+  stats.rows = n;
+  stats.nonzeros = nnz;
+  stats.dirichlet = dirichlet;
+  return stats;
+}
+
+template class PressurePoissonSystem<2>;
+template class PressurePoissonSystem<3>;
+
+} // namespace mpsk

@@ -1,0 +1,434 @@
+#include "mpsk/simulation.hpp"
+
+#include "mpsk/errors.hpp"
+#include "mpsk/geometry.hpp"
+#include "mpsk/operators.hpp"
+#include "mpsk/weight.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace mpsk {
+
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+namespace detail {
+
+template <int Dim> Box<Dim> toBox(const std::array<Vec3, 2>& b) {
+  Box<Dim> box;
+  for (int d = 0; d < Dim; ++d) {
+    box.lo[d] = b[0][d];
+    box.hi[d] = b[1][d];
+  }
+  return box;
+}
+
+PpeSettings ppeSettings(const Deck& d, const LatticeConstants& lap, const LatticeConstants& nd) {
+  PpeSettings s;
+  s.laplacian = lap;
+  s.n0_source = nd.n0;
+  s.density = d.density;
+  s.gamma = d.gamma;
+  s.compressibility = d.compressibility;
+  s.l0 = d.l0;
+  return s;
+}
+
+// A reference speed for the runaway guard: the initial speed plus a free fall over the domain.
+double referenceSpeed(const Deck& d, double initial, double height) {
+  double g = 0.0;
+  if (d.gravity)
+    g = std::sqrt((*d.gravity)[0] * (*d.gravity)[0] + (*d.gravity)[1] * (*d.gravity)[1] +
+                  (*d.gravity)[2] * (*d.gravity)[2]);
+  return initial + std::sqrt(2.0 * g * height);
+}
+
+std::string describe(double x, double y, double z, int dim) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << x << ", " << y;
+  if (dim == 3)
+    s << ", " << z;
+  s << ")";
+  return s.str();
+}
+
+} // namespace detail
+
+template <int Dim>
+Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
+    : _deck(deck), _p(Particles<Dim>::fromSeed(seed)),
+      _nd(latticeConstants(Dim, deck.re_number_density, deck.l0)),
+      _grad(latticeConstants(Dim, deck.re_gradient, deck.l0)),
+      _lap(latticeConstants(Dim, deck.re_laplacian, deck.l0)),
+      _search(detail::toBox<Dim>(sceneDomain(deck, seed)), deck.largestRadius() * deck.l0),
+      _forces(makeForceEffects<Dim>(deck, _lap)), _ppe(detail::ppeSettings(deck, _lap, _nd)),
+      _solver(makeCgSolver(deck.preconditioner, deck.tolerance, deck.max_iterations)),
+      _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
+  if (deck.collision)
+    _collision.emplace(*deck.collision, deck.l0);
+  auto u = _p.velocity;
+  double max_u2 = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::initialSpeed", Policy(0, _p.count),
+      KOKKOS_LAMBDA(int i, double& m) { m = math::max(m, load<Dim>(u, i).norm2()); },
+      Kokkos::Max<double>(max_u2));
+  _max_speed = std::sqrt(max_u2);
+  const auto& dom = _search.domain();
+  _speed_limit = deck.max_speed > 0.0
+                     ? deck.max_speed
+                     : std::max(10.0 * detail::referenceSpeed(deck, _max_speed,
+                                                              dom.hi[Dim - 1] - dom.lo[Dim - 1]),
+                                2.0 * deck.l0 / deck.dt);
+}
+
+template <int Dim> void Simulation<Dim>::buildNeighbours() {
+  const int outside = _search.build(_p.position, _p.count);
+  if (outside < 0)
+    return;
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.position);
+  auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
+  const auto& dom = _search.domain();
+  std::ostringstream s;
+  s << "step " << _step << ", t = " << _time << " s: particle " << outside << " (type "
+    << t(outside) << ") at "
+    << detail::describe(x(outside, 0), x(outside, 1), Dim == 3 ? x(outside, Dim - 1) : 0.0, Dim)
+    << " left the domain "
+    << detail::describe(dom.lo[0], dom.lo[1], Dim == 3 ? dom.lo[Dim - 1] : 0.0, Dim) << " - "
+    << detail::describe(dom.hi[0], dom.hi[1], Dim == 3 ? dom.hi[Dim - 1] : 0.0, Dim)
+    << " (enlarge simulation.domain_min/domain_max, or reduce the time step)";
+  throw RunError(ExitLeftDomain, s.str());
+}
+
+template <int Dim> double Simulation<Dim>::chooseTimeStep() const {
+  if (!_deck.courant)
+    return _deck.dt;
+  double dt = _deck.dt;
+  if (_max_speed > 0.0)
+    dt = std::min(dt, *_deck.courant * _deck.l0 / _max_speed);
+  for (const auto& f : _forces)
+    dt = std::min(dt, f->timeStepLimit());
+  return dt;
+}
+
+template <int Dim> void Simulation<Dim>::explicitStep(double dt) {
+  auto x = _p.position;
+  auto u = _p.velocity;
+  auto type = _p.type;
+  auto acc = _work;
+  const bool forced = !_forces.empty();
+  if (forced) {
+    Kokkos::deep_copy(acc, 0.0);
+    for (auto& f : _forces)
+      f->addAcceleration(_p, _search.list(), acc);
+  }
+  Kokkos::parallel_for(
+      "mpsk::Step::explicitUpdate", Policy(0, _p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) != Fluid)
+          return;
+        for (int d = 0; d < Dim; ++d) {
+          if (forced)
+            u(i, d) += dt * acc(i, d);
+          x(i, d) += dt * u(i, d);
+        }
+      });
+  if (_collision)
+    _collision->apply(_p, _search.list(), dt);
+}
+
+template <int Dim> void Simulation<Dim>::pressureStep(double dt, StepReport& r) {
+  const auto& nl = _search.list();
+  numberDensity(_p, nl, Weight(_nd.re, _deck.l0), _p.number_density);
+  r.surface = markFreeSurface(_p, _deck.surface_beta * _nd.n0);
+  r.ppe = _ppe.assemble(_p, nl, dt);
+  _solver->compute(_ppe.matrix());
+  r.solve = _solver->solve(_ppe.matrix(), _ppe.rhs(), _p.pressure);
+  if (!r.solve.converged) {
+    std::ostringstream s;
+    s << "step " << _step << ", t = " << _time << " s: pressure solve did not converge ("
+      << r.solve.iterations << " iterations, relative residual " << r.solve.relative_residual
+      << " > tolerance " << _deck.tolerance << ", " << r.ppe.unconnected
+      << " particles not linked to the free surface)";
+    if (_deck.on_failure == FailurePolicy::Stop)
+      throw RunError(ExitSolver, s.str() + "; pressure.on_failure = \"warn\" continues instead");
+    ++_solver_failures;
+    std::fprintf(stderr, "mpsk: warning: %s\n", s.str().c_str());
+  }
+  auto P = _p.pressure;
+  if (_deck.clip_negative)
+    Kokkos::parallel_for(
+        "mpsk::Step::clipPressure", Policy(0, _p.count),
+        KOKKOS_LAMBDA(int i) { P(i) = P(i) > 0.0 ? P(i) : 0.0; });
+  pressureGradient(_p, nl, _grad, _deck.l0, _work);
+  auto x = _p.position;
+  auto u = _p.velocity;
+  auto grad = _work;
+  const double k = dt / _deck.density;
+  Kokkos::parallel_for(
+      "mpsk::Step::pressureCorrection", Policy(0, _p.count), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) {
+          u(i, d) -= k * grad(i, d);
+          x(i, d) -= dt * k * grad(i, d);
+        }
+      });
+}
+
+template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
+  auto x = _p.position;
+  auto u = _p.velocity;
+  auto P = _p.pressure;
+  auto type = _p.type;
+  const int n = _p.count;
+  int bad = n;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::findNonFinite", Policy(0, n),
+      KOKKOS_LAMBDA(int i, int& first) {
+        bool ok = math::isfinite(P(i));
+        for (int d = 0; d < Dim; ++d)
+          ok = ok && math::isfinite(x(i, d)) && math::isfinite(u(i, d));
+        if (!ok && i < first)
+          first = i;
+      },
+      Kokkos::Min<int>(bad));
+  double max_u2 = 0.0;
+  int fastest = 0;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::maxSpeed", Policy(0, n),
+      KOKKOS_LAMBDA(int i, double& m) {
+        if (type(i) == Fluid)
+          m = math::max(m, load<Dim>(u, i).norm2());
+      },
+      Kokkos::Max<double>(max_u2));
+  _max_speed = std::sqrt(max_u2);
+  r.max_speed = _max_speed;
+  if (bad >= n && _max_speed <= _speed_limit)
+    return;
+  if (bad >= n) {
+    Kokkos::parallel_reduce(
+        "mpsk::Step::findFastest", Policy(0, n),
+        KOKKOS_LAMBDA(int i, int& first) {
+          if (type(i) == Fluid && load<Dim>(u, i).norm2() >= max_u2 && i < first)
+            first = i;
+        },
+        Kokkos::Min<int>(fastest));
+  }
+  const int i = bad < n ? bad : fastest;
+  auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
+  auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+  auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P);
+  std::ostringstream s;
+  s << "step " << _step << ", t = " << _time << " s: particle " << i << " at "
+    << detail::describe(hx(i, 0), hx(i, 1), Dim == 3 ? hx(i, Dim - 1) : 0.0, Dim)
+    << (bad < n ? " has a non-finite position, velocity or pressure"
+                : " exceeds the speed limit")
+    << " (speed " << std::sqrt(load<Dim>(hu, i).norm2()) << " m/s, limit " << _speed_limit
+    << " m/s, pressure " << hp(i) << " Pa); the run is unstable: reduce simulation.dt or set "
+    << "simulation.courant";
+  throw RunError(ExitUnstable, s.str());
+}
+
+template <int Dim> StepReport Simulation<Dim>::step() {
+  StepReport r;
+  r.step = _step;
+  if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0) {
+    buildNeighbours();
+    _p.permute(Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count)));
+  }
+  buildNeighbours();
+  const double dt = chooseTimeStep();
+  r.dt = dt;
+  explicitStep(dt);
+  pressureStep(dt, r);
+  _time += dt;
+  ++_step;
+  r.time = _time;
+  checkHealth(r);
+  return r;
+}
+
+template <int Dim> std::pair<double, double> Simulation<Dim>::energies() const {
+  const double mass = _deck.density * std::pow(_deck.l0, Dim);
+  auto u = _p.velocity;
+  auto x = _p.position;
+  auto type = _p.type;
+  Vec<Dim> g = Vec<Dim>::zero();
+  if (_deck.gravity)
+    for (int d = 0; d < Dim; ++d)
+      g[d] = (*_deck.gravity)[d];
+  double ke = 0.0, pe = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::Probes::kineticEnergy", Policy(0, _p.count),
+      KOKKOS_LAMBDA(int i, double& k) {
+        if (type(i) == Fluid)
+          k += 0.5 * mass * load<Dim>(u, i).norm2();
+      },
+      ke);
+  if (_deck.gravity)
+    Kokkos::parallel_reduce(
+        "mpsk::Probes::potentialEnergy", Policy(0, _p.count),
+        KOKKOS_LAMBDA(int i, double& v) {
+          if (type(i) == Fluid)
+            v -= mass * g.dot(load<Dim>(x, i));
+        },
+        pe);
+  return {ke, pe};
+}
+
+template <int Dim> FrameData Simulation<Dim>::frame() {
+  buildNeighbours();
+  numberDensity(_p, _search.list(), Weight(_nd.re, _deck.l0), _p.number_density);
+  FrameData f;
+  f.dim = Dim;
+  f.step = _step;
+  f.time = _time;
+  f.l0 = _deck.l0;
+  const int n = _p.count;
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.position);
+  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.velocity);
+  auto P = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.pressure);
+  auto nd = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.number_density);
+  auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
+  f.position.resize(std::size_t(n) * Dim);
+  f.velocity.resize(std::size_t(n) * Dim);
+  f.pressure.assign(P.data(), P.data() + n);
+  f.number_density.assign(nd.data(), nd.data() + n);
+  f.type.assign(t.data(), t.data() + n);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d) {
+      f.position[std::size_t(i) * Dim + d] = x(i, d);
+      f.velocity[std::size_t(i) * Dim + d] = u(i, d);
+    }
+  for (const auto& name : _deck.extra_fields) {
+    FrameData::Extra e{name, std::vector<double>(n)};
+    if (name == "free_surface") {
+      markFreeSurface(_p, _deck.surface_beta * _nd.n0);
+      auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.free_surface);
+      for (int i = 0; i < n; ++i)
+        e.values[i] = s(i);
+    } else if (name == "neighbour_count") {
+      auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _search.list().offsets);
+      for (int i = 0; i < n; ++i)
+        e.values[i] = off(i + 1) - off(i);
+    }
+    f.extras.push_back(std::move(e));
+  }
+  return f;
+}
+
+namespace detail {
+
+struct Progress {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point start = Clock::now(), last = start;
+  double interval;
+  explicit Progress(double s) : interval(s) {}
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+  void maybePrint(const StepReport& r, double end_time) {
+    if (interval <= 0.0)
+      return;
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last).count() < interval)
+      return;
+    last = now;
+    const double wall = elapsed();
+    const double rate = r.step / std::max(wall, 1e-9);
+    const double eta = r.time > 0 ? wall * (end_time - r.time) / r.time : 0.0;
+    std::fprintf(stderr,
+                 "mpsk: t = %.6g / %.6g s  step %d  %.1f steps/s  ETA %d:%02d:%02d  CG %d it "
+                 "(res %.1e)  max speed %.3g m/s\n",
+                 r.time, end_time, r.step + 1, rate, int(eta) / 3600, int(eta) / 60 % 60,
+                 int(eta) % 60, r.solve.iterations, r.solve.relative_residual, r.max_speed);
+  }
+};
+
+} // namespace detail
+
+template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
+  RunSummary sum;
+  sum.directory = options.output_directory.empty() ? _deck.output_directory
+                                                   : options.output_directory;
+  FrameSeries frames(sum.directory);
+  namespace fs = std::filesystem;
+  CsvSeries steps((fs::path(sum.directory) / "timeseries.csv").string(),
+                  {"step", "time", "dt", "cg_iterations", "cg_relative_residual",
+                   "surface_particles", "unconnected_particles", "max_speed"});
+  CsvSeries probes((fs::path(sum.directory) / "probes.csv").string(),
+                   {"time", "step", "kinetic_energy", "potential_energy", "max_speed"});
+  double last_output = -1.0;
+  auto writeOutput = [&]() {
+    frames.write(frame());
+    const auto [ke, pe] = energies();
+    probes.row({_time, double(_step), ke, pe, _max_speed});
+    probes.flush();
+    steps.flush();
+    last_output = _time;
+  };
+
+  detail::Progress progress(options.progress ? _deck.progress_interval : 0.0);
+  writeOutput();
+  double next_output = _deck.output_interval;
+  long cg_total = 0;
+  long particle_steps = 0;
+  while (_time < _deck.end_time - 1e-12 * _deck.end_time) {
+    StepReport r = step();
+    particle_steps += _p.count;
+    cg_total += r.solve.iterations;
+    sum.max_cg_iterations = std::max(sum.max_cg_iterations, r.solve.iterations);
+    steps.row({double(r.step), r.time, r.dt, double(r.solve.iterations), r.solve.relative_residual,
+               double(r.surface), double(r.ppe.unconnected), r.max_speed});
+    if (_time >= next_output - 1e-9 * r.dt) {
+      writeOutput();
+      while (next_output <= _time + 1e-9 * r.dt)
+        next_output += _deck.output_interval;
+    }
+    progress.maybePrint(r, _deck.end_time);
+  }
+  if (last_output < _time)
+    writeOutput();
+  sum.steps = _step;
+  sum.time = _time;
+  sum.wall_seconds = progress.elapsed();
+  sum.seconds_per_particle_step = particle_steps ? sum.wall_seconds / particle_steps : 0.0;
+  sum.mean_cg_iterations = _step ? double(cg_total) / _step : 0.0;
+  sum.frames = frames.frames();
+  sum.solver_failures = _solver_failures;
+  return sum;
+}
+
+double estimateMemoryBytes(const Deck& deck, long particles) {
+  const int d = deck.dim;
+  const double pairs = latticeConstants(d, deck.largestRadius(), deck.l0).neighbours;
+  const double lap = latticeConstants(d, deck.re_laplacian, deck.l0).neighbours;
+  const double slack = 1.125; // capacity growth of the lists
+  double per = 0.0;
+  per += 3.0 * d * 8;              // position, velocity, work vector
+  per += 2 * 8 + 2 * 4;            // pressure, number density, type, surface flag
+  per += 3 * 4;                    // cell of, cell order, neighbour offsets
+  per += pairs * 4 * slack;        // neighbour indices
+  per += 4 + 4 + 8;                // PPE row map, connectivity, rhs
+  per += (lap + 1) * 12 * slack;   // PPE entries and values
+  per += 5 * 8 * slack;            // CG vectors
+  if (deck.collision)
+    per += d * 8;
+  per += 2 * 3 * 8;                // permutation temporaries (largest array twice)
+  return per * double(particles);
+}
+
+RunSummary runDeck(const Deck& deck, const RunOptions& options) {
+  const ParticleSeed seed = buildParticles(deck);
+  if (deck.dim == 2) {
+    Simulation<2> sim(deck, seed);
+    return sim.run(options);
+  }
+  Simulation<3> sim(deck, seed);
+  return sim.run(options);
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+} // namespace mpsk

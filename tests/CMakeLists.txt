@@ -1,0 +1,52 @@
+find_package(GTest REQUIRED)
+
+# One unit-test executable for the enabled default backend; OpenMP runs it at 1 and 2 threads.
+add_executable(mpsk_unit_tests
+  test_main.cpp
+  unit/test_lattice.cpp
+  unit/test_operators.cpp
+  unit/test_neighbours.cpp
+  unit/test_solver.cpp
+  unit/test_deck.cpp
+  unit/test_output.cpp)
+target_link_libraries(mpsk_unit_tests PRIVATE mpsk_core GTest::gtest)
+target_include_directories(mpsk_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+if(Kokkos_ENABLE_OPENMP)
+  foreach(threads 1 2)
+    add_test(NAME unit.openmp.${threads}threads
+             COMMAND mpsk_unit_tests --kokkos-threads=${threads})
+    set_tests_properties(unit.openmp.${threads}threads PROPERTIES LABELS "unit")
+  endforeach()
+else()
+  add_test(NAME unit.${Kokkos_DEVICES} COMMAND mpsk_unit_tests)
+  set_tests_properties(unit.${Kokkos_DEVICES} PROPERTIES LABELS "unit")
+endif()
+
+# Regression runs of the mpsk binary on the shipped decks, compared with analytic results and
+# measurements.
+add_executable(mpsk_regression_tests test_main.cpp regression/test_hydrostatic.cpp
+                                     regression/test_dam_break.cpp)
+target_link_libraries(mpsk_regression_tests PRIVATE mpsk_core GTest::gtest)
+target_include_directories(mpsk_regression_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mpsk_regression_tests PRIVATE
+  MPSK_BINARY="$<TARGET_FILE:mpsk>" MPSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MPSK_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/regression")
+add_dependencies(mpsk_regression_tests mpsk)
+gtest_discover_tests(mpsk_regression_tests TEST_PREFIX "regression." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=2")
+
+# Broken decks: each names in its first line the message it must produce; exit code 2.
+file(GLOB bad_decks ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.bin)
+# A deck over the 1 MiB limit is generated rather than stored.
+string(REPEAT "# padding xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx\n" 12000 padding)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/decks/huge_file.toml
+     "# expect: the deck is [0-9]+ bytes; decks are at most 1048576 bytes\n${padding}")
+list(APPEND bad_decks ${CMAKE_CURRENT_BINARY_DIR}/decks/huge_file.toml)
+foreach(deck ${bad_decks})
+  get_filename_component(name ${deck} NAME_WE)
+  add_test(NAME deck.bad.${name}
+           COMMAND ${CMAKE_COMMAND} -DMPSK=$<TARGET_FILE:mpsk> -DDECK=${deck}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.cmake)
+  set_tests_properties(deck.bad.${name} PROPERTIES LABELS "deck")
+endforeach()

@@ -1,0 +1,96 @@
+// Cell-binned CRS neighbour lists equal an O(N^2) search on random particles, 2D and 3D.
+#include "mpsk/neighbours.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+namespace {
+
+using namespace mpsk;
+
+template <int Dim> void matchesBruteForce(int n, double cutoff) {
+  std::mt19937 rng(1234 + Dim);
+  std::uniform_real_distribution<double> uni(-0.3, 0.7);
+  Vectors<Dim> x("x", n);
+  auto hx = Kokkos::create_mirror_view(x);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d)
+      hx(i, d) = uni(rng);
+  Kokkos::deep_copy(x, hx);
+  Box<Dim> box;
+  for (int d = 0; d < Dim; ++d) {
+    box.lo[d] = -0.3;
+    box.hi[d] = 0.7 + 1e-9;
+  }
+  NeighbourSearch<Dim> search(box, cutoff);
+  ASSERT_EQ(search.build(x, n), -1);
+  const auto& nl = search.list();
+  auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
+  auto idx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.indices);
+  long pairs = 0;
+  for (int i = 0; i < n; ++i) {
+    std::vector<int> expected;
+    for (int j = 0; j < n; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d)
+        r2 += (hx(j, d) - hx(i, d)) * (hx(j, d) - hx(i, d));
+      if (j != i && r2 < cutoff * cutoff)
+        expected.push_back(j);
+    }
+    std::vector<int> got(idx.data() + off(i), idx.data() + off(i + 1));
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, expected) << "particle " << i;
+    pairs += expected.size();
+  }
+  EXPECT_EQ(nl.pairs, pairs);
+  EXPECT_GT(pairs, 5L * n); // the test must exercise real neighbourhoods
+}
+
+TEST(Neighbours, MatchBruteForce2D) { matchesBruteForce<2>(3000, 0.05); }
+TEST(Neighbours, MatchBruteForce3D) { matchesBruteForce<3>(3000, 0.12); }
+
+TEST(Neighbours, ReportsParticleOutsideDomain) {
+  Vectors<2> x("x", 3);
+  auto hx = Kokkos::create_mirror_view(x);
+  const double pts[3][2] = {{0.1, 0.1}, {0.5, 0.5}, {1.5, 0.2}};
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 2; ++d)
+      hx(i, d) = pts[i][d];
+  Kokkos::deep_copy(x, hx);
+  Box<2> box;
+  box.lo[0] = box.lo[1] = 0.0;
+  box.hi[0] = box.hi[1] = 1.0;
+  NeighbourSearch<2> search(box, 0.1);
+  EXPECT_EQ(search.build(x, 3), 2);
+}
+
+TEST(Neighbours, ListsAreDeterministic) {
+  // Same input twice gives the same order (atomics in binning are sorted away).
+  const int n = 2000;
+  Vectors<3> x("x", n);
+  auto hx = Kokkos::create_mirror_view(x);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d)
+      hx(i, d) = uni(rng);
+  Kokkos::deep_copy(x, hx);
+  Box<3> box;
+  for (int d = 0; d < 3; ++d) {
+    box.lo[d] = 0.0;
+    box.hi[d] = 1.0;
+  }
+  NeighbourSearch<3> a(box, 0.15), b(box, 0.15);
+  a.build(x, n);
+  b.build(x, n);
+  auto ia = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.list().indices);
+  auto ib = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.list().indices);
+  ASSERT_EQ(a.list().pairs, b.list().pairs);
+  for (int k = 0; k < a.list().pairs; ++k)
+    ASSERT_EQ(ia(k), ib(k));
+}
+
+} // namespace

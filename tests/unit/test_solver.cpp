@@ -1,0 +1,159 @@
+// CG on an assembled PPE: the true relative residual ||b - Ax|| / ||b|| meets the tolerance, the
+// matrix is symmetric with a positive diagonal, and clusters without a Dirichlet particle are
+// detected and solved.
+#include "lattice_scene.hpp"
+#include "mpsk/deck_parser.hpp"
+#include "mpsk/errors.hpp"
+#include "mpsk/geometry.hpp"
+#include "mpsk/operators.hpp"
+#include "mpsk/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace {
+
+using namespace mpsk;
+
+struct HostCrs {
+  std::vector<int> rows, cols;
+  std::vector<double> vals;
+  explicit HostCrs(const CrsMatrix& a) {
+    auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.graph.row_map);
+    auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.graph.entries);
+    auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.values);
+    rows.assign(r.data(), r.data() + a.numRows() + 1);
+    cols.assign(c.data(), c.data() + a.nnz());
+    vals.assign(v.data(), v.data() + a.nnz());
+  }
+  int n() const { return static_cast<int>(rows.size()) - 1; }
+  double trueRelativeResidual(const std::vector<double>& b, const std::vector<double>& x) const {
+    double rr = 0.0, bb = 0.0;
+    for (int i = 0; i < n(); ++i) {
+      double ax = 0.0;
+      for (int k = rows[i]; k < rows[i + 1]; ++k)
+        ax += vals[k] * x[cols[k]];
+      rr += (b[i] - ax) * (b[i] - ax);
+      bb += b[i] * b[i];
+    }
+    return std::sqrt(rr / bb);
+  }
+  void expectSymmetricPositiveDiagonal() const {
+    std::map<std::pair<int, int>, double> entries;
+    for (int i = 0; i < n(); ++i)
+      for (int k = rows[i]; k < rows[i + 1]; ++k)
+        entries[{i, cols[k]}] = vals[k];
+    for (const auto& [ij, v] : entries) {
+      if (ij.first == ij.second) {
+        EXPECT_GT(v, 0.0);
+        continue;
+      }
+      auto it = entries.find({ij.second, ij.first});
+      ASSERT_NE(it, entries.end());
+      EXPECT_NEAR(it->second, v, 1e-12 * std::abs(v));
+    }
+  }
+};
+
+std::vector<double> toHost(const Scalars& v, int n) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  return std::vector<double>(h.data(), h.data() + n);
+}
+
+const char* tank_deck = R"(
+[simulation]
+dim = 2
+l0 = 0.01
+dt = 1e-3
+end_time = 0.01
+[effects]
+gravity = [0.0, -9.81]
+[pressure]
+tolerance = 1e-9
+clip_negative = false
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0]
+max = [0.3, 0.2]
+[[geometry.tank]]
+min = [0.0, 0.0]
+max = [0.3, 0.3]
+)";
+
+TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
+  const Deck deck = parseDeck(tank_deck, "tank");
+  Simulation<2> sim(deck, buildParticles(deck));
+  // A few steps so that the source term is not trivially uniform.
+  for (int s = 0; s < 5; ++s)
+    sim.step();
+  sim.buildNeighbours();
+  sim.explicitStep(deck.dt);
+  StepReport r;
+  sim.pressureStep(deck.dt, r);
+  ASSERT_TRUE(r.solve.converged);
+  const int n = sim.particles().count;
+  const HostCrs a(sim.ppe().matrix());
+  a.expectSymmetricPositiveDiagonal();
+  const double res =
+      a.trueRelativeResidual(toHost(sim.ppe().rhs(), n), toHost(sim.particles().pressure, n));
+  EXPECT_LT(res, 10 * deck.tolerance);
+  EXPECT_NEAR(res, r.solve.relative_residual, 1e-3 * deck.tolerance + 1e-2 * res);
+  const int unknowns = r.ppe.rows - r.ppe.dirichlet - sim.particles().countOfType(Dummy);
+  EXPECT_GT(r.solve.iterations, 1);
+  EXPECT_LT(r.solve.iterations, unknowns); // CG must beat its n-step bound by far
+  EXPECT_EQ(r.ppe.unconnected, 0);
+}
+
+// Two clusters: one touches a Dirichlet particle, the other has none (a splash droplet that is all
+// interior). Without the remedy the second block of the matrix is singular.
+TEST(PressureSolver, ClusterWithoutDirichletParticleIsSolved) {
+  const double l0 = 0.01;
+  ParticleSeed a = test::latticeBlock(2, 8, l0), b = test::latticeBlock(2, 5, l0);
+  const int na = static_cast<int>(a.count());
+  for (std::size_t p = 0; p < b.count(); ++p) {
+    a.position.push_back(b.position[2 * p] + 0.5); // far away: not neighbours
+    a.position.push_back(b.position[2 * p + 1]);
+    a.velocity.insert(a.velocity.end(), {0.0, 0.0});
+    a.type.push_back(Fluid);
+  }
+  Particles<2> p = Particles<2>::fromSeed(a);
+  NeighbourSearch<2> search(test::boundingBox<2>(a, l0), 4.0 * l0);
+  ASSERT_EQ(search.build(p.position, p.count), -1);
+  const auto nd = latticeConstants(2, 2.1, l0);
+  const auto lap = latticeConstants(2, 4.0, l0);
+  auto n = Kokkos::create_mirror_view(p.number_density);
+  auto surface = Kokkos::create_mirror_view(p.free_surface);
+  for (int i = 0; i < p.count; ++i) {
+    n(i) = nd.n0 * (1.0 + 0.01 * std::sin(0.3 * i)); // compressed and stretched particles
+    surface(i) = i == 0 ? 1 : 0;                      // one Dirichlet particle, in cluster a
+  }
+  Kokkos::deep_copy(p.number_density, n);
+  Kokkos::deep_copy(p.free_surface, surface);
+  PpeSettings s;
+  s.laplacian = lap;
+  s.n0_source = nd.n0;
+  s.density = 1000.0;
+  s.l0 = l0;
+  PressurePoissonSystem<2> ppe(s);
+  const PpeStats stats = ppe.assemble(p, search.list(), 1e-3);
+  EXPECT_EQ(stats.unconnected, p.count - na);
+  EXPECT_EQ(stats.dirichlet, 1);
+  auto solver = makeCgSolver("jacobi", 1e-10, 5000);
+  solver->compute(ppe.matrix());
+  Scalars x("x", p.count);
+  const SolveResult r = solver->solve(ppe.matrix(), ppe.rhs(), x);
+  EXPECT_TRUE(r.converged) << r.iterations << " iterations, residual " << r.relative_residual;
+  const HostCrs host(ppe.matrix());
+  host.expectSymmetricPositiveDiagonal();
+  EXPECT_LT(host.trueRelativeResidual(toHost(ppe.rhs(), p.count), toHost(x, p.count)), 1e-9);
+}
+
+TEST(PressureSolver, ReportsNonConvergence) {
+  const Deck deck = parseDeck(tank_deck, "tank", {"pressure.max_iterations=2"});
+  Simulation<2> sim(deck, buildParticles(deck));
+  EXPECT_THROW(sim.step(), RunError);
+}
+
+} // namespace
