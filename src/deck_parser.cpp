@@ -91,7 +91,8 @@ public:
     return _table ? _table->get(k) : nullptr;
   }
 
-  [[noreturn]] void fail(const std::string& k, const toml::node* n, const std::string& expected) const {
+  [[noreturn]] void fail(const std::string& k, const toml::node* n,
+                         const std::string& expected) const {
     std::ostringstream s;
     s << where(_source, n) << ": " << key(k);
     if (n)
@@ -252,7 +253,8 @@ void applyOverride(toml::table& root, const std::string& assignment) {
   std::size_t start = 0;
   while (true) {
     const auto dot = path.find('.', start);
-    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (part.empty())
       throw DeckError("--set " + assignment + ": empty component in key '" + path + "'");
     const bool last = dot == std::string::npos;
@@ -429,12 +431,14 @@ void readGeometry(Section s, Deck& d) {
           f.fail("max", f.node("max"), "each component at least l0 above min's (non-empty box)");
     } else {
       if ((kind == "disc") != (dim == 2))
-        f.fail("shape", f.node("shape"), dim == 2 ? "\"disc\" or \"box\" in 2D" : "\"sphere\" or \"box\" in 3D");
+        f.fail("shape", f.node("shape"),
+               dim == 2 ? "\"disc\" or \"box\" in 2D" : "\"sphere\" or \"box\" in 3D");
       shape.kind = FluidShape::Kind::Sphere;
       shape.centre = f.requiredVector("centre", dim, "centre in metres");
       shape.radius = f.real("radius", std::nullopt, 0.0, 1e6, true, "the radius in metres, > 0");
       if (shape.radius < 0.5 * d.l0)
-        f.fail("radius", f.node("radius"), "a radius of at least l0/2 (otherwise it holds no particle)");
+        f.fail("radius", f.node("radius"),
+               "a radius of at least l0/2 (otherwise it holds no particle)");
     }
     shape.velocity = f.vector("velocity", dim, "initial velocity in m/s").value_or(Vec3{0, 0, 0});
     d.fluids.push_back(shape);

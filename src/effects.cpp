@@ -34,7 +34,8 @@ void Viscosity<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourLis
   addViscousAcceleration(p, nl, _lap, _l0, _nu, acc);
 }
 
-template <int Dim> void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt) {
+template <int Dim>
+void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt) {
   if (static_cast<int>(_new_velocity.extent(0)) < p.count)
     _new_velocity = Vectors<Dim>(
         Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Collision::velocity"), p.count);
@@ -46,15 +47,13 @@ template <int Dim> void Collision<Dim>::apply(Particles<Dim>& p, const Neighbour
   auto un = _new_velocity;
   const double reach2 = (_s.distance * _l0) * (_s.distance * _l0);
   const double e = _s.restitution;
-  // Equal masses; walls are fixed particles of the same mass (Koshizuka's textbook code).
+  // Wall and dummy particles both take part, so fluid that reaches a dummy layer is turned back.
   Kokkos::parallel_for(
       "mpsk::Collision::impulse", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
         Vec<Dim> ui = load<Dim>(u, i);
         if (type(i) == Fluid)
           for (int k = off(i); k < off(i + 1); ++k) {
             const int j = nb(k);
-            if (type(j) == Dummy)
-              continue;
             const Vec<Dim> r = separation<Dim>(x, i, j);
             const double r2 = r.norm2();
             if (r2 >= reach2 || r2 == 0.0)
@@ -63,9 +62,13 @@ template <int Dim> void Collision<Dim>::apply(Particles<Dim>& p, const Neighbour
             double approach = 0.0;
             for (int d = 0; d < Dim; ++d)
               approach += (ui[d] - u(j, d)) * r[d] * inv_r;
-            if (approach > 0.0)
-              for (int d = 0; d < Dim; ++d)
-                ui[d] -= 0.5 * (1.0 + e) * approach * r[d] * inv_r;
+            if (approach <= 0.0)
+              continue;
+            // Fluid pairs share the impulse (equal masses); walls do not move, so the fluid
+            // particle takes it all and leaves with -e times its approach speed.
+            const double share = type(j) == Fluid ? 0.5 : 1.0;
+            for (int d = 0; d < Dim; ++d)
+              ui[d] -= share * (1.0 + e) * approach * r[d] * inv_r;
           }
         for (int d = 0; d < Dim; ++d)
           un(i, d) = ui[d];

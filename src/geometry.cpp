@@ -138,8 +138,7 @@ void checkOverlaps(const SeedBuilder& b, const Deck& deck, const std::vector<std
               const std::string& a = names[b.owner[q]];
               const std::string& bname = names[b.owner[p]];
               throw DeckError(deck.source + ": " + bname +
-                              (a == bname ? " contains coincident particles"
-                                          : " overlaps " + a) +
+                              (a == bname ? " contains coincident particles" : " overlaps " + a) +
                               ": expected shapes that do not share space (particles closer than "
                               "l0/2 at " +
                               num(x[p * dim]) + ", " + num(x[p * dim + 1]) +
@@ -179,8 +178,8 @@ ParticleSeed buildParticles(const Deck& deck) {
   const long estimate = estimateParticles(deck);
   if (estimate > max_particles)
     throw DeckError(deck.source + ": the scene would hold about " + std::to_string(estimate) +
-                    " particles at l0 = " + num(deck.l0) +
-                    " m: expected at most " + std::to_string(max_particles) +
+                    " particles at l0 = " + num(deck.l0) + " m: expected at most " +
+                    std::to_string(max_particles) +
                     " (increase simulation.l0 or shrink the geometry)");
   ParticleSeed seed;
   seed.dim = deck.dim;
@@ -194,8 +193,8 @@ ParticleSeed buildParticles(const Deck& deck) {
     else
       addSphere(b, s, deck.l0, static_cast<int>(names.size() - 1));
     if (seed.count() == before)
-      throw DeckError(deck.source + ": " + s.name + " holds no particle at l0 = " +
-                      num(deck.l0) + " m: expected a shape larger than l0");
+      throw DeckError(deck.source + ": " + s.name + " holds no particle at l0 = " + num(deck.l0) +
+                      " m: expected a shape larger than l0");
   }
   for (const auto& t : deck.tanks) {
     names.push_back(t.name);
@@ -209,8 +208,8 @@ ParticleSeed buildParticles(const Deck& deck) {
         const double x = seed.position[p * deck.dim + d];
         if (x < dom[0][d] || x >= dom[1][d])
           throw DeckError(deck.source + ": " + names[b.owner[p]] + " has particles outside " +
-                          "simulation.domain_min/domain_max (coordinate " + num(x) +
-                          " on axis " + std::to_string(d) + "): expected the domain to hold the geometry");
+                          "simulation.domain_min/domain_max (coordinate " + num(x) + " on axis " +
+                          std::to_string(d) + "): expected the domain to hold the geometry");
       }
   }
   return seed;

@@ -50,7 +50,8 @@ int check(const Deck& deck) {
   }
   double g = 0.0;
   if (deck.gravity)
-    g = std::sqrt((*deck.gravity)[0] * (*deck.gravity)[0] + (*deck.gravity)[1] * (*deck.gravity)[1] +
+    g = std::sqrt((*deck.gravity)[0] * (*deck.gravity)[0] +
+                  (*deck.gravity)[1] * (*deck.gravity)[1] +
                   (*deck.gravity)[2] * (*deck.gravity)[2]);
   const double fall = std::sqrt(u0 * u0 + 2.0 * g * (dom[1][deck.dim - 1] - dom[0][deck.dim - 1]));
   std::printf("deck        %s (%dD)\n", deck.source.c_str(), deck.dim);

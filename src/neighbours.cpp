@@ -72,7 +72,8 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
   const Box<Dim> dom = _domain;
 
   if (static_cast<int>(_cell_of.extent(0)) < n) {
-    _cell_of = Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::cell_of"), n);
+    _cell_of =
+        Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::cell_of"), n);
     _cell_particles = Indices(
         Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::cell_particles"), n);
     _list.offsets = Indices("mpsk::Neighbours::offsets", n + 1);
@@ -167,9 +168,9 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
       },
       pairs);
   if (static_cast<int>(_list.indices.extent(0)) < pairs)
-    _list.indices = Indices(
-        Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::indices"),
-        pairs + pairs / 8);
+    _list.indices =
+        Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::indices"),
+                pairs + pairs / 8);
   auto indices = _list.indices;
   Kokkos::parallel_for(
       "mpsk::Neighbours::fillPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {

@@ -6,8 +6,8 @@ namespace mpsk {
 
 template <int Dim>
 Particles<Dim>::Particles(int n)
-    : count(n), position("mpsk::Particles::position", n),
-      velocity("mpsk::Particles::velocity", n), pressure("mpsk::Particles::pressure", n),
+    : count(n), position("mpsk::Particles::position", n), velocity("mpsk::Particles::velocity", n),
+      pressure("mpsk::Particles::pressure", n),
       number_density("mpsk::Particles::number_density", n), type("mpsk::Particles::type", n),
       free_surface("mpsk::Particles::free_surface", n) {}
 

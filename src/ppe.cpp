@@ -8,7 +8,9 @@ using Policy = Kokkos::RangePolicy<ExecSpace>;
 
 namespace detail {
 // A row is an unknown of the PPE when it is fluid or wall and not on the free surface.
-KOKKOS_INLINE_FUNCTION bool isUnknown(int type, int surface) { return type != Dummy && !surface; }
+KOKKOS_INLINE_FUNCTION bool isUnknown(int type, int surface) {
+  return type != Dummy && !surface;
+}
 } // namespace detail
 
 // Textbook MPS flags interior particles that no chain of neighbours links to a Dirichlet

@@ -66,8 +66,8 @@ public:
       if (!(pap > 0.0))
         break; // not positive definite along p, or NaN: report non-convergence
       const double alpha = rz / pap;
-      KokkosBlas::axpby(alpha, p, 1.0, xs);   // x += alpha p
-      KokkosBlas::axpby(-alpha, ap, 1.0, r);  // r -= alpha A p
+      KokkosBlas::axpby(alpha, p, 1.0, xs);  // x += alpha p
+      KokkosBlas::axpby(-alpha, ap, 1.0, r); // r -= alpha A p
       precondition(r, z, n);
       const double rz_new = KokkosBlas::dot(r, z);
       KokkosBlas::axpby(1.0, z, rz_new / rz, p); // p = z + beta p
@@ -99,7 +99,8 @@ private:
     if (static_cast<int>(_r.extent(0)) >= n)
       return;
     auto alloc = [n](const char* label) {
-      return Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), n + n / 8);
+      return Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)),
+                     n + n / 8);
     };
     _r = alloc("mpsk::PressureSolver::r");
     _z = alloc("mpsk::PressureSolver::z");

@@ -47,6 +47,20 @@ double referenceSpeed(const Deck& d, double initial, double height) {
   return initial + std::sqrt(2.0 * g * height);
 }
 
+template <int Dim> double maxFluidSpeed(const Particles<Dim>& p) {
+  auto u = p.velocity;
+  auto type = p.type;
+  double max_u2 = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::maxSpeed", Policy(0, p.count),
+      KOKKOS_LAMBDA(int i, double& m) {
+        if (type(i) == Fluid)
+          m = math::max(m, load<Dim>(u, i).norm2());
+      },
+      Kokkos::Max<double>(max_u2));
+  return std::sqrt(max_u2);
+}
+
 std::string describe(double x, double y, double z, int dim) {
   std::ostringstream s;
   s.precision(6);
@@ -71,13 +85,9 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
   if (deck.collision)
     _collision.emplace(*deck.collision, deck.l0);
-  auto u = _p.velocity;
-  double max_u2 = 0.0;
-  Kokkos::parallel_reduce(
-      "mpsk::Step::initialSpeed", Policy(0, _p.count),
-      KOKKOS_LAMBDA(int i, double& m) { m = math::max(m, load<Dim>(u, i).norm2()); },
-      Kokkos::Max<double>(max_u2));
-  _max_speed = std::sqrt(max_u2);
+  if (!deck.tanks.empty())
+    _wall_guard.emplace(deck.tanks, deck.l0, deck.collision ? deck.collision->restitution : 0.0);
+  _max_speed = detail::maxFluidSpeed(_p);
   const auto& dom = _search.domain();
   _speed_limit = deck.max_speed > 0.0
                      ? deck.max_speed
@@ -194,16 +204,9 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
           first = i;
       },
       Kokkos::Min<int>(bad));
-  double max_u2 = 0.0;
   int fastest = 0;
-  Kokkos::parallel_reduce(
-      "mpsk::Step::maxSpeed", Policy(0, n),
-      KOKKOS_LAMBDA(int i, double& m) {
-        if (type(i) == Fluid)
-          m = math::max(m, load<Dim>(u, i).norm2());
-      },
-      Kokkos::Max<double>(max_u2));
-  _max_speed = std::sqrt(max_u2);
+  _max_speed = detail::maxFluidSpeed(_p);
+  const double max_u2 = _max_speed * _max_speed * (1.0 - 1e-12); // sqrt then square rounds
   r.max_speed = _max_speed;
   if (bad >= n && _max_speed <= _speed_limit)
     return;
@@ -223,8 +226,7 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
   std::ostringstream s;
   s << "step " << _step << ", t = " << _time << " s: particle " << i << " at "
     << detail::describe(hx(i, 0), hx(i, 1), Dim == 3 ? hx(i, Dim - 1) : 0.0, Dim)
-    << (bad < n ? " has a non-finite position, velocity or pressure"
-                : " exceeds the speed limit")
+    << (bad < n ? " has a non-finite position, velocity or pressure" : " exceeds the speed limit")
     << " (speed " << std::sqrt(load<Dim>(hu, i).norm2()) << " m/s, limit " << _speed_limit
     << " m/s, pressure " << hp(i) << " Pa); the run is unstable: reduce simulation.dt or set "
     << "simulation.courant";
@@ -243,6 +245,8 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   r.dt = dt;
   explicitStep(dt);
   pressureStep(dt, r);
+  if (_wall_guard)
+    r.wall_corrections = _wall_guard->apply(_p);
   _time += dt;
   ++_step;
   r.time = _time;
@@ -349,13 +353,13 @@ struct Progress {
 
 template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   RunSummary sum;
-  sum.directory = options.output_directory.empty() ? _deck.output_directory
-                                                   : options.output_directory;
+  sum.directory =
+      options.output_directory.empty() ? _deck.output_directory : options.output_directory;
   FrameSeries frames(sum.directory);
   namespace fs = std::filesystem;
   CsvSeries steps((fs::path(sum.directory) / "timeseries.csv").string(),
                   {"step", "time", "dt", "cg_iterations", "cg_relative_residual",
-                   "surface_particles", "unconnected_particles", "max_speed"});
+                   "surface_particles", "unconnected_particles", "wall_corrections", "max_speed"});
   CsvSeries probes((fs::path(sum.directory) / "probes.csv").string(),
                    {"time", "step", "kinetic_energy", "potential_energy", "max_speed"});
   double last_output = -1.0;
@@ -379,7 +383,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     cg_total += r.solve.iterations;
     sum.max_cg_iterations = std::max(sum.max_cg_iterations, r.solve.iterations);
     steps.row({double(r.step), r.time, r.dt, double(r.solve.iterations), r.solve.relative_residual,
-               double(r.surface), double(r.ppe.unconnected), r.max_speed});
+               double(r.surface), double(r.ppe.unconnected), double(r.wall_corrections),
+               r.max_speed});
     if (_time >= next_output - 1e-9 * r.dt) {
       writeOutput();
       while (next_output <= _time + 1e-9 * r.dt)
@@ -405,16 +410,16 @@ double estimateMemoryBytes(const Deck& deck, long particles) {
   const double lap = latticeConstants(d, deck.re_laplacian, deck.l0).neighbours;
   const double slack = 1.125; // capacity growth of the lists
   double per = 0.0;
-  per += 3.0 * d * 8;              // position, velocity, work vector
-  per += 2 * 8 + 2 * 4;            // pressure, number density, type, surface flag
-  per += 3 * 4;                    // cell of, cell order, neighbour offsets
-  per += pairs * 4 * slack;        // neighbour indices
-  per += 4 + 4 + 8;                // PPE row map, connectivity, rhs
-  per += (lap + 1) * 12 * slack;   // PPE entries and values
-  per += 5 * 8 * slack;            // CG vectors
+  per += 3.0 * d * 8;            // position, velocity, work vector
+  per += 2 * 8 + 2 * 4;          // pressure, number density, type, surface flag
+  per += 3 * 4;                  // cell of, cell order, neighbour offsets
+  per += pairs * 4 * slack;      // neighbour indices
+  per += 4 + 4 + 8;              // PPE row map, connectivity, rhs
+  per += (lap + 1) * 12 * slack; // PPE entries and values
+  per += 5 * 8 * slack;          // CG vectors
   if (deck.collision)
     per += d * 8;
-  per += 2 * 3 * 8;                // permutation temporaries (largest array twice)
+  per += 2 * 3 * 8; // permutation temporaries (largest array twice)
   return per * double(particles);
 }
 

@@ -18,9 +18,12 @@ if(Kokkos_ENABLE_OPENMP)
              COMMAND mpsk_unit_tests --kokkos-threads=${threads})
     set_tests_properties(unit.openmp.${threads}threads PROPERTIES LABELS "unit")
   endforeach()
+elseif(Kokkos_ENABLE_CUDA)
+  add_test(NAME unit.cuda COMMAND mpsk_unit_tests)
+  set_tests_properties(unit.cuda PROPERTIES LABELS "unit")
 else()
-  add_test(NAME unit.${Kokkos_DEVICES} COMMAND mpsk_unit_tests)
-  set_tests_properties(unit.${Kokkos_DEVICES} PROPERTIES LABELS "unit")
+  add_test(NAME unit.serial COMMAND mpsk_unit_tests)
+  set_tests_properties(unit.serial PROPERTIES LABELS "unit")
 endif()
 
 # Regression runs of the mpsk binary on the shipped decks, compared with analytic results and
@@ -34,7 +37,8 @@ target_compile_definitions(mpsk_regression_tests PRIVATE
   MPSK_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/regression")
 add_dependencies(mpsk_regression_tests mpsk)
 gtest_discover_tests(mpsk_regression_tests TEST_PREFIX "regression." DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=2")
+                     PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=2"
+                                PROCESSORS 2)
 
 # Broken decks: each names in its first line the message it must produce; exit code 2.
 file(GLOB bad_decks ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.bin)

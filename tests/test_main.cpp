@@ -2,9 +2,17 @@
 #include <Kokkos_Core.hpp>
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 int main(int argc, char* argv[]) {
-  Kokkos::initialize(argc, argv);
+  // Listing tests (ctest discovery at build time) must work on a machine without a GPU.
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+    listing = listing || std::strcmp(argv[i], "--gtest_list_tests") == 0;
   ::testing::InitGoogleTest(&argc, argv);
+  if (listing)
+    return RUN_ALL_TESTS();
+  Kokkos::initialize(argc, argv);
   const int result = RUN_ALL_TESTS();
   Kokkos::finalize();
   return result;

@@ -13,8 +13,8 @@ struct FluidShape {
   enum class Kind { Box, Sphere };
   std::string name; // e.g. "geometry.fluid[0]"
   Kind kind = Kind::Box;
-  Vec3 min{}, max{};  // box
-  Vec3 centre{};      // sphere / disc
+  Vec3 min{}, max{}; // box
+  Vec3 centre{};     // sphere / disc
   double radius = 0.0;
   Vec3 velocity{};
 };
@@ -42,12 +42,12 @@ struct Deck {
   int dim = 2;
   double l0 = 0.0;
   double end_time = 0.0;
-  double dt = 0.0;                // fixed step, or the largest step when courant is set
-  std::optional<double> courant;  // adaptive time step when present
-  double diffusion_number = 0.2;  // viscous limit dt <= diffusion_number l0^2 / nu
-  double max_speed = 0.0;         // runaway guard; 0 means derived from the scene
+  double dt = 0.0;                           // fixed step, or the largest step when courant is set
+  std::optional<double> courant;             // adaptive time step when present
+  double diffusion_number = 0.2;             // viscous limit dt <= diffusion_number l0^2 / nu
+  double max_speed = 0.0;                    // runaway guard; 0 means derived from the scene
   std::optional<std::array<Vec3, 2>> domain; // particles leaving it stop the run
-  int reorder_interval = 100;     // steps between locality sorts of the particles
+  int reorder_interval = 100;                // steps between locality sorts of the particles
 
   // [fluid]
   double density = 1000.0;

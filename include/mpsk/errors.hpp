@@ -7,12 +7,12 @@ namespace mpsk {
 
 enum ExitCode : int {
   ExitOk = 0,
-  ExitUsage = 1,          // command line
-  ExitDeck = 2,           // deck invalid: nothing ran
-  ExitUnstable = 3,       // NaN/Inf or runaway speed
-  ExitSolver = 4,         // pressure solve did not converge (on_failure = "stop")
-  ExitLeftDomain = 5,     // a particle left the domain box
-  ExitOutput = 6,         // results could not be written
+  ExitUsage = 1,      // command line
+  ExitDeck = 2,       // deck invalid: nothing ran
+  ExitUnstable = 3,   // NaN/Inf or runaway speed
+  ExitSolver = 4,     // pressure solve did not converge (on_failure = "stop")
+  ExitLeftDomain = 5, // a particle left the domain box
+  ExitOutput = 6,     // results could not be written
   ExitInternal = 7,
 };
 

@@ -9,11 +9,11 @@
 namespace mpsk {
 
 struct PpeSettings {
-  LatticeConstants laplacian;      // radius, n0 and lambda of the PPE Laplacian
-  double n0_source = 0.0;          // n0 of the number-density radius, for the source term
+  LatticeConstants laplacian; // radius, n0 and lambda of the PPE Laplacian
+  double n0_source = 0.0;     // n0 of the number-density radius, for the source term
   double density = 0.0;
-  double gamma = 0.2;              // relaxation of the standard source
-  double compressibility = 0.0;    // alpha in 1/Pa
+  double gamma = 0.2;           // relaxation of the standard source
+  double compressibility = 0.0; // alpha in 1/Pa
   double l0 = 0.0;
 };
 

@@ -8,6 +8,7 @@
 #include "mpsk/particles.hpp"
 #include "mpsk/ppe.hpp"
 #include "mpsk/pressure_solver.hpp"
+#include "mpsk/wall_guard.hpp"
 
 #include <memory>
 #include <optional>
@@ -24,6 +25,7 @@ struct StepReport {
   PpeStats ppe;
   int surface = 0;
   double max_speed = 0.0;
+  int wall_corrections = 0; // fluid particles moved back out of a tank wall
 };
 
 struct RunSummary {
@@ -75,13 +77,13 @@ public:
   void checkHealth(StepReport& r);
 
 private:
-
   Deck _deck;
   Particles<Dim> _p;
   LatticeConstants _nd, _grad, _lap;
   NeighbourSearch<Dim> _search;
   std::vector<std::unique_ptr<ForceEffect<Dim>>> _forces;
   std::optional<Collision<Dim>> _collision;
+  std::optional<WallGuard<Dim>> _wall_guard;
   PressurePoissonSystem<Dim> _ppe;
   std::unique_ptr<PressureSolver> _solver;
   Vectors<Dim> _work; // accelerations, then the pressure gradient

@@ -13,11 +13,21 @@ namespace km = Kokkos;
 #else
 namespace km = Kokkos::Experimental;
 #endif
-KOKKOS_INLINE_FUNCTION double sqrt(double x) { return km::sqrt(x); }
-KOKKOS_INLINE_FUNCTION double floor(double x) { return km::floor(x); }
-KOKKOS_INLINE_FUNCTION bool isfinite(double x) { return km::isfinite(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T min(T a, T b) { return b < a ? b : a; }
-template <class T> KOKKOS_INLINE_FUNCTION T max(T a, T b) { return a < b ? b : a; }
+KOKKOS_INLINE_FUNCTION double sqrt(double x) {
+  return km::sqrt(x);
+}
+KOKKOS_INLINE_FUNCTION double floor(double x) {
+  return km::floor(x);
+}
+KOKKOS_INLINE_FUNCTION bool isfinite(double x) {
+  return km::isfinite(x);
+}
+template <class T> KOKKOS_INLINE_FUNCTION T min(T a, T b) {
+  return b < a ? b : a;
+}
+template <class T> KOKKOS_INLINE_FUNCTION T max(T a, T b) {
+  return a < b ? b : a;
+}
 } // namespace math
 
 using ExecSpace = Kokkos::DefaultExecutionSpace;
@@ -80,8 +90,6 @@ KOKKOS_INLINE_FUNCTION Vec<Dim> separation(const View& x, int i, int j) {
 }
 
 // Axis-aligned box used for the domain and for shapes.
-template <int Dim> struct Box {
-  Vec<Dim> lo, hi;
-};
+template <int Dim> struct Box { Vec<Dim> lo, hi; };
 
 } // namespace mpsk

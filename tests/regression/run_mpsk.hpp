@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <sys/wait.h>
 #include <string>
+#include <sys/wait.h>
 #include <vector>
 
 namespace mpsk::test {
@@ -24,16 +24,22 @@ struct RunResult {
   std::vector<fs::path> frames;
 };
 
+// Compiled-in locations, overridable from the environment (a build carried to another machine).
+inline std::string setting(const char* env, const char* fallback) {
+  const char* v = std::getenv(env);
+  return v && *v ? v : fallback;
+}
+
 inline RunResult runDeck(const std::string& deck, const std::string& name,
                          const std::string& extra = "") {
   RunResult r;
-  r.directory = fs::path(MPSK_WORK_DIR) / name;
+  r.directory = fs::path(setting("MPSK_WORK_DIR", MPSK_WORK_DIR)) / name;
   fs::remove_all(r.directory);
   fs::create_directories(r.directory);
-  const std::string cmd = std::string("\"") + MPSK_BINARY + "\" run \"" + MPSK_SOURCE_DIR + "/" +
-                          deck + "\" -o \"" + r.directory.string() +
-                          "\" --set output.progress_interval=0 " + extra + " > \"" +
-                          (r.directory / "log.txt").string() + "\" 2>&1";
+  const std::string cmd = "\"" + setting("MPSK_BINARY", MPSK_BINARY) + "\" run \"" +
+                          setting("MPSK_SOURCE_DIR", MPSK_SOURCE_DIR) + "/" + deck + "\" -o \"" +
+                          r.directory.string() + "\" --set output.progress_interval=0 " + extra +
+                          " > \"" + (r.directory / "log.txt").string() + "\" 2>&1";
   const int status = std::system(cmd.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   for (const auto& e : fs::directory_iterator(r.directory))

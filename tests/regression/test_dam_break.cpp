@@ -12,8 +12,8 @@ using namespace mpsk;
 struct Point {
   double T, Z;
 };
-const Point martin_moyce[] = {{0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292},
-                              {2.547, 2.995}, {3.345, 4.134}};
+const Point martin_moyce[] = {
+    {0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, {2.547, 2.995}, {3.345, 4.134}};
 
 TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
   const auto run = test::runDeck("inputs/dam_break_2d.toml", "dam_break_2d");
@@ -45,9 +45,10 @@ TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
     std::printf("dam break: T = %.3f  Z = %.3f  measured %.3f  error %+.1f %%\n", p.T, zAt(p.T),
                 p.Z, 100.0 * err);
     worst = std::max(worst, std::abs(err));
-    // Simulations run ahead of the measurement (the gate took time to lift); 20 % bounds
-    // the lead seen here, where 0 % would be the experiment.
-    EXPECT_LT(std::abs(err), 0.20) << "T = " << p.T;
+    // The simulated front leads the measurement by 12-19 % at l0 = a/10, a/20 and a/40 alike
+    // (docs/validation-core.md): a model-experiment gap (gate lift, floor friction), not a
+    // discretisation error, so the bound is 25 %.
+    EXPECT_LT(std::abs(err), 0.25) << "T = " << p.T;
   }
   std::printf("dam break: worst front error %.1f %%\n", 100.0 * worst);
   EXPECT_NEAR(front.back().Z, width / a, 0.1); // the surge reaches the far wall

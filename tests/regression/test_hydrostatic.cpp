@@ -63,13 +63,17 @@ void checkHydrostatic(const char* deck, int dim, double rms_bound) {
   std::printf("hydrostatic %dD: bottom p / rho g (H - z) = %.4f, RMS error %.4f rho g H, max speed "
               "%.3f m/s (sqrt(g l0) = %.3f)\n",
               dim, f.bottom_ratio, f.rms_error, f.max_speed, std::sqrt(9.81 * l0));
-  EXPECT_NEAR(f.bottom_ratio, 1.0, 0.05);           // bottom pressure within 5 % of rho g H
-  EXPECT_LT(f.rms_error, rms_bound);                // measured 0.033 (2D), 0.106 (3D)
+  EXPECT_NEAR(f.bottom_ratio, 1.0, 0.05);             // bottom pressure within 5 % of rho g H
+  EXPECT_LT(f.rms_error, rms_bound);                  // measured 0.033 (2D), 0.106 (3D)
   EXPECT_LT(f.max_speed, 1.5 * std::sqrt(9.81 * l0)); // lattice relaxation, not flow
   EXPECT_EQ(f.escaped, 0);
 }
 
-TEST(Hydrostatic, Column2DMatchesRhoGH) { checkHydrostatic("inputs/hydrostatic_2d.toml", 2, 0.08); }
-TEST(Hydrostatic, Column3DMatchesRhoGH) { checkHydrostatic("inputs/hydrostatic_3d.toml", 3, 0.15); }
+TEST(Hydrostatic, Column2DMatchesRhoGH) {
+  checkHydrostatic("inputs/hydrostatic_2d.toml", 2, 0.08);
+}
+TEST(Hydrostatic, Column3DMatchesRhoGH) {
+  checkHydrostatic("inputs/hydrostatic_3d.toml", 3, 0.15);
+}
 
 } // namespace

@@ -50,30 +50,58 @@ TEST(Deck, ErrorsNameKeyValueAndExpectation) {
     std::vector<std::string> set;
     std::string expect;
   } cases[] = {
-      {base, {"simulation.l0=-0.01"}, "simulation.l0 = -0.01: expected the initial particle spacing"},
+      {base,
+       {"simulation.l0=-0.01"},
+       "simulation.l0 = -0.01: expected the initial particle spacing"},
       {base, {"simulation.l0=\"small\""}, "simulation.l0 = \"small\": expected a number"},
       {base, {"simulation.dim=4"}, "simulation.dim = 4: expected 2 or 3"},
       {base, {"simulation.dt=0"}, "simulation.dt = 0: expected the time step"},
       {base, {"simulation.tolerance=1e-6"}, "unknown key simulation.tolerance"},
       {base, {"fluid.density=0"}, "fluid.density = 0: expected the density"},
-      {base, {"pressure.source=\"magic\""}, "pressure.source = \"magic\": expected one of \"standard\""},
-      {base, {"pressure.on_failure=\"ignore\""}, "pressure.on_failure = \"ignore\": expected one of \"stop\" \"warn\""},
-      {base, {"effects.gravity=[0.0, -9.81, 0.0]"}, "effects.gravity = \\[0, -9.81, 0\\]: expected an array of 2 numbers"},
+      {base,
+       {"pressure.source=\"magic\""},
+       "pressure.source = \"magic\": expected one of \"standard\""},
+      {base,
+       {"pressure.on_failure=\"ignore\""},
+       "pressure.on_failure = \"ignore\": expected one of \"stop\" \"warn\""},
+      {base,
+       {"effects.gravity=[0.0, -9.81, 0.0]"},
+       "effects.gravity = \\[0, -9.81, 0\\]: expected an array of 2 numbers"},
       {base, {"effects.viscosity=true"}, "effects.viscosity = true needs fluid.viscosity > 0"},
       {base, {"effects.collision=3"}, "effects.collision = 3: expected true, false or a table"},
-      {base, {"output.fields=[\"vorticity\"]"}, "output.fields = \\[\"vorticity\"\\]: expected an array of extra fields"},
-      {base, {"geometry.fluid.0.shape=\"sphere\""}, "geometry.fluid\\[0\\].shape = \"sphere\": expected \"disc\" or \"box\" in 2D"},
-      {base, {"geometry.fluid.0.max=[0.1, 0.0]"}, "geometry.fluid\\[0\\].max = \\[0.1, 0\\]: expected each component at least l0 above min's"},
-      {base, {"geometry.fluid.0.max=[0.105, 0.1]"}, "deck.toml: geometry.fluid\\[0\\]: extent 0.105 m is not a whole number of particle spacings l0 = 0.01 m"},
-      {base, {"operators.radius_laplacian=9"}, "operators.radius_laplacian = 9: expected a radius in units of l0 in \\[1.5, 5\\]"},
+      {base,
+       {"output.fields=[\"vorticity\"]"},
+       "output.fields = \\[\"vorticity\"\\]: expected an array of extra fields"},
+      {base,
+       {"geometry.fluid.0.shape=\"sphere\""},
+       "geometry.fluid\\[0\\].shape = \"sphere\": expected \"disc\" or \"box\" in 2D"},
+      {base,
+       {"geometry.fluid.0.max=[0.1, 0.0]"},
+       "geometry.fluid\\[0\\].max = \\[0.1, 0\\]: expected each component at least l0 above min's"},
+      {base,
+       {"geometry.fluid.0.max=[0.105, 0.1]"},
+       "deck.toml: geometry.fluid\\[0\\]: extent 0.105 m is not a whole number of particle "
+       "spacings l0 = 0.01 m"},
+      {base,
+       {"operators.radius_laplacian=9"},
+       "operators.radius_laplacian = 9: expected a radius in units of l0 in \\[1.5, 5\\]"},
       {base, {"simulation.domain_min=[0.0, 0.0]"}, "missing key simulation.domain_max"},
-      {base, {"simulation.domain_min=[0.02, 0.0]", "simulation.domain_max=[1.0, 1.0]"}, "has particles outside simulation.domain_min/domain_max"},
+      {base,
+       {"simulation.domain_min=[0.02, 0.0]", "simulation.domain_max=[1.0, 1.0]"},
+       "has particles outside simulation.domain_min/domain_max"},
       {base, {"simulation.l0=1e-6"}, "the scene would hold about"},
-      {base + "[[geometry.fluid]]\nshape = \"box\"\nmin = [0.05, 0.05]\nmax = [0.15, 0.15]\n", {}, "geometry.fluid\\[1\\] overlaps geometry.fluid\\[0\\]"},
-      {base + "[[geometry.tank]]\nmin = [0.0, 0.0]\nmax = [0.1, 0.2]\nwall_layers = 1\ndummy_layers = 1\n", {}, "geometry.tank\\[0\\].dummy_layers = 1: expected wall_layers \\+ dummy_layers >= 3"},
+      {base + "[[geometry.fluid]]\nshape = \"box\"\nmin = [0.05, 0.05]\nmax = [0.15, 0.15]\n",
+       {},
+       "geometry.fluid\\[1\\] overlaps geometry.fluid\\[0\\]"},
+      {base + "[[geometry.tank]]\nmin = [0.0, 0.0]\nmax = [0.1, 0.2]\nwall_layers = "
+              "1\ndummy_layers = 1\n",
+       {},
+       "geometry.tank\\[0\\].dummy_layers = 1: expected wall_layers \\+ dummy_layers >= 3"},
       {"[simulation\ndim = 2", {}, "deck.toml:1:.*TOML syntax error"},
       {"[fluid]\ndensity = 1.0\n", {}, "missing section \\[simulation\\]"},
-      {"[simulation]\ndim = 2\nl0 = 0.01\ndt = 1e-3\nend_time = 1.0\n", {}, "missing section \\[geometry\\]"},
+      {"[simulation]\ndim = 2\nl0 = 0.01\ndt = 1e-3\nend_time = 1.0\n",
+       {},
+       "missing section \\[geometry\\]"},
       {std::string("a = 1\0\0", 7), {}, "not a text file"},
       {base, {"nonsense"}, "--set nonsense: expected key=value"},
   };
@@ -110,8 +138,8 @@ TEST(Deck, ShapesBuildExpectedCounts) {
   // Open tank 10 x 20 inside, 4 layers: (10 + 8) x (20 + 4) - 10 x 20 particles, half walls.
   EXPECT_EQ(c.wall + c.dummy, 18 * 24 - 200);
   EXPECT_EQ(c.wall, 14 * 22 - 200);
-  const Deck disc = parseDeck(base, "deck.toml",
-                              {"geometry.fluid.0={shape=\"disc\", centre=[0.0, 0.0], radius=0.05}"});
+  const Deck disc = parseDeck(
+      base, "deck.toml", {"geometry.fluid.0={shape=\"disc\", centre=[0.0, 0.0], radius=0.05}"});
   // Lattice points strictly inside r = 5 l0: the Gauss circle count N(r < 5) = 69.
   EXPECT_EQ(buildParticles(disc).count(), 69u);
 }

@@ -49,8 +49,12 @@ template <int Dim> void matchesBruteForce(int n, double cutoff) {
   EXPECT_GT(pairs, 5L * n); // the test must exercise real neighbourhoods
 }
 
-TEST(Neighbours, MatchBruteForce2D) { matchesBruteForce<2>(3000, 0.05); }
-TEST(Neighbours, MatchBruteForce3D) { matchesBruteForce<3>(3000, 0.12); }
+TEST(Neighbours, MatchBruteForce2D) {
+  matchesBruteForce<2>(3000, 0.05);
+}
+TEST(Neighbours, MatchBruteForce3D) {
+  matchesBruteForce<3>(3000, 0.12);
+}
 
 TEST(Neighbours, ReportsParticleOutsideDomain) {
   Vectors<2> x("x", 3);

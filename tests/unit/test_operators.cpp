@@ -105,7 +105,8 @@ TEST(Operators, StandardGradientUnderestimatesAtFreeSurface) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grad);
   int top = 0; // top-row particle in the middle column
   for (int i = 0; i < b.p.count; ++i)
-    if (std::abs(b.seed.position[i * 2]) < 1e-12 && b.seed.position[i * 2 + 1] > b.seed.position[top * 2 + 1])
+    if (std::abs(b.seed.position[i * 2]) < 1e-12 &&
+        b.seed.position[i * 2 + 1] > b.seed.position[top * 2 + 1])
       top = i;
   // The known error: the one-sided neighbourhood and P^ (the minimum, below the particle) turn
   // the gradient around; measured -485 Pa/m against the true +1000 Pa/m.

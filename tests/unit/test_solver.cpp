@@ -127,7 +127,7 @@ TEST(PressureSolver, ClusterWithoutDirichletParticleIsSolved) {
   auto surface = Kokkos::create_mirror_view(p.free_surface);
   for (int i = 0; i < p.count; ++i) {
     n(i) = nd.n0 * (1.0 + 0.01 * std::sin(0.3 * i)); // compressed and stretched particles
-    surface(i) = i == 0 ? 1 : 0;                      // one Dirichlet particle, in cluster a
+    surface(i) = i == 0 ? 1 : 0;                     // one Dirichlet particle, in cluster a
   }
   Kokkos::deep_copy(p.number_density, n);
   Kokkos::deep_copy(p.free_surface, surface);
