@@ -6,10 +6,10 @@
 #
 # FLAVOUR: openmp (default), openmp-debug (Kokkos bounds checking), cuda-sm90 (Hopper, H100),
 #          cuda-sm61 (Pascal, TITAN X; needs a CUDA <= 12 toolkit, CUDA 13 cannot target it).
-# Prefixes land in ${MPSK_DEPS_DIR:-$HOME/.cache/mpsk}/kokkos-3.4.1-FLAVOUR.
+# Prefixes land in $HOME/.cache/mpsk/kokkos-3.4.1-FLAVOUR, where CMakePresets.json looks.
 set -euo pipefail
 
-DEPS_DIR=${MPSK_DEPS_DIR:-$HOME/.cache/mpsk}
+DEPS_DIR=$HOME/.cache/mpsk # CMakePresets.json looks here
 TRILINOS_VERSION=13.2.0-4
 KOKKOS_VERSION=3.4.1
 JOBS=${MPSK_JOBS:-$(nproc)}
