@@ -30,6 +30,8 @@ add_library(mpsk_core STATIC
   src/particles.cpp
   src/ppe.cpp
   src/pressure_solver.cpp
+  src/pressure_source.cpp
+  src/probes.cpp
   src/simulation.cpp
   src/wall_guard.cpp)
 target_include_directories(mpsk_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -342,6 +342,28 @@ void readEffects(Section s, Deck& d) {
       s.fail("collision", n, "true, false or a table {distance, restitution}");
     }
   }
+  if (s.node("surface_tension")) {
+    Section st = s.sub("surface_tension");
+    SurfaceTensionSettings sts;
+    sts.sigma = st.real("sigma", std::nullopt, 0.0, 10.0, true,
+                        "the surface tension coefficient in N/m, > 0");
+    sts.radius = st.real("radius", d.dim == 3 ? 3.1 : 3.1, 1.5, 5.0, false,
+                         "the potential's radius in units of l0 in [1.5, 5]");
+    sts.contact_angle = st.optionalReal("contact_angle", 0.0, 180.0, false,
+                                        "the wall contact angle in degrees in [0, 180]");
+    st.finish();
+    d.surface_tension = sts;
+  }
+  if (s.node("air_drag")) {
+    Section ad = s.sub("air_drag");
+    AirDragSettings a;
+    a.density = ad.real("density", 1.2, 0.0, 1e4, true, "the air density in kg/m^3, > 0");
+    a.viscosity = ad.real("viscosity", 1.8e-5, 0.0, 1e3, true, "the air viscosity in Pa s, > 0");
+    a.length = ad.real("length", std::nullopt, 0.0, 1e3, true,
+                       "the reference diameter of the drag law in m (the drop diameter), > 0");
+    ad.finish();
+    d.air_drag = a;
+  }
   if (d.viscosity_enabled && !(d.viscosity > 0.0))
     throw DeckError(d.source + ": effects.viscosity = true needs fluid.viscosity > 0");
   s.finish();
@@ -354,12 +376,31 @@ void readOperators(Section s, Deck& d) {
   d.re_laplacian = s.real("radius_laplacian", d.dim == 2 ? 4.0 : 3.1, 1.5, 5.0, false, what);
   d.surface_beta = s.real("surface_beta", 0.97, 0.0, 1.0, true,
                           "the free-surface threshold beta in (0, 1]: n* < beta n0");
+  d.gradient = s.choice("gradient", "standard", {"standard", "iribe"}) == "iribe"
+                   ? GradientModel::Iribe
+                   : GradientModel::Standard;
+  d.gradient_minimum = s.choice("gradient_reference", "minimum", {"minimum", "own"}) == "minimum";
+  d.iribe_min_det =
+      s.real("iribe_min_det", 0.1, 0.0, 1.0, false,
+             "the smallest det(M)/(tr(M)/d)^d kept by the corrected gradient, in [0, 1]");
   s.finish();
 }
 
 void readPressure(Section s, Deck& d) {
-  d.source_term = s.choice("source", "standard", {"standard"});
+  d.source_model = s.choice("source", "standard", {"standard", "kondo2011"}) == "kondo2011"
+                       ? SourceModel::Kondo2011
+                       : SourceModel::Standard;
   d.gamma = s.real("gamma", 0.2, 0.0, 1.0, true, "the source relaxation gamma in (0, 1]");
+  d.kondo_beta = s.real("kondo_beta", 0.5, 0.0, 2.0, true, "Kondo's beta in (0, 2)");
+  d.kondo_gamma = s.real("kondo_gamma", 0.5, 0.0, 4.0, true, "Kondo's gamma in (0, 4)");
+  // Stability of the density-error recurrence e' = (2 - 2b) e + (2b - g - 1) e_prev.
+  if (d.source_model == SourceModel::Kondo2011) {
+    const double b = d.kondo_beta, g = d.kondo_gamma;
+    if (!(g < 2 * b && g > 2 * b - 2 && g > 4 * b - 4))
+      s.fail("kondo_gamma", s.node("kondo_gamma") ? s.node("kondo_gamma") : s.node("source"),
+             "coefficients with 2 beta - 2 < gamma < 2 beta and gamma > 4 beta - 4 (otherwise the "
+             "density error grows)");
+  }
   d.compressibility =
       s.real("compressibility", 0.0, 0.0, 1e-3, false, "the compressibility alpha in 1/Pa, >= 0");
   d.clip_negative = s.boolean("clip_negative", true);
@@ -410,6 +451,24 @@ void forEachShape(Section& geometry, const std::string& key, const Deck& d, F&& 
     f(s, name);
     s.finish();
   }
+}
+
+void readProbes(Section s, Deck& d) {
+  if (s.node("crater")) {
+    Section c = s.sub("crater");
+    CraterProbeSettings p;
+    const auto axis = c.vector("axis", d.dim - 1, "the horizontal coordinates of the impact axis");
+    if (!axis)
+      c.missing("axis", "the horizontal coordinates of the impact axis");
+    p.axis = *axis;
+    p.radius =
+        c.real("radius", 2.0 * d.l0, 0.0, 1e3, true, "the probe radius around the axis in m, > 0");
+    p.surface_level = c.optionalReal("surface_level", -1e9, 1e9, false,
+                                     "the height of the initial free surface in m");
+    c.finish();
+    d.crater = p;
+  }
+  s.finish();
 }
 
 void readGeometry(Section s, Deck& d) {
@@ -471,7 +530,8 @@ void readGeometry(Section s, Deck& d) {
 } // namespace
 
 double Deck::largestRadius() const {
-  return std::max({re_number_density, re_gradient, re_laplacian});
+  return std::max({re_number_density, re_gradient, re_laplacian,
+                   surface_tension ? surface_tension->radius : 0.0});
 }
 
 Deck parseDeck(const std::string& text, const std::string& source,
@@ -503,6 +563,7 @@ Deck parseDeck(const std::string& text, const std::string& source,
   readEffects(top.sub("effects"), d);
   readPressure(top.sub("pressure"), d);
   readOutput(top.sub("output"), d);
+  readProbes(top.sub("probes"), d);
   readGeometry(top.sub("geometry"), d);
   top.finish();
   return d;

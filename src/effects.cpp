@@ -3,6 +3,7 @@
 #include "mpsk/operators.hpp"
 #include "mpsk/weight.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace mpsk {
@@ -32,6 +33,119 @@ template <int Dim>
 void Viscosity<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                                      Vectors<Dim> acc) {
   addViscousAcceleration(p, nl, _lap, _l0, _nu, acc);
+}
+
+template <int Dim>
+SurfaceTension<Dim>::SurfaceTension(const SurfaceTensionSettings& s, double l0, double density)
+    : _pot{l0, s.radius * l0}, _sigma(s.sigma), _density(density),
+      _c(_pot.coefficient(Dim, s.sigma)),
+      _c_wall(s.contact_angle ? 0.5 * (1.0 + std::cos(*s.contact_angle * M_PI / 180.0)) * _c : 0.0),
+      _bulk(_pot.bulkSum(Dim)) {}
+
+template <int Dim> double SurfaceTension<Dim>::timeStepLimit() const {
+  return std::sqrt(_density * _pot.l0 * _pot.l0 * _pot.l0 / (2.0 * M_PI * _sigma));
+}
+
+template <int Dim>
+void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
+                                          Vectors<Dim> acc) {
+  auto x = p.position;
+  auto type = p.type;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  const double l0 = _pot.l0, re = _pot.re, re2 = re * re;
+  const double scale = 1.0 / (_density * std::pow(l0, Dim));
+  const double c_fluid = _c * scale, c_wall = _c_wall * scale;
+  Kokkos::parallel_for(
+      "mpsk::SurfaceTension::force", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) != Fluid)
+          return;
+        Vec<Dim> f = Vec<Dim>::zero();
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const int j = nb(k);
+          const double c = type(j) == Fluid ? c_fluid : type(j) == Wall ? c_wall : 0.0;
+          if (c == 0.0)
+            continue;
+          const Vec<Dim> r = separation<Dim>(x, i, j);
+          const double r2 = r.norm2();
+          if (r2 >= re2 || r2 == 0.0)
+            continue;
+          const double dist = math::sqrt(r2);
+          f += r * (-c * (dist - l0) * (dist - re) / dist);
+        }
+        for (int d = 0; d < Dim; ++d)
+          acc(i, d) += f[d];
+      });
+}
+
+template <int Dim>
+double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const {
+  auto x = p.position;
+  auto type = p.type;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  const double l0 = _pot.l0, re = _pot.re, re2 = re * re, bulk = _bulk;
+  double missing = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::SurfaceTension::energy", Policy(0, p.count),
+      KOKKOS_LAMBDA(int i, double& acc) {
+        if (type(i) != Fluid)
+          return;
+        double s = 0.0;
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const int j = nb(k);
+          if (type(j) != Fluid)
+            continue;
+          const double r2 = separation<Dim>(x, i, j).norm2();
+          if (r2 >= re2)
+            continue;
+          const double r = math::sqrt(r2);
+          s += (r - 1.5 * l0 + 0.5 * re) * (r - re) * (r - re) / 3.0;
+        }
+        acc += bulk - s;
+      },
+      missing);
+  return 0.5 * _c * missing;
+}
+
+template <int Dim>
+void AirDrag<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
+                                   Vectors<Dim> acc) {
+  auto x = p.position;
+  auto u = p.velocity;
+  auto type = p.type;
+  auto surface = p.free_surface;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  const Weight w(_nd.re, _l0);
+  const double rho_air = _s.density, mu_air = _s.viscosity, length = _s.length;
+  const double scale = rho_air / (2.0 * _density * _l0); // l0^(d-1) / (rho l0^d) = 1 / (rho l0)
+  Kokkos::parallel_for(
+      "mpsk::AirDrag::force", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) != Fluid || !surface(i))
+          return;
+        const Vec<Dim> ui = load<Dim>(u, i);
+        const double speed = math::sqrt(ui.norm2());
+        if (speed == 0.0)
+          return;
+        Vec<Dim> normal = Vec<Dim>::zero(); // away from the neighbours
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const Vec<Dim> r = separation<Dim>(x, i, nb(k));
+          const double dist = math::sqrt(r.norm2());
+          normal += r * (-w(dist) / dist);
+        }
+        const double nn = math::sqrt(normal.norm2());
+        if (nn == 0.0)
+          return;
+        const double facing = normal.dot(ui) / (nn * speed);
+        if (facing <= 0.0)
+          return;
+        const double re = rho_air * speed * length / mu_air;
+        const double cd = 24.0 / re * (1.0 + math::cbrt(re * re) / 6.0);
+        const double k = scale * cd * speed * facing;
+        for (int d = 0; d < Dim; ++d)
+          acc(i, d) -= k * ui[d];
+      });
 }
 
 template <int Dim>
@@ -91,6 +205,13 @@ std::vector<std::unique_ptr<ForceEffect<Dim>>> makeForceEffects(const Deck& deck
   if (deck.viscosity_enabled)
     effects.push_back(std::make_unique<Viscosity<Dim>>(lap, deck.l0, deck.viscosity / deck.density,
                                                        deck.diffusion_number));
+  if (deck.surface_tension)
+    effects.push_back(
+        std::make_unique<SurfaceTension<Dim>>(*deck.surface_tension, deck.l0, deck.density));
+  if (deck.air_drag)
+    effects.push_back(std::make_unique<AirDrag<Dim>>(
+        *deck.air_drag, latticeConstants(Dim, deck.re_number_density, deck.l0), deck.l0,
+        deck.density));
   return effects;
 }
 
@@ -100,6 +221,10 @@ template class Gravity<2>;
 template class Gravity<3>;
 template class Viscosity<2>;
 template class Viscosity<3>;
+template class SurfaceTension<2>;
+template class SurfaceTension<3>;
+template class AirDrag<2>;
+template class AirDrag<3>;
 template class Collision<2>;
 template class Collision<3>;
 template std::vector<std::unique_ptr<ForceEffect<2>>> makeForceEffects<2>(const Deck&,

@@ -91,13 +91,20 @@ int check(const Deck& deck) {
          deck.gravity ? "gravity" + vec(*deck.gravity, deck.dim) : std::string("gravity"));
   effect(deck.viscosity_enabled, "viscosity");
   effect(deck.collision.has_value(), "collision");
+  effect(deck.surface_tension.has_value(),
+         deck.surface_tension
+             ? "surface_tension(sigma " + std::to_string(deck.surface_tension->sigma) + " N/m)"
+             : std::string("surface_tension"));
+  effect(deck.air_drag.has_value(), "air_drag");
+  effect(deck.gradient == GradientModel::Iribe, "iribe_gradient");
+  effect(deck.source_model == SourceModel::Kondo2011, "kondo2011_source");
   std::printf("effects     on:%s\n            off:%s\n", on.empty() ? " none" : on.c_str(),
               off.empty() ? " none" : off.c_str());
   std::printf("pressure    %s source, gamma %g, compressibility %g 1/Pa, CG (%s), tolerance %g, "
               "at most %d iterations, on failure %s\n",
-              deck.source_term.c_str(), deck.gamma, deck.compressibility,
-              deck.preconditioner.c_str(), deck.tolerance, deck.max_iterations,
-              deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
+              deck.source_model == SourceModel::Kondo2011 ? "kondo2011" : "standard", deck.gamma,
+              deck.compressibility, deck.preconditioner.c_str(), deck.tolerance,
+              deck.max_iterations, deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
   std::printf("output      %s every %g s (%ld frames)\n", deck.output_directory.c_str(),
               deck.output_interval, std::lround(deck.end_time / deck.output_interval) + 1);
   return ExitOk;
@@ -111,6 +118,9 @@ int run(const Deck& deck, const std::string& out_dir) {
               "iterations mean %.1f max %d, %d frames in %s\n",
               s.steps, s.time, s.wall_seconds, s.seconds_per_particle_step, s.mean_cg_iterations,
               s.max_cg_iterations, s.frames, s.directory.c_str());
+  if (s.max_crater_depth)
+    std::printf("mpsk: crater: maximum depth %.4g mm at t = %.4g s (crater.csv)\n",
+                1e3 * *s.max_crater_depth, *s.max_crater_time);
   if (s.solver_failures > 0)
     std::printf("mpsk: warning: %d pressure solves did not converge (pressure.on_failure = warn)\n",
                 s.solver_failures);

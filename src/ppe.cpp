@@ -63,7 +63,7 @@ int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const Nei
 
 template <int Dim>
 PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const NeighbourList& nl,
-                                              double dt) {
+                                              double dt, const Scalars& source) {
   const int n = p.count;
   if (static_cast<int>(_rhs.extent(0)) < n) {
     _rhs = Scalars("mpsk::PPE::rhs", n);
@@ -76,7 +76,6 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
   auto type = p.type;
   auto surface = p.free_surface;
   auto x = p.position;
-  auto nd = p.number_density;
   auto off = nl.offsets;
   auto nb = nl.indices;
   auto row_map = _row_map;
@@ -117,8 +116,6 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
   auto values = _values;
   const double coef = 2.0 * Dim / (_s.density * _s.laplacian.lambda * _s.laplacian.n0);
   const double compress = _s.compressibility / (dt * dt);
-  const double source = _s.gamma / (dt * dt);
-  const double n0 = _s.n0_source;
   int dirichlet = 0;
   Kokkos::parallel_reduce(
       "mpsk::PPE::fillRows", Policy(0, n),
@@ -151,7 +148,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
         if (!connected(i))
           diag *= 2.0;
         values(row_map(i)) = diag + compress;
-        rhs(i) = source * (nd(i) - n0) / n0;
+        rhs(i) = source(i);
       },
       dirichlet);
 

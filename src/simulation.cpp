@@ -27,12 +27,10 @@ template <int Dim> Box<Dim> toBox(const std::array<Vec3, 2>& b) {
   return box;
 }
 
-PpeSettings ppeSettings(const Deck& d, const LatticeConstants& lap, const LatticeConstants& nd) {
+PpeSettings ppeSettings(const Deck& d, const LatticeConstants& lap) {
   PpeSettings s;
   s.laplacian = lap;
-  s.n0_source = nd.n0;
   s.density = d.density;
-  s.gamma = d.gamma;
   s.compressibility = d.compressibility;
   s.l0 = d.l0;
   return s;
@@ -80,13 +78,25 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _grad(latticeConstants(Dim, deck.re_gradient, deck.l0)),
       _lap(latticeConstants(Dim, deck.re_laplacian, deck.l0)),
       _search(detail::toBox<Dim>(sceneDomain(deck, seed)), deck.largestRadius() * deck.l0),
-      _forces(makeForceEffects<Dim>(deck, _lap)), _ppe(detail::ppeSettings(deck, _lap, _nd)),
+      _forces(makeForceEffects<Dim>(deck, _lap)), _source(makePressureSource(deck, _nd)),
+      _source_values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"),
+                     _p.count),
+      _ppe(detail::ppeSettings(deck, _lap)),
       _solver(makeCgSolver(deck.preconditioner, deck.tolerance, deck.max_iterations)),
       _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
   if (deck.collision)
     _collision.emplace(*deck.collision, deck.l0);
   if (!deck.tanks.empty())
     _wall_guard.emplace(deck.tanks, deck.l0, deck.collision ? deck.collision->restitution : 0.0);
+  for (const auto& f : _forces)
+    if (auto* st = dynamic_cast<const SurfaceTension<Dim>*>(f.get()))
+      _surface_tension = st;
+  if (deck.crater)
+    _crater.emplace(*deck.crater, craterSurfaceLevel(deck), deck.re_number_density, deck.l0);
+  // Free-surface flags of the initial state, for effects that act on the surface (air drag).
+  buildNeighbours();
+  numberDensity(_p, _search.list(), Weight(_nd.re, deck.l0), _p.number_density);
+  markFreeSurface(_p, deck.surface_beta * _nd.n0);
   _max_speed = detail::maxFluidSpeed(_p);
   const auto& dom = _search.domain();
   _speed_limit = deck.max_speed > 0.0
@@ -154,7 +164,8 @@ template <int Dim> void Simulation<Dim>::pressureStep(double dt, StepReport& r) 
   const auto& nl = _search.list();
   numberDensity(_p, nl, Weight(_nd.re, _deck.l0), _p.number_density);
   r.surface = markFreeSurface(_p, _deck.surface_beta * _nd.n0);
-  r.ppe = _ppe.assemble(_p, nl, dt);
+  _source->compute(_p.number_density, _p.type, _p.count, dt, _source_values);
+  r.ppe = _ppe.assemble(_p, nl, dt, _source_values);
   _solver->compute(_ppe.matrix());
   r.solve = _solver->solve(_ppe.matrix(), _ppe.rhs(), _p.pressure);
   if (!r.solve.converged) {
@@ -173,7 +184,11 @@ template <int Dim> void Simulation<Dim>::pressureStep(double dt, StepReport& r) 
     Kokkos::parallel_for(
         "mpsk::Step::clipPressure", Policy(0, _p.count),
         KOKKOS_LAMBDA(int i) { P(i) = P(i) > 0.0 ? P(i) : 0.0; });
-  pressureGradient(_p, nl, _grad, _deck.l0, _work);
+  if (_deck.gradient == GradientModel::Iribe)
+    r.gradient_fallbacks =
+        iribeGradient(_p, nl, _grad, _deck.l0, _deck.gradient_minimum, _deck.iribe_min_det, _work);
+  else
+    pressureGradient(_p, nl, _grad, _deck.l0, _deck.gradient_minimum, _work);
   auto x = _p.position;
   auto u = _p.velocity;
   auto grad = _work;
@@ -238,15 +253,20 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   r.step = _step;
   if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0) {
     buildNeighbours();
-    _p.permute(Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count)));
+    const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
+    _p.permute(perm);
+    _source->permute(perm);
   }
   buildNeighbours();
+  _source->beginStep(_p, _search.list());
   const double dt = chooseTimeStep();
   r.dt = dt;
   explicitStep(dt);
   pressureStep(dt, r);
   if (_wall_guard)
     r.wall_corrections = _wall_guard->apply(_p);
+  if (_crater)
+    r.crater = _crater->sample(_p, _search.list());
   _time += dt;
   ++_step;
   r.time = _time;
@@ -280,6 +300,12 @@ template <int Dim> std::pair<double, double> Simulation<Dim>::energies() const {
         },
         pe);
   return {ke, pe};
+}
+
+template <int Dim> std::optional<double> Simulation<Dim>::surfaceEnergy() const {
+  if (!_surface_tension)
+    return std::nullopt;
+  return _surface_tension->surfaceEnergy(_p, _search.list());
 }
 
 template <int Dim> FrameData Simulation<Dim>::frame() {
@@ -357,18 +383,47 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
       options.output_directory.empty() ? _deck.output_directory : options.output_directory;
   FrameSeries frames(sum.directory);
   namespace fs = std::filesystem;
-  CsvSeries steps((fs::path(sum.directory) / "timeseries.csv").string(),
-                  {"step", "time", "dt", "cg_iterations", "cg_relative_residual",
-                   "surface_particles", "unconnected_particles", "wall_corrections", "max_speed"});
-  CsvSeries probes((fs::path(sum.directory) / "probes.csv").string(),
-                   {"time", "step", "kinetic_energy", "potential_energy", "max_speed"});
+  auto csvPath = [&](const char* name) { return (fs::path(sum.directory) / name).string(); };
+  const bool iribe = _deck.gradient == GradientModel::Iribe;
+  std::vector<std::string> step_columns = {"step",
+                                           "time",
+                                           "dt",
+                                           "cg_iterations",
+                                           "cg_relative_residual",
+                                           "surface_particles",
+                                           "unconnected_particles",
+                                           "wall_corrections",
+                                           "max_speed"};
+  if (iribe)
+    step_columns.push_back("gradient_fallbacks");
+  CsvSeries steps(csvPath("timeseries.csv"), step_columns);
+  std::vector<std::string> probe_columns = {"time", "step", "kinetic_energy", "potential_energy",
+                                            "max_speed"};
+  if (_surface_tension)
+    probe_columns.push_back("surface_energy");
+  CsvSeries probes(csvPath("probes.csv"), probe_columns);
+  std::optional<CsvSeries> crater;
+  if (_crater)
+    crater.emplace(csvPath("crater.csv"),
+                   std::vector<std::string>{"time", "step", "crater_depth", "crater_floor_z"});
+  std::optional<CraterSample> last_crater;
+  if (_crater)
+    last_crater = _crater->sample(_p, _search.list());
+
   double last_output = -1.0;
   auto writeOutput = [&]() {
     frames.write(frame());
     const auto [ke, pe] = energies();
-    probes.row({_time, double(_step), ke, pe, _max_speed});
+    std::vector<double> row = {_time, double(_step), ke, pe, _max_speed};
+    if (auto es = surfaceEnergy())
+      row.push_back(*es);
+    probes.row(row);
     probes.flush();
     steps.flush();
+    if (crater && last_crater) {
+      crater->row({_time, double(_step), last_crater->depth, last_crater->z_min});
+      crater->flush();
+    }
     last_output = _time;
   };
 
@@ -382,9 +437,25 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     particle_steps += _p.count;
     cg_total += r.solve.iterations;
     sum.max_cg_iterations = std::max(sum.max_cg_iterations, r.solve.iterations);
-    steps.row({double(r.step), r.time, r.dt, double(r.solve.iterations), r.solve.relative_residual,
-               double(r.surface), double(r.ppe.unconnected), double(r.wall_corrections),
-               r.max_speed});
+    std::vector<double> row = {double(r.step),
+                               r.time,
+                               r.dt,
+                               double(r.solve.iterations),
+                               r.solve.relative_residual,
+                               double(r.surface),
+                               double(r.ppe.unconnected),
+                               double(r.wall_corrections),
+                               r.max_speed};
+    if (iribe)
+      row.push_back(r.gradient_fallbacks);
+    steps.row(row);
+    if (r.crater) {
+      last_crater = r.crater;
+      if (r.crater->found && (!sum.max_crater_depth || r.crater->depth > *sum.max_crater_depth)) {
+        sum.max_crater_depth = r.crater->depth;
+        sum.max_crater_time = r.time;
+      }
+    }
     if (_time >= next_output - 1e-9 * r.dt) {
       writeOutput();
       while (next_output <= _time + 1e-9 * r.dt)

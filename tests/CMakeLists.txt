@@ -8,7 +8,10 @@ add_executable(mpsk_unit_tests
   unit/test_neighbours.cpp
   unit/test_solver.cpp
   unit/test_deck.cpp
-  unit/test_output.cpp)
+  unit/test_output.cpp
+  unit/test_surface_tension.cpp
+  unit/test_probes.cpp
+  unit/test_effects_cost.cpp)
 target_link_libraries(mpsk_unit_tests PRIVATE mpsk_core GTest::gtest)
 target_include_directories(mpsk_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

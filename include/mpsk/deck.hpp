@@ -33,7 +33,30 @@ struct CollisionSettings {
   double restitution = 0.2; // coefficient e
 };
 
+// Kondo, Koshizuka, Takimoto 2007 inter-particle potential.
+struct SurfaceTensionSettings {
+  double sigma = 0.0;                  // N/m
+  double radius = 3.1;                 // in l0
+  std::optional<double> contact_angle; // degrees; absent: no fluid-wall potential
+};
+
+// Drag of still air on free-surface particles (MPS_SPEC.md section 6; docs/models.md).
+struct AirDragSettings {
+  double density = 1.2;      // kg/m^3
+  double viscosity = 1.8e-5; // Pa s
+  double length = 0.0;       // reference diameter for the drag law, m
+};
+
+// Crater depth under an impact axis (the drop-impact scene).
+struct CraterProbeSettings {
+  Vec3 axis{};                         // horizontal coordinates of the axis (dim - 1 used)
+  double radius = 0.0;                 // m; 0 means 2 l0
+  std::optional<double> surface_level; // z of the initial top particle layer; default: the pool's
+};
+
 enum class FailurePolicy { Stop, Warn };
+enum class GradientModel { Standard, Iribe };
+enum class SourceModel { Standard, Kondo2011 };
 
 struct Deck {
   std::string source; // file the deck came from
@@ -57,16 +80,23 @@ struct Deck {
   std::optional<Vec3> gravity;
   bool viscosity_enabled = false;
   std::optional<CollisionSettings> collision;
+  std::optional<SurfaceTensionSettings> surface_tension;
+  std::optional<AirDragSettings> air_drag;
 
   // [operators], radii in units of l0
   double re_number_density = 2.1;
   double re_gradient = 2.1;
   double re_laplacian = 0.0; // default 4.0 (2D) / 3.1 (3D)
   double surface_beta = 0.97;
+  GradientModel gradient = GradientModel::Standard;
+  bool gradient_minimum = true; // P^_i = neighbourhood minimum; false: P_i (exact for linear P)
+  double iribe_min_det = 0.1;   // det(M)/(tr(M)/d)^d below this: standard gradient instead
 
   // [pressure]
-  std::string source_term = "standard";
-  double gamma = 0.2;
+  SourceModel source_model = SourceModel::Standard;
+  double gamma = 0.2;      // standard source relaxation
+  double kondo_beta = 0.5; // Kondo & Koshizuka 2011 coefficients (docs/models.md)
+  double kondo_gamma = 0.5;
   double compressibility = 0.0; // alpha, 1/Pa
   bool clip_negative = true;
   std::string preconditioner = "jacobi";
@@ -79,6 +109,9 @@ struct Deck {
   std::string output_directory = "results";
   std::vector<std::string> extra_fields;
   double progress_interval = 5.0; // wall seconds between progress lines; 0 = off
+
+  // [probes]
+  std::optional<CraterProbeSettings> crater;
 
   // [geometry]
   std::vector<FluidShape> fluids;

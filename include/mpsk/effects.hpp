@@ -45,6 +45,41 @@ private:
   double _l0, _nu, _diffusion_number;
 };
 
+// Kondo, Koshizuka, Takimoto 2007 (JSCES): surface tension from an inter-particle potential,
+// F_i = sum_j -C (r - l0)(r - re) e_ij over fluid neighbours (C_wall = (1 + cos theta)/2 C for
+// wall neighbours), acceleration F_i / (rho l0^d).
+template <int Dim> class SurfaceTension final : public ForceEffect<Dim> {
+public:
+  SurfaceTension(const SurfaceTensionSettings& s, double l0, double density);
+  const char* name() const override { return "surface_tension"; }
+  void addAcceleration(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) override;
+  // Capillary limit dt <= sqrt(rho l0^3 / (2 pi sigma)) (Brackbill et al. 1992).
+  double timeStepLimit() const override;
+  // Energy of the missing pairs: (C/2) sum_i (bulk sum - sum_j p(r_ij)) over fluid particles.
+  double surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const;
+  double coefficient() const { return _c; }
+
+private:
+  SurfacePotential _pot;
+  double _sigma, _density, _c, _c_wall, _bulk;
+};
+
+// Drag of still air on free-surface particles, on the face they turn to the flow:
+// F_i = -1/2 rho_air C_D(Re) |u| u l0^(d-1) max(0, n_i . u/|u|), n_i the outward normal from the
+// number-density gradient, C_D = 24/Re (1 + Re^(2/3)/6) with Re = rho_air |u| L / mu_air.
+template <int Dim> class AirDrag final : public ForceEffect<Dim> {
+public:
+  AirDrag(const AirDragSettings& s, const LatticeConstants& nd, double l0, double density)
+      : _s(s), _nd(nd), _l0(l0), _density(density) {}
+  const char* name() const override { return "air_drag"; }
+  void addAcceleration(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) override;
+
+private:
+  AirDragSettings _s;
+  LatticeConstants _nd;
+  double _l0, _density;
+};
+
 // Inelastic impulse between approaching pairs closer than distance*l0 (textbook MPS).
 template <int Dim> class Collision {
 public:

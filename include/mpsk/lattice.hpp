@@ -12,4 +12,17 @@ struct LatticeConstants {
 
 LatticeConstants latticeConstants(int dim, double re_over_l0, double l0);
 
+// Kondo, Koshizuka, Takimoto 2007 potential p(r) = (r - 3/2 l0 + re/2)(r - re)^2 / 3 (r < re).
+struct SurfacePotential {
+  double l0 = 0.0, re = 0.0;
+  double value(double r) const;
+  // Sum over one lattice column below a lattice plane and all particles above it of p(r).
+  double planeSum(int dim) const;
+  // Sum of p over the full lattice neighbourhood of one particle.
+  double bulkSum(int dim) const;
+  // C such that splitting the bulk along a lattice plane costs 2 sigma per unit area:
+  // C = 2 sigma l0^(d-1) / planeSum.
+  double coefficient(int dim, double sigma) const;
+};
+
 } // namespace mpsk

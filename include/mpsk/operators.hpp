@@ -19,10 +19,19 @@ template <int Dim>
 void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                             const LatticeConstants& lap, double l0, double nu, Vectors<Dim> acc);
 
-// Standard MPS gradient (d/n0) sum_j (P_j - P^_i) r_ij w_ij / r^2, P^_i the neighbourhood minimum
-// (dummies excluded); written to grad for fluid particles, zero elsewhere.
+// Standard MPS gradient (d/n0) sum_j (P_j - P^_i) r_ij w_ij / r^2 over fluid and wall neighbours;
+// P^_i is the neighbourhood minimum when `minimum`, else P_i. Zero on non-fluid particles.
 template <int Dim>
 void pressureGradient(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
-                      double l0, Vectors<Dim> grad);
+                      double l0, bool minimum, Vectors<Dim> grad);
+
+// Iribe's corrected gradient: M_i^-1 (1/n0) sum_j w_ij (P_j - P^_i)/r e_ij with
+// M_i = (1/n0) sum_j w_ij e_ij e_ij^T; exact for linear P with P^_i = P_i. Where M_i is nearly
+// singular it falls back to the
+// standard gradient (M^-1 -> d I). "Nearly singular" is scale-free: det(M) / (tr(M)/d)^d below
+// min_det, or fewer than d + 2 neighbours. Returns the number of fallbacks.
+template <int Dim>
+int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
+                  double l0, bool minimum, double min_det, Vectors<Dim> grad);
 
 } // namespace mpsk

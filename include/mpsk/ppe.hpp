@@ -10,9 +10,7 @@ namespace mpsk {
 
 struct PpeSettings {
   LatticeConstants laplacian; // radius, n0 and lambda of the PPE Laplacian
-  double n0_source = 0.0;     // n0 of the number-density radius, for the source term
   double density = 0.0;
-  double gamma = 0.2;           // relaxation of the standard source
   double compressibility = 0.0; // alpha in 1/Pa
   double l0 = 0.0;
 };
@@ -28,8 +26,10 @@ template <int Dim> class PressurePoissonSystem {
 public:
   explicit PressurePoissonSystem(const PpeSettings& s) : _s(s) {}
 
-  // Builds A and b for the current particles (number_density holds n*, free_surface set).
-  PpeStats assemble(const Particles<Dim>& p, const NeighbourList& nl, double dt);
+  // Builds A and b for the current particles (free_surface set); `source` holds S for every
+  // particle (see PressureSource), used on the rows of unknowns.
+  PpeStats assemble(const Particles<Dim>& p, const NeighbourList& nl, double dt,
+                    const Scalars& source);
 
   const CrsMatrix& matrix() const { return _matrix; }
   const Scalars& rhs() const { return _rhs; }

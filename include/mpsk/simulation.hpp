@@ -8,6 +8,8 @@
 #include "mpsk/particles.hpp"
 #include "mpsk/ppe.hpp"
 #include "mpsk/pressure_solver.hpp"
+#include "mpsk/pressure_source.hpp"
+#include "mpsk/probes.hpp"
 #include "mpsk/wall_guard.hpp"
 
 #include <memory>
@@ -25,7 +27,9 @@ struct StepReport {
   PpeStats ppe;
   int surface = 0;
   double max_speed = 0.0;
-  int wall_corrections = 0; // fluid particles moved back out of a tank wall
+  int wall_corrections = 0;   // fluid particles moved back out of a tank wall
+  int gradient_fallbacks = 0; // corrected-gradient particles that used the standard gradient
+  std::optional<CraterSample> crater;
 };
 
 struct RunSummary {
@@ -37,6 +41,7 @@ struct RunSummary {
   int max_cg_iterations = 0;
   int frames = 0;
   int solver_failures = 0; // non-converged solves accepted under on_failure = "warn"
+  std::optional<double> max_crater_depth, max_crater_time;
   std::string directory;
 };
 
@@ -68,6 +73,10 @@ public:
   FrameData frame();
   // Kinetic and potential energy of the fluid (potential only with gravity).
   std::pair<double, double> energies() const;
+  // Surface energy of the surface-tension potential (only with surface tension).
+  std::optional<double> surfaceEnergy() const;
+  const PressureSource& pressureSource() const { return *_source; }
+  const std::optional<CraterProbe<Dim>>& craterProbe() const { return _crater; }
 
   // The phases of a step; public only because CUDA lambdas may not live in private members.
   void buildNeighbours();
@@ -84,6 +93,10 @@ private:
   std::vector<std::unique_ptr<ForceEffect<Dim>>> _forces;
   std::optional<Collision<Dim>> _collision;
   std::optional<WallGuard<Dim>> _wall_guard;
+  std::unique_ptr<PressureSource> _source;
+  Scalars _source_values;
+  const SurfaceTension<Dim>* _surface_tension = nullptr; // owned by _forces
+  std::optional<CraterProbe<Dim>> _crater;
   PressurePoissonSystem<Dim> _ppe;
   std::unique_ptr<PressureSolver> _solver;
   Vectors<Dim> _work; // accelerations, then the pressure gradient

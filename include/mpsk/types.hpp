@@ -19,6 +19,9 @@ KOKKOS_INLINE_FUNCTION double sqrt(double x) {
 KOKKOS_INLINE_FUNCTION double floor(double x) {
   return km::floor(x);
 }
+KOKKOS_INLINE_FUNCTION double cbrt(double x) {
+  return km::cbrt(x);
+}
 KOKKOS_INLINE_FUNCTION bool isfinite(double x) {
   return km::isfinite(x);
 }

@@ -79,7 +79,7 @@ template <int Dim> void gradientOfLinear(double re) {
   }
   Kokkos::deep_copy(b.p.pressure, P);
   Vectors<Dim> grad("grad", b.p.count);
-  pressureGradient(b.p, b.search.list(), k, b.l0, grad);
+  pressureGradient(b.p, b.search.list(), k, b.l0, true, grad);
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grad);
   for (int d = 0; d < Dim; ++d)
     EXPECT_NEAR(h(b.centre, d), g[d], 1e-9 * 1200.0) << Dim << "D re=" << re << " axis " << d;
@@ -101,7 +101,7 @@ TEST(Operators, StandardGradientUnderestimatesAtFreeSurface) {
     P(i) = 1000.0 * b.seed.position[i * 2 + 1];
   Kokkos::deep_copy(b.p.pressure, P);
   Vectors<2> grad("grad", b.p.count);
-  pressureGradient(b.p, b.search.list(), k, b.l0, grad);
+  pressureGradient(b.p, b.search.list(), k, b.l0, true, grad);
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grad);
   int top = 0; // top-row particle in the middle column
   for (int i = 0; i < b.p.count; ++i)
@@ -111,6 +111,82 @@ TEST(Operators, StandardGradientUnderestimatesAtFreeSurface) {
   // The known error: the one-sided neighbourhood and P^ (the minimum, below the particle) turn
   // the gradient around; measured -485 Pa/m against the true +1000 Pa/m.
   EXPECT_GT(std::abs(h(top, 1) - 1000.0), 0.5 * 1000.0) << "gradient " << h(top, 1);
+}
+
+// Iribe's corrected gradient with P^_i = P_i is exact for linear fields wherever M_i is
+// invertible: in the bulk and on the free surface itself (one-sided neighbourhood).
+template <int Dim> void iribeExactForLinear(double re) {
+  Bulk<Dim> b(re);
+  const auto k = latticeConstants(Dim, re, b.l0);
+  const double g[3] = {1200.0, -345.0, 78.0};
+  auto P = Kokkos::create_mirror_view(b.p.pressure);
+  for (int i = 0; i < b.p.count; ++i) {
+    P(i) = 5.0;
+    for (int d = 0; d < Dim; ++d)
+      P(i) += g[d] * b.seed.position[i * Dim + d];
+  }
+  Kokkos::deep_copy(b.p.pressure, P);
+  Vectors<Dim> grad("grad", b.p.count), standard("standard", b.p.count);
+  const int fallbacks = iribeGradient(b.p, b.search.list(), k, b.l0, false, 0.1, grad);
+  pressureGradient(b.p, b.search.list(), k, b.l0, false, standard);
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grad);
+  auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), standard);
+  // The top face centre: a flat free surface (nothing above), and the block centre.
+  double top = -1e300;
+  for (int i = 0; i < b.p.count; ++i)
+    top = std::max(top, b.seed.position[i * Dim + Dim - 1]);
+  int surface = -1;
+  for (int i = 0; i < b.p.count; ++i) {
+    double lateral = 0.0;
+    for (int d = 0; d < Dim - 1; ++d)
+      lateral += std::abs(b.seed.position[i * Dim + d]);
+    if (lateral < 1e-12 && std::abs(b.seed.position[i * Dim + Dim - 1] - top) < 1e-12)
+      surface = i;
+  }
+  ASSERT_GE(surface, 0);
+  double standard_error = 0.0;
+  for (int d = 0; d < Dim; ++d) {
+    EXPECT_NEAR(h(b.centre, d), g[d], 1e-9 * 1200.0) << Dim << "D bulk, axis " << d;
+    EXPECT_NEAR(h(surface, d), g[d], 1e-9 * 1200.0) << Dim << "D surface, axis " << d;
+    standard_error = std::max(standard_error, std::abs(hs(surface, d) - g[d]));
+  }
+  // For contrast: the standard gradient is off by a large fraction at the same particle.
+  EXPECT_GT(standard_error, 0.2 * std::abs(g[Dim - 1])) << Dim << "D";
+  EXPECT_EQ(fallbacks, 0) << "a block's corners and edges still have invertible M";
+}
+
+TEST(Operators, IribeGradientExactForLinearFieldInBulkAndAtSurface) {
+  iribeExactForLinear<2>(2.1);
+  iribeExactForLinear<2>(3.1);
+  iribeExactForLinear<3>(2.1);
+  iribeExactForLinear<3>(3.1);
+}
+
+// A fragment of two particles has a singular M: the corrected gradient falls back.
+TEST(Operators, IribeGradientFallsBackOnFragments) {
+  ParticleSeed s;
+  s.dim = 2;
+  s.position = {0.0, 0.0, 0.01, 0.0};
+  s.velocity = {0.0, 0.0, 0.0, 0.0};
+  s.type = {Fluid, Fluid};
+  Particles<2> p = Particles<2>::fromSeed(s);
+  NeighbourSearch<2> search(test::boundingBox<2>(s, 0.05), 0.021);
+  ASSERT_EQ(search.build(p.position, p.count), -1);
+  auto P = Kokkos::create_mirror_view(p.pressure);
+  P(0) = 10.0;
+  P(1) = 30.0;
+  Kokkos::deep_copy(p.pressure, P);
+  const auto k = latticeConstants(2, 2.1, 0.01);
+  Vectors<2> grad("grad", 2), standard("standard", 2);
+  EXPECT_EQ(iribeGradient(p, search.list(), k, 0.01, true, 0.1, grad), 2);
+  pressureGradient(p, search.list(), k, 0.01, true, standard);
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grad);
+  auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), standard);
+  for (int i = 0; i < 2; ++i)
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_TRUE(std::isfinite(h(i, d)));
+      EXPECT_DOUBLE_EQ(h(i, d), hs(i, d));
+    }
 }
 
 } // namespace

@@ -133,11 +133,12 @@ TEST(PressureSolver, ClusterWithoutDirichletParticleIsSolved) {
   Kokkos::deep_copy(p.free_surface, surface);
   PpeSettings s;
   s.laplacian = lap;
-  s.n0_source = nd.n0;
   s.density = 1000.0;
   s.l0 = l0;
   PressurePoissonSystem<2> ppe(s);
-  const PpeStats stats = ppe.assemble(p, search.list(), 1e-3);
+  Scalars source("source", p.count);
+  StandardSource(0.2, nd.n0).compute(p.number_density, p.type, p.count, 1e-3, source);
+  const PpeStats stats = ppe.assemble(p, search.list(), 1e-3, source);
   EXPECT_EQ(stats.unconnected, p.count - na);
   EXPECT_EQ(stats.dirichlet, 1);
   auto solver = makeCgSolver("jacobi", 1e-10, 5000);

@@ -1,0 +1,66 @@
+#pragma once
+// Source term of the pressure Poisson equation, A P = S with A = -(1/rho) Laplacian.
+#include "mpsk/deck.hpp"
+#include "mpsk/lattice.hpp"
+#include "mpsk/neighbours.hpp"
+#include "mpsk/particles.hpp"
+
+#include <memory>
+
+namespace mpsk {
+
+class PressureSource {
+public:
+  virtual ~PressureSource() = default;
+  virtual const char* name() const = 0;
+  // Called at the start of a step, positions x^k, neighbours built.
+  virtual void beginStep(const Particles<2>&, const NeighbourList&) {}
+  virtual void beginStep(const Particles<3>&, const NeighbourList&) {}
+  // S_i from the number density n* held in the particles.
+  virtual void compute(const Scalars& n_star, const Indices& type, int count, double dt,
+                       Scalars source) = 0;
+  // Per-particle state follows the particles when they are reordered.
+  virtual void permute(const Indices&) {}
+};
+
+// S = (gamma / dt^2) (n* - n0) / n0
+class StandardSource final : public PressureSource {
+public:
+  StandardSource(double gamma, double n0) : _gamma(gamma), _n0(n0) {}
+  const char* name() const override { return "standard"; }
+  void compute(const Scalars& n_star, const Indices& type, int count, double dt,
+               Scalars source) override;
+
+private:
+  double _gamma, _n0;
+};
+
+// Kondo & Koshizuka 2011, IJNMF 65: higher-order source, as MPS_SPEC.md section 3 prints it,
+// S = (1/dt^2) [(1-b)(n* - 2n^k + n^{k-1}) + (b-g)(n^k - n^{k-1}) + g (n* - n0)] / n0.
+class KondoSource final : public PressureSource {
+public:
+  KondoSource(double beta, double gamma, const LatticeConstants& nd, double l0)
+      : _beta(beta), _gamma(gamma), _nd(nd), _l0(l0) {}
+  const char* name() const override { return "kondo2011"; }
+  void beginStep(const Particles<2>& p, const NeighbourList& nl) override { advance(p, nl); }
+  void beginStep(const Particles<3>& p, const NeighbourList& nl) override { advance(p, nl); }
+  void compute(const Scalars& n_star, const Indices& type, int count, double dt,
+               Scalars source) override;
+  void permute(const Indices& perm) override;
+  const Scalars& current() const { return _n_k; }
+  const Scalars& previous() const { return _n_km1; }
+
+  // Public for CUDA lambdas.
+  template <int Dim> void advance(const Particles<Dim>& p, const NeighbourList& nl);
+
+private:
+  double _beta, _gamma;
+  LatticeConstants _nd;
+  double _l0;
+  Scalars _n_k, _n_km1;
+  bool _first = true;
+};
+
+std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd);
+
+} // namespace mpsk

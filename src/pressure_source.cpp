@@ -1,0 +1,66 @@
+#include "mpsk/pressure_source.hpp"
+
+#include "mpsk/operators.hpp"
+
+namespace mpsk {
+
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+void StandardSource::compute(const Scalars& n_star, const Indices&, int count, double dt,
+                             Scalars source) {
+  const double k = _gamma / (dt * dt), n0 = _n0;
+  Kokkos::parallel_for(
+      "mpsk::StandardSource::compute", Policy(0, count),
+      KOKKOS_LAMBDA(int i) { source(i) = k * (n_star(i) - n0) / n0; });
+}
+
+template <int Dim> void KondoSource::advance(const Particles<Dim>& p, const NeighbourList& nl) {
+  const int n = p.count;
+  if (static_cast<int>(_n_k.extent(0)) != n) {
+    _n_k = Scalars("mpsk::KondoSource::n_k", n);
+    _n_km1 = Scalars("mpsk::KondoSource::n_km1", n);
+    _first = true;
+  }
+  std::swap(_n_k, _n_km1); // last step's n^k becomes n^{k-1}
+  numberDensity(p, nl, Weight(_nd.re, _l0), _n_k);
+  if (_first) // first step: n^{k-1} := n^0
+    Kokkos::deep_copy(_n_km1, _n_k);
+  _first = false;
+}
+
+void KondoSource::compute(const Scalars& n_star, const Indices&, int count, double dt,
+                          Scalars source) {
+  const double b = _beta, g = _gamma, n0 = _nd.n0, k = 1.0 / (dt * dt);
+  auto nk = _n_k;
+  auto nkm1 = _n_km1;
+  Kokkos::parallel_for(
+      "mpsk::KondoSource::compute", Policy(0, count), KOKKOS_LAMBDA(int i) {
+        const double ns = n_star(i);
+        source(i) = k *
+                    ((1.0 - b) * (ns - 2.0 * nk(i) + nkm1(i)) + (b - g) * (nk(i) - nkm1(i)) +
+                     g * (ns - n0)) /
+                    n0;
+      });
+}
+
+void KondoSource::permute(const Indices& perm) {
+  for (Scalars* v : {&_n_k, &_n_km1}) {
+    Scalars src = *v;
+    Scalars dst(Kokkos::view_alloc(Kokkos::WithoutInitializing, src.label()), src.extent(0));
+    Kokkos::parallel_for(
+        "mpsk::KondoSource::permute", Policy(0, src.extent(0)),
+        KOKKOS_LAMBDA(int k) { dst(k) = src(perm(k)); });
+    *v = dst;
+  }
+}
+
+std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd) {
+  if (deck.source_model == SourceModel::Kondo2011)
+    return std::make_unique<KondoSource>(deck.kondo_beta, deck.kondo_gamma, nd, deck.l0);
+  return std::make_unique<StandardSource>(deck.gamma, nd.n0);
+}
+
+template void KondoSource::advance<2>(const Particles<2>&, const NeighbourList&);
+template void KondoSource::advance<3>(const Particles<3>&, const NeighbourList&);
+
+} // namespace mpsk

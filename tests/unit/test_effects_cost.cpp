@@ -1,0 +1,120 @@
+// A scene pays only for what it enables: with Kokkos Tools callbacks installed, a minimal deck
+// launches and allocates nothing labelled for an effect it does not enable; a full deck does.
+#include "mpsk/deck_parser.hpp"
+#include "mpsk/geometry.hpp"
+#include "mpsk/simulation.hpp"
+
+#include <Kokkos_Core.hpp>
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+namespace {
+
+using namespace mpsk;
+
+std::set<std::string>& labels() {
+  static std::set<std::string> seen;
+  return seen;
+}
+void onKernel(const char* name, uint32_t, uint64_t*) {
+  labels().insert(name);
+}
+void onAlloc(Kokkos::Profiling::SpaceHandle, const char* label, const void*, uint64_t) {
+  labels().insert(label);
+}
+
+std::set<std::string> record(const std::string& deck_text) {
+  const Deck deck = parseDeck(deck_text, "cost.toml");
+  labels().clear();
+  namespace kt = Kokkos::Tools::Experimental;
+  kt::set_begin_parallel_for_callback(onKernel);
+  kt::set_begin_parallel_reduce_callback(onKernel);
+  kt::set_begin_parallel_scan_callback(onKernel);
+  kt::set_allocate_data_callback(onAlloc);
+  {
+    Simulation<2> sim(deck, buildParticles(deck));
+    for (int s = 0; s < 3; ++s)
+      sim.step();
+  }
+  kt::set_begin_parallel_for_callback(nullptr);
+  kt::set_begin_parallel_reduce_callback(nullptr);
+  kt::set_begin_parallel_scan_callback(nullptr);
+  kt::set_allocate_data_callback(nullptr);
+  return labels();
+}
+
+bool anyContains(const std::set<std::string>& s, const std::string& part) {
+  for (const auto& l : s)
+    if (l.find(part) != std::string::npos)
+      return true;
+  return false;
+}
+
+const char* minimal = R"(
+[simulation]
+dim = 2
+l0 = 0.01
+dt = 1e-3
+end_time = 1.0
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0]
+max = [0.2, 0.1]
+)";
+
+const char* full = R"(
+[simulation]
+dim = 2
+l0 = 0.01
+dt = 1e-4
+end_time = 1.0
+[fluid]
+viscosity = 1e-3
+[effects]
+gravity = [0.0, -9.81]
+viscosity = true
+collision = true
+surface_tension = { sigma = 0.07, contact_angle = 60.0 }
+air_drag = { length = 0.01 }
+[operators]
+gradient = "iribe"
+[pressure]
+source = "kondo2011"
+[probes.crater]
+axis = [0.1]
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0]
+max = [0.2, 0.1]
+[[geometry.fluid]]
+shape = "disc"
+centre = [0.1, 0.15]
+radius = 0.02
+velocity = [0.0, -1.0]
+[[geometry.tank]]
+min = [0.0, 0.0]
+max = [0.2, 0.3]
+)";
+
+const char* effect_labels[] = {"Gravity", "viscosity",   "Collision", "SurfaceTension", "AirDrag",
+                               "iribe",   "KondoSource", "WallGuard", "CraterProbe"};
+
+TEST(EffectsCost, MinimalDeckLaunchesAndAllocatesNoEffect) {
+  const auto seen = record(minimal);
+  ASSERT_TRUE(anyContains(seen, "mpsk::PPE::fillRows")) << "callbacks did not fire";
+  for (const char* effect : effect_labels)
+    EXPECT_FALSE(anyContains(seen, effect)) << effect << " ran or allocated in a minimal deck";
+}
+
+TEST(EffectsCost, FullDeckLaunchesEveryEffect) {
+  const auto seen = record(full);
+  for (const char* effect : effect_labels)
+    EXPECT_TRUE(anyContains(seen, effect)) << effect << " missing from a deck that enables it";
+  EXPECT_FALSE(anyContains(seen, "mpsk::Operators::pressureGradient"))
+      << "the standard gradient ran although the deck asks for Iribe's";
+  EXPECT_FALSE(anyContains(seen, "mpsk::StandardSource")) << "both sources ran";
+}
+
+} // namespace
