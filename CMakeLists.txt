@@ -2,7 +2,6 @@ cmake_minimum_required(VERSION 3.16)
 project(mpsk VERSION 0.1.0 LANGUAGES C CXX) # C: FindHDF5 probes the C library
 
 option(MPSK_ENABLE_TESTS "Build the GoogleTest suite" ON)
-option(MPSK_ENABLE_PERF "Build the benchmarks in perf/" ON)
 
 # Kokkos sets the C++ standard, architecture and backend flags; we add none of our own.
 find_package(Kokkos REQUIRED)
@@ -52,7 +51,4 @@ target_link_libraries(mpsk PRIVATE mpsk_core CLI11::CLI11)
 if(MPSK_ENABLE_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(MPSK_ENABLE_PERF)
-  add_subdirectory(perf)
 endif()

@@ -81,6 +81,10 @@ int check(const Deck& deck) {
     std::printf("viscous     dt limit %g s (diffusion number %.2g)\n",
                 deck.diffusion_number * deck.l0 * deck.l0 * deck.density / deck.viscosity,
                 deck.diffusion_number);
+  if (deck.surface_tension)
+    std::printf("capillary   dt limit %g s (sqrt(rho l0^3 / (2 pi sigma)))\n",
+                std::sqrt(deck.density * std::pow(deck.l0, 3) /
+                          (2.0 * M_PI * deck.surface_tension->sigma)));
   std::printf("domain      %s - %s m\n", vec(dom[0], deck.dim).c_str(),
               vec(dom[1], deck.dim).c_str());
   std::printf("memory      %.1f MiB estimated on the device\n",

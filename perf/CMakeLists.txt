@@ -1,1 +1,0 @@
-# benchmarks: see perf/README.md
