@@ -58,11 +58,18 @@ CraterSample CraterProbe<Dim>::sample(const Particles<Dim>& p, const NeighbourLi
         if (h2 > r2max)
           return;
         Vec<Dim> normal = Vec<Dim>::zero();
+        bool near_wall = false;
         for (int k = off(i); k < off(i + 1); ++k) {
-          const Vec<Dim> r = separation<Dim>(x, i, nb(k));
+          const int j = nb(k);
+          const Vec<Dim> r = separation<Dim>(x, i, j);
           const double dist = math::sqrt(r.norm2());
-          normal += r * (-w(dist) / dist);
+          const double wij = w(dist);
+          near_wall = near_wall || (type(j) != Fluid && wij > 0.0);
+          normal += r * (-wij / dist);
         }
+        // Fluid squeezed against the tank floor reads as surface (low n), but is no crater floor.
+        if (near_wall)
+          return;
         const double nn = math::sqrt(normal.norm2());
         if (!(nn > 0.0) || normal[Dim - 1] < 0.5 * nn)
           return;

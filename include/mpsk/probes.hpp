@@ -1,6 +1,7 @@
 #pragma once
 // Crater depth under an impact axis: the initial free-surface height minus the lowest upward-facing
-// free-surface fluid particle within `radius` of the axis.
+// free-surface fluid particle within `radius` of the axis that has no wall particle within the
+// number-density radius.
 #include "mpsk/deck.hpp"
 #include "mpsk/neighbours.hpp"
 #include "mpsk/particles.hpp"
