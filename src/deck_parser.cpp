@@ -500,6 +500,26 @@ void readGeometry(Section s, Deck& d) {
                "a radius of at least l0/2 (otherwise it holds no particle)");
     }
     shape.velocity = f.vector("velocity", dim, "initial velocity in m/s").value_or(Vec3{0, 0, 0});
+    if (const toml::node* g = f.node("velocity_gradient")) {
+      const std::string expected = "an array of " + std::to_string(dim) + " rows of " +
+                                   std::to_string(dim) + " numbers (1/s)";
+      const toml::array* rows = g->as_array();
+      if (!rows || static_cast<int>(rows->size()) != dim)
+        f.fail("velocity_gradient", g, expected);
+      std::array<Vec3, 3> m{};
+      for (int r = 0; r < dim; ++r) {
+        const toml::array* row = rows->get(r)->as_array();
+        if (!row || static_cast<int>(row->size()) != dim)
+          f.fail("velocity_gradient", g, expected);
+        for (int c = 0; c < dim; ++c) {
+          auto v = row->get(c)->value<double>();
+          if (!v || !std::isfinite(*v))
+            f.fail("velocity_gradient", g, expected);
+          m[r][c] = *v;
+        }
+      }
+      shape.velocity_gradient = m;
+    }
     d.fluids.push_back(shape);
   });
   forEachShape(s, "tank", d, [&](Section& t, const std::string& name) {

@@ -9,7 +9,25 @@
 
 namespace mpsk {
 
+Vec3 FluidShape::shapeCentre() const {
+  if (kind == Kind::Sphere)
+    return centre;
+  return {0.5 * (min[0] + max[0]), 0.5 * (min[1] + max[1]), 0.5 * (min[2] + max[2])};
+}
+
 namespace {
+
+// The shape's initial velocity at x: uniform part plus the optional linear field.
+Vec3 initialVelocity(const FluidShape& s, const double* x, int dim) {
+  Vec3 u = s.velocity;
+  if (s.velocity_gradient) {
+    const Vec3 c = s.shapeCentre();
+    for (int r = 0; r < dim; ++r)
+      for (int k = 0; k < dim; ++k)
+        u[r] += (*s.velocity_gradient)[r][k] * (x[k] - c[k]);
+  }
+  return u;
+}
 
 constexpr long max_particles = 400'000'000; // beyond any single device we target
 
@@ -54,7 +72,7 @@ void addBox(SeedBuilder& b, const FluidShape& s, double l0, int shape, const std
         const int idx[3] = {i, j, k};
         for (int d = 0; d < dim; ++d)
           x[d] = s.min[d] + (idx[d] + 0.5) * l0;
-        b.add(x, s.velocity, Fluid, shape);
+        b.add(x, initialVelocity(s, x, dim), Fluid, shape);
       }
 }
 
@@ -75,7 +93,7 @@ void addSphere(SeedBuilder& b, const FluidShape& s, double l0, int shape) {
         }
         // Strictly inside: points on the circle would make counts depend on round-off.
         if (r2 < (s.radius - 1e-6 * l0) * (s.radius - 1e-6 * l0))
-          b.add(x, s.velocity, Fluid, shape);
+          b.add(x, initialVelocity(s, x, dim), Fluid, shape);
       }
 }
 

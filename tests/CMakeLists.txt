@@ -11,7 +11,8 @@ add_executable(mpsk_unit_tests
   unit/test_output.cpp
   unit/test_surface_tension.cpp
   unit/test_probes.cpp
-  unit/test_effects_cost.cpp)
+  unit/test_effects_cost.cpp
+  unit/test_models.cpp)
 target_link_libraries(mpsk_unit_tests PRIVATE mpsk_core GTest::gtest)
 target_include_directories(mpsk_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -17,6 +17,10 @@ struct FluidShape {
   Vec3 centre{};     // sphere / disc
   double radius = 0.0;
   Vec3 velocity{};
+  // Optional linear field on top: u += G (x - c), c the shape's centre (rows of G, m/s per m);
+  // e.g. G = diag(U/R, -U/R) starts a drop's mode-2 oscillation.
+  std::optional<std::array<Vec3, 3>> velocity_gradient;
+  Vec3 shapeCentre() const;
 };
 
 // An open or closed rectangular tank: `min`..`max` is the inside, walls are built outwards.

@@ -1,0 +1,116 @@
+// Drop-impact models against analytic values: surface energy of a lattice block, the drag of a
+// moving lattice sphere, and the Kondo source's limits.
+#include "lattice_scene.hpp"
+#include "mpsk/effects.hpp"
+#include "mpsk/operators.hpp"
+#include "mpsk/pressure_source.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace mpsk;
+
+template <int Dim> struct Scene {
+  double l0;
+  ParticleSeed seed;
+  Particles<Dim> p;
+  NeighbourSearch<Dim> search;
+  Scene(ParticleSeed s, double l0_, double cutoff)
+      : l0(l0_), seed(std::move(s)), p(Particles<Dim>::fromSeed(seed)),
+        search(test::boundingBox<Dim>(seed, 4 * l0_), cutoff * l0_) {
+    EXPECT_EQ(search.build(p.position, p.count), -1);
+  }
+};
+
+// The calibration makes a flat lattice surface cost sigma per unit length (2D): a square block
+// of side 40 l0 must report sigma times its perimeter; its four corners cost 1 % less (measured
+// 0.990), so the bound is 2 %.
+TEST(Models, SurfaceEnergyOfLatticeBlockIsSigmaTimesPerimeter) {
+  const double l0 = 1e-3, sigma = 0.05;
+  Scene<2> s(test::latticeBlock(2, 40, l0), l0, 3.1);
+  SurfaceTensionSettings st;
+  st.sigma = sigma;
+  SurfaceTension<2> model(st, l0, 1000.0);
+  const double energy = model.surfaceEnergy(s.p, s.search.list());
+  const double expected = sigma * 4 * 40 * l0;
+  EXPECT_NEAR(energy / expected, 1.0, 0.02) << "energy " << energy << " J/m";
+}
+
+// A lattice sphere of radius R moving at U: the drag summed over its surface particles equals
+// 1/2 rho_air C_D pi R^2 U^2 (the max(0, n.u) weights add up to the projected area), within 15 %.
+TEST(Models, AirDragOfMovingSphereMatchesSphereLaw) {
+  const double l0 = 1e-4, R = 1e-3, U = 2.0, rho = 1000.0;
+  ParticleSeed s;
+  s.dim = 3;
+  const int reach = 11;
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= reach; ++j)
+      for (int k = -reach; k <= reach; ++k)
+        if ((i * i + j * j + k * k) * l0 * l0 < R * R) {
+          s.position.insert(s.position.end(), {i * l0, j * l0, k * l0});
+          s.velocity.insert(s.velocity.end(), {0.0, 0.0, -U});
+          s.type.push_back(Fluid);
+        }
+  Scene<3> scene(s, l0, 2.1);
+  const auto nd = latticeConstants(3, 2.1, l0);
+  numberDensity(scene.p, scene.search.list(), Weight(nd.re, l0), scene.p.number_density);
+  markFreeSurface(scene.p, 0.97 * nd.n0);
+  AirDragSettings a;
+  a.length = 2 * R;
+  AirDrag<3> drag(a, nd, l0, rho);
+  Vectors<3> acc("acc", scene.p.count);
+  drag.addAcceleration(scene.p, scene.search.list(), acc);
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), acc);
+  double fz = 0.0, fx = 0.0;
+  const double mass = rho * l0 * l0 * l0;
+  for (int i = 0; i < scene.p.count; ++i) {
+    fz += mass * h(i, 2);
+    fx += mass * h(i, 0);
+  }
+  const double re = a.density * U * 2 * R / a.viscosity;
+  const double cd = 24 / re * (1 + std::cbrt(re * re) / 6);
+  const double expected = 0.5 * a.density * cd * M_PI * R * R * U * U;
+  std::printf("air drag on a lattice sphere: %.4g N, sphere law %.4g N (ratio %.3f)\n", fz, expected,
+              fz / expected);
+  EXPECT_NEAR(fz / expected, 1.0, 0.15);
+  EXPECT_NEAR(fx / expected, 0.0, 1e-9); // symmetric: no side force
+}
+
+// beta = gamma = 1 is the standard source with gamma_s = 1; the first step uses n^{k-1} = n^0.
+TEST(Models, KondoSourceLimits) {
+  const double l0 = 0.01, dt = 1e-3;
+  Scene<2> s(test::latticeBlock(2, 12, l0), l0, 2.1);
+  const auto nd = latticeConstants(2, 2.1, l0);
+  KondoSource kondo(1.0, 1.0, nd, l0);
+  kondo.beginStep(s.p, s.search.list());
+  Scalars n_star("n_star", s.p.count), sk("sk", s.p.count), ss("ss", s.p.count);
+  auto h = Kokkos::create_mirror_view(n_star);
+  for (int i = 0; i < s.p.count; ++i)
+    h(i) = nd.n0 * (1.0 + 0.01 * std::sin(1.7 * i));
+  Kokkos::deep_copy(n_star, h);
+  kondo.compute(n_star, s.p.type, s.p.count, dt, sk);
+  StandardSource(1.0, nd.n0).compute(n_star, s.p.type, s.p.count, dt, ss);
+  auto hk = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sk);
+  auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ss);
+  for (int i = 0; i < s.p.count; ++i)
+    EXPECT_NEAR(hk(i), hs(i), 1e-9 * std::abs(hs(i)) + 1e-9);
+  auto cur = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kondo.current());
+  auto prev = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kondo.previous());
+  for (int i = 0; i < s.p.count; ++i)
+    EXPECT_EQ(cur(i), prev(i)); // first step
+  // With beta = 1, gamma = 0.2 on the first step the source is 0.2 (n* - n0)/(n0 dt^2) + 0.8
+  // (n^k - n^{k-1}) = the standard source with gamma_s = 0.2.
+  KondoSource k2(1.0, 0.2, nd, l0);
+  k2.beginStep(s.p, s.search.list());
+  k2.compute(n_star, s.p.type, s.p.count, dt, sk);
+  StandardSource(0.2, nd.n0).compute(n_star, s.p.type, s.p.count, dt, ss);
+  Kokkos::deep_copy(hk, sk);
+  Kokkos::deep_copy(hs, ss);
+  for (int i = 0; i < s.p.count; ++i)
+    EXPECT_NEAR(hk(i), hs(i), 1e-9 * std::abs(hs(i)) + 1e-9);
+}
+
+} // namespace
