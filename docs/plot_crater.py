@@ -36,8 +36,9 @@ def main():
         sys.exit(__doc__)
     fig, ax = plt.subplots(figsize=(7, 4))
     for arg in sys.argv[2:]:
-        label, _, path = arg.partition("=")
-        t, d = read(path or label)
+        label, _, path = arg.rpartition("=")  # labels may contain "="
+        t, d = read(path)
+        label = label or path
         ax.plot(t, d, label=label)
     ax.axhline(MEASURED_MM, color="k", ls="--", label="measured maximum 4.115 mm")
     ax.axhline(STUDY_MM, color="grey", ls=":", label="study's simulation 4.547 mm")

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A slice through a 3D frame (|y - y0| < l0/2), fluid coloured by speed or pressure.
+"""A slab through a 3D frame (|y - y0| < l0), fluid coloured by speed or pressure.
 
     docs/plot_slice.py FRAME.h5 OUT.png [--y0 0.0125] [--field speed|pressure]
 
@@ -33,7 +33,7 @@ def main():
         sys.exit("a 3D frame is expected")
     y0 = a.y0 if a.y0 is not None else 0.5 * (x[:, 1].min() + x[:, 1].max())
     y0 = x[np.argmin(np.abs(x[:, 1] - y0)), 1]  # snap to the nearest particle plane
-    s = np.abs(x[:, 1] - y0) < 0.5 * l0
+    s = np.abs(x[:, 1] - y0) < l0  # two particle planes: disordered fluid leaves gaps in one
     fluid, solid = s & (t == 0), s & (t != 0)
     value = np.linalg.norm(v, axis=1) if a.field == "speed" else p
     fig, ax = plt.subplots(figsize=(8, 4))
