@@ -33,7 +33,8 @@ endif()
 # Regression runs of the mpsk binary on the shipped decks, compared with analytic results and
 # measurements.
 add_executable(mpsk_regression_tests test_main.cpp regression/test_hydrostatic.cpp
-                                     regression/test_dam_break.cpp)
+                                     regression/test_dam_break.cpp
+                                     regression/test_droplet_impact.cpp)
 target_link_libraries(mpsk_regression_tests PRIVATE mpsk_core GTest::gtest)
 target_include_directories(mpsk_regression_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mpsk_regression_tests PRIVATE
@@ -41,7 +42,7 @@ target_compile_definitions(mpsk_regression_tests PRIVATE
   MPSK_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/regression")
 add_dependencies(mpsk_regression_tests mpsk)
 gtest_discover_tests(mpsk_regression_tests TEST_PREFIX "regression." DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=2"
+                     PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 1200
                                 PROCESSORS 2)
 
 # Broken decks: each names in its first line the message it must produce; exit code 2.

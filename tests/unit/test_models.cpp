@@ -73,8 +73,8 @@ TEST(Models, AirDragOfMovingSphereMatchesSphereLaw) {
   const double re = a.density * U * 2 * R / a.viscosity;
   const double cd = 24 / re * (1 + std::cbrt(re * re) / 6);
   const double expected = 0.5 * a.density * cd * M_PI * R * R * U * U;
-  std::printf("air drag on a lattice sphere: %.4g N, sphere law %.4g N (ratio %.3f)\n", fz, expected,
-              fz / expected);
+  std::printf("air drag on a lattice sphere: %.4g N, sphere law %.4g N (ratio %.3f)\n", fz,
+              expected, fz / expected);
   EXPECT_NEAR(fz / expected, 1.0, 0.15);
   EXPECT_NEAR(fx / expected, 0.0, 1e-9); // symmetric: no side force
 }

@@ -1,0 +1,51 @@
+// The coarse drop-impact deck (l0 = 0.5 mm, R/l0 = 2) through the binary, to just past the
+// crater's maximum: no NaN, no solver failure, no particle lost (exit code 0), and a maximum crater
+// depth within the band this resolution gives (measured 6.01 mm at 15.8 ms; the experiment's
+// 4.115 mm needs the full resolution, docs/validation.md).
+#include "regression/run_mpsk.hpp"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace {
+
+using namespace mpsk;
+
+TEST(DropletImpact, CoarseDeckDigsACraterWithinBand) {
+  const auto run = test::runDeck("inputs/droplet_impact_coarse.toml", "droplet_impact_coarse",
+                                 "--set simulation.end_time=0.02 --set output.interval=0.002");
+  ASSERT_EQ(run.exit_code, 0) << test::logOf(run);
+  std::ifstream csv(run.directory / "crater.csv");
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line, "time,step,crater_depth,crater_floor_z");
+  double max_depth = -std::numeric_limits<double>::infinity(), at = 0.0;
+  while (std::getline(csv, line)) {
+    std::istringstream row(line);
+    double t, step, depth, z;
+    char c;
+    row >> t >> c >> step >> c >> depth >> c >> z;
+    if (depth > max_depth) {
+      max_depth = depth;
+      at = t;
+    }
+  }
+  // The run's summary holds the per-step maximum; frames (every 2 ms) may fall either side of it.
+  const std::string log = test::logOf(run);
+  const auto pos = log.find("crater: maximum depth ");
+  ASSERT_NE(pos, std::string::npos) << log;
+  double step_max_mm = 0.0, step_at = 0.0;
+  ASSERT_EQ(std::sscanf(log.c_str() + pos, "crater: maximum depth %lf mm at t = %lf s",
+                        &step_max_mm, &step_at),
+            2);
+  std::printf("coarse drop impact: maximum crater depth %.3f mm at %.1f ms (per step), %.3f mm at "
+              "%.1f ms (frames)\n",
+              step_max_mm, 1e3 * step_at, 1e3 * max_depth, 1e3 * at);
+  EXPECT_GE(step_max_mm, 1e3 * max_depth - 1e-3); // printed to 4 digits
+  EXPECT_GT(step_max_mm, 4.5);
+  EXPECT_LT(step_max_mm, 7.5);
+  EXPECT_GT(step_at, 0.008); // after contact at ~5 ms
+}
+
+} // namespace
