@@ -391,8 +391,8 @@ void readPressure(Section s, Deck& d) {
                        ? SourceModel::Kondo2011
                        : SourceModel::Standard;
   d.gamma = s.real("gamma", 0.2, 0.0, 1.0, true, "the source relaxation gamma in (0, 1]");
-  d.kondo_beta = s.real("kondo_beta", 0.5, 0.0, 2.0, true, "Kondo's beta in (0, 2)");
-  d.kondo_gamma = s.real("kondo_gamma", 0.5, 0.0, 4.0, true, "Kondo's gamma in (0, 4)");
+  d.kondo_beta = s.real("kondo_beta", 0.9, 0.0, 2.0, true, "Kondo's beta in (0, 2)");
+  d.kondo_gamma = s.real("kondo_gamma", 0.1, 0.0, 4.0, true, "Kondo's gamma in (0, 4)");
   // Stability of the density-error recurrence e' = (2 - 2b) e + (2b - g - 1) e_prev.
   if (d.source_model == SourceModel::Kondo2011) {
     const double b = d.kondo_beta, g = d.kondo_gamma;

@@ -99,8 +99,8 @@ struct Deck {
   // [pressure]
   SourceModel source_model = SourceModel::Standard;
   double gamma = 0.2;      // standard source relaxation
-  double kondo_beta = 0.5; // Kondo & Koshizuka 2011 coefficients (docs/models.md)
-  double kondo_gamma = 0.5;
+  double kondo_beta = 0.9; // Kondo & Koshizuka 2011 coefficients (docs/models.md)
+  double kondo_gamma = 0.1;
   double compressibility = 0.0; // alpha, 1/Pa
   bool clip_negative = true;
   std::string preconditioner = "jacobi";

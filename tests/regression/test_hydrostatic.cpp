@@ -3,6 +3,7 @@
 #include "regression/run_mpsk.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace {
 
@@ -74,6 +75,47 @@ TEST(Hydrostatic, Column2DMatchesRhoGH) {
 }
 TEST(Hydrostatic, Column3DMatchesRhoGH) {
   checkHydrostatic("inputs/hydrostatic_3d.toml", 3, 0.15);
+}
+
+} // namespace
+
+namespace {
+
+// Kondo & Koshizuka's higher-order source with mpsk's defaults (beta 0.9, gamma 0.1) against the
+// standard source (gamma 0.2) on hydrostatic_2d, 1 s to 3 s: measured spatial RMS error 0.039
+// against 0.057 and temporal std of the bottom pressure 0.042 against 0.050 (docs/models.md).
+TEST(Hydrostatic, HigherOrderSourceLowersPressureNoise) {
+  const std::string common = "--set simulation.end_time=3.0 --set output.interval=0.02";
+  const auto standard = test::runDeck("inputs/hydrostatic_2d.toml", "noise_standard", common);
+  const auto kondo = test::runDeck("inputs/hydrostatic_2d.toml", "noise_kondo",
+                                   common + " --set pressure.source=\"kondo2011\"");
+  ASSERT_EQ(standard.exit_code, 0) << test::logOf(standard);
+  ASSERT_EQ(kondo.exit_code, 0) << test::logOf(kondo);
+  auto noise = [](const test::RunResult& run) {
+    const double rho = 1000.0, g = 9.81, H = 0.2;
+    double rms = 0.0;
+    int frames = 0;
+    for (const auto& path : run.frames) {
+      const FrameData f = readFrameHdf5(path.string());
+      if (f.time < 1.0)
+        continue;
+      double se = 0.0;
+      int n = 0;
+      for (std::size_t i = 0; i < f.count(); ++i)
+        if (f.type[i] == 0) {
+          const double ref = rho * g * (H - f.position[2 * i + 1]);
+          se += (f.pressure[i] - ref) * (f.pressure[i] - ref);
+          ++n;
+        }
+      rms += std::sqrt(se / n) / (rho * g * H);
+      ++frames;
+    }
+    return rms / frames;
+  };
+  const double rs = noise(standard), rk = noise(kondo);
+  std::printf("pressure noise 1-3 s (RMS / rho g H): standard %.4f, kondo2011 %.4f (%.0f %%)\n", rs,
+              rk, 100.0 * (rk / rs - 1.0));
+  EXPECT_LT(rk, 0.9 * rs);
 }
 
 } // namespace
