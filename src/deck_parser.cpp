@@ -554,6 +554,13 @@ double Deck::largestRadius() const {
                    surface_tension ? surface_tension->radius : 0.0});
 }
 
+double Deck::gravityMagnitude() const {
+  if (!gravity)
+    return 0.0;
+  const Vec3& g = *gravity;
+  return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+}
+
 Deck parseDeck(const std::string& text, const std::string& source,
                const std::vector<std::string>& overrides) {
   if (text.size() > max_deck_bytes)

@@ -48,11 +48,7 @@ int check(const Deck& deck) {
       u2 += seed.velocity[i * deck.dim + d] * seed.velocity[i * deck.dim + d];
     u0 = std::max(u0, std::sqrt(u2));
   }
-  double g = 0.0;
-  if (deck.gravity)
-    g = std::sqrt((*deck.gravity)[0] * (*deck.gravity)[0] +
-                  (*deck.gravity)[1] * (*deck.gravity)[1] +
-                  (*deck.gravity)[2] * (*deck.gravity)[2]);
+  const double g = deck.gravityMagnitude();
   const double fall = std::sqrt(u0 * u0 + 2.0 * g * (dom[1][deck.dim - 1] - dom[0][deck.dim - 1]));
   std::printf("deck        %s (%dD)\n", deck.source.c_str(), deck.dim);
   std::printf("particles   %ld: fluid %ld, wall %ld, dummy %ld\n", c.total(), c.fluid, c.wall,

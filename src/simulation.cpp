@@ -38,11 +38,7 @@ PpeSettings ppeSettings(const Deck& d, const LatticeConstants& lap) {
 
 // A reference speed for the runaway guard: the initial speed plus a free fall over the domain.
 double referenceSpeed(const Deck& d, double initial, double height) {
-  double g = 0.0;
-  if (d.gravity)
-    g = std::sqrt((*d.gravity)[0] * (*d.gravity)[0] + (*d.gravity)[1] * (*d.gravity)[1] +
-                  (*d.gravity)[2] * (*d.gravity)[2]);
-  return initial + std::sqrt(2.0 * g * height);
+  return initial + std::sqrt(2.0 * d.gravityMagnitude() * height);
 }
 
 template <int Dim> double maxFluidSpeed(const Particles<Dim>& p) {

@@ -122,6 +122,7 @@ struct Deck {
   std::vector<TankShape> tanks;
 
   double largestRadius() const;
+  double gravityMagnitude() const; // 0 without gravity
 };
 
 } // namespace mpsk

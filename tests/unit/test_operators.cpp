@@ -23,6 +23,17 @@ template <int Dim> struct Bulk {
   }
 };
 
+// P = g . x + 5 on every particle.
+template <int Dim> void setLinearPressure(Bulk<Dim>& b, const double (&g)[3]) {
+  auto P = Kokkos::create_mirror_view(b.p.pressure);
+  for (int i = 0; i < b.p.count; ++i) {
+    P(i) = 5.0;
+    for (int d = 0; d < Dim; ++d)
+      P(i) += g[d] * b.seed.position[i * Dim + d];
+  }
+  Kokkos::deep_copy(b.p.pressure, P);
+}
+
 template <int Dim> void numberDensityIsN0(double re) {
   Bulk<Dim> b(re);
   const auto k = latticeConstants(Dim, re, b.l0);
@@ -71,13 +82,7 @@ template <int Dim> void gradientOfLinear(double re) {
   Bulk<Dim> b(re);
   const auto k = latticeConstants(Dim, re, b.l0);
   const double g[3] = {1200.0, -345.0, 78.0};
-  auto P = Kokkos::create_mirror_view(b.p.pressure);
-  for (int i = 0; i < b.p.count; ++i) {
-    P(i) = 5.0;
-    for (int d = 0; d < Dim; ++d)
-      P(i) += g[d] * b.seed.position[i * Dim + d];
-  }
-  Kokkos::deep_copy(b.p.pressure, P);
+  setLinearPressure(b, g);
   Vectors<Dim> grad("grad", b.p.count);
   pressureGradient(b.p, b.search.list(), k, b.l0, true, grad);
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grad);
@@ -119,13 +124,7 @@ template <int Dim> void iribeExactForLinear(double re) {
   Bulk<Dim> b(re);
   const auto k = latticeConstants(Dim, re, b.l0);
   const double g[3] = {1200.0, -345.0, 78.0};
-  auto P = Kokkos::create_mirror_view(b.p.pressure);
-  for (int i = 0; i < b.p.count; ++i) {
-    P(i) = 5.0;
-    for (int d = 0; d < Dim; ++d)
-      P(i) += g[d] * b.seed.position[i * Dim + d];
-  }
-  Kokkos::deep_copy(b.p.pressure, P);
+  setLinearPressure(b, g);
   Vectors<Dim> grad("grad", b.p.count), standard("standard", b.p.count);
   const int fallbacks = iribeGradient(b.p, b.search.list(), k, b.l0, false, 0.1, grad);
   pressureGradient(b.p, b.search.list(), k, b.l0, false, standard);
