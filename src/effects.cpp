@@ -53,8 +53,9 @@ void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const Neighbo
   auto type = p.type;
   auto off = nl.offsets;
   auto nb = nl.indices;
-  const double l0 = _pot.l0, re = _pot.re, re2 = re * re;
-  const double scale = 1.0 / (_density * std::pow(l0, Dim));
+  const SurfacePotential pot = _pot;
+  const double re2 = pot.re * pot.re;
+  const double scale = 1.0 / (_density * std::pow(pot.l0, Dim));
   const double c_fluid = _c * scale, c_wall = _c_wall * scale;
   Kokkos::parallel_for(
       "mpsk::SurfaceTension::force", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
@@ -71,7 +72,7 @@ void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const Neighbo
           if (r2 >= re2 || r2 == 0.0)
             continue;
           const double dist = math::sqrt(r2);
-          f += r * (-c * (dist - l0) * (dist - re) / dist);
+          f += r * (-c * pot.derivative(dist) / dist);
         }
         for (int d = 0; d < Dim; ++d)
           acc(i, d) += f[d];
@@ -84,7 +85,8 @@ double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const Neighbo
   auto type = p.type;
   auto off = nl.offsets;
   auto nb = nl.indices;
-  const double l0 = _pot.l0, re = _pot.re, re2 = re * re, bulk = _bulk;
+  const SurfacePotential pot = _pot;
+  const double re2 = pot.re * pot.re, bulk = _bulk;
   double missing = 0.0;
   Kokkos::parallel_reduce(
       "mpsk::SurfaceTension::energy", Policy(0, p.count),
@@ -99,8 +101,7 @@ double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const Neighbo
           const double r2 = separation<Dim>(x, i, j).norm2();
           if (r2 >= re2)
             continue;
-          const double r = math::sqrt(r2);
-          s += (r - 1.5 * l0 + 0.5 * re) * (r - re) * (r - re) / 3.0;
+          s += pot.value(math::sqrt(r2));
         }
         acc += bulk - s;
       },

@@ -28,12 +28,6 @@ LatticeConstants latticeConstants(int dim, double re_over_l0, double l0) {
   return {w.re, sum_w, sum_r2w / sum_w, count};
 }
 
-double SurfacePotential::value(double r) const {
-  if (r >= re)
-    return 0.0;
-  return (r - 1.5 * l0 + 0.5 * re) * (r - re) * (r - re) / 3.0;
-}
-
 double SurfacePotential::planeSum(int dim) const {
   const int reach = static_cast<int>(std::ceil(re / l0)) + 1;
   const int kz = dim == 3 ? reach : 0;

@@ -62,6 +62,22 @@ void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
 
 namespace detail {
 
+// Calls f(j, r_ij, |r_ij|^2) for the neighbours a gradient uses: fluid and wall within re.
+template <int Dim, class F>
+KOKKOS_INLINE_FUNCTION void forGradientNeighbours(int i, const Vectors<Dim>& x, const Indices& type,
+                                                  const Indices& off, const Indices& nb, double re2,
+                                                  F&& f) {
+  for (int k = off(i); k < off(i + 1); ++k) {
+    const int j = nb(k);
+    if (type(j) == Dummy)
+      continue;
+    const Vec<Dim> r = separation<Dim>(x, i, j);
+    const double r2 = r.norm2();
+    if (r2 < re2)
+      f(j, r, r2);
+  }
+}
+
 // P^_i: the minimum pressure over i and its fluid/wall neighbours within re, or P_i itself.
 template <int Dim>
 KOKKOS_INLINE_FUNCTION double referencePressure(int i, const Vectors<Dim>& x, const Scalars& P,
@@ -69,11 +85,9 @@ KOKKOS_INLINE_FUNCTION double referencePressure(int i, const Vectors<Dim>& x, co
                                                 const Indices& nb, double re2, bool minimum) {
   double pmin = P(i);
   if (minimum)
-    for (int k = off(i); k < off(i + 1); ++k) {
-      const int j = nb(k);
-      if (type(j) != Dummy && separation<Dim>(x, i, j).norm2() < re2)
-        pmin = math::min(pmin, P(j));
-    }
+    forGradientNeighbours<Dim>(i, x, type, off, nb, re2, [&](int j, const Vec<Dim>&, double) {
+      pmin = math::min(pmin, P(j));
+    });
   return pmin;
 }
 
@@ -123,16 +137,10 @@ void pressureGradient(const Particles<Dim>& p, const NeighbourList& nl, const La
           return;
         const double pref = detail::referencePressure<Dim>(i, x, P, type, off, nb, re2, minimum);
         Vec<Dim> sum = Vec<Dim>::zero();
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const int j = nb(k);
-          if (type(j) == Dummy)
-            continue;
-          const Vec<Dim> r = separation<Dim>(x, i, j);
-          const double r2 = r.norm2();
-          if (r2 >= re2)
-            continue;
-          sum += r * ((P(j) - pref) * w(math::sqrt(r2)) / r2);
-        }
+        detail::forGradientNeighbours<Dim>(i, x, type, off, nb, re2,
+                                           [&](int j, const Vec<Dim>& r, double r2) {
+                                             sum += r * ((P(j) - pref) * w(math::sqrt(r2)) / r2);
+                                           });
         for (int d = 0; d < Dim; ++d)
           grad(i, d) = coef * sum[d];
       });
@@ -161,23 +169,17 @@ int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const Lattic
         double m[Dim][Dim] = {};
         Vec<Dim> b = Vec<Dim>::zero();
         int count = 0;
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const int j = nb(k);
-          if (type(j) == Dummy)
-            continue;
-          const Vec<Dim> r = separation<Dim>(x, i, j);
-          const double r2 = r.norm2();
-          if (r2 >= re2)
-            continue;
-          const double dist = math::sqrt(r2);
-          const double wij = w(dist) * inv_n0;
-          const Vec<Dim> e = r * (1.0 / dist);
-          for (int a = 0; a < Dim; ++a)
-            for (int c = 0; c < Dim; ++c)
-              m[a][c] += wij * e[a] * e[c];
-          b += e * (wij * (P(j) - pref) / dist);
-          ++count;
-        }
+        detail::forGradientNeighbours<Dim>(i, x, type, off, nb, re2,
+                                           [&](int j, const Vec<Dim>& r, double r2) {
+                                             const double dist = math::sqrt(r2);
+                                             const double wij = w(dist) * inv_n0;
+                                             const Vec<Dim> e = r * (1.0 / dist);
+                                             for (int a = 0; a < Dim; ++a)
+                                               for (int c = 0; c < Dim; ++c)
+                                                 m[a][c] += wij * e[a] * e[c];
+                                             b += e * (wij * (P(j) - pref) / dist);
+                                             ++count;
+                                           });
         Vec<Dim> v = Vec<Dim>::zero();
         // Scale-free conditioning: det(M) / (tr(M)/d)^d is 1 for an isotropic neighbourhood,
         // ~0.5 at a block corner and 0 for a line of particles.

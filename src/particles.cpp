@@ -33,7 +33,7 @@ template <int Dim> Particles<Dim> Particles<Dim>::fromSeed(const ParticleSeed& s
 }
 
 namespace detail {
-template <class V> V permuted(const V& src, const Indices& perm) {
+template <class V> V permutedView(const V& src, const Indices& perm) {
   V dst(Kokkos::view_alloc(Kokkos::WithoutInitializing, src.label()), src.extent(0));
   const int rank2 = V::rank > 1 ? static_cast<int>(src.extent(1)) : 1;
   if constexpr (V::rank == 1) {
@@ -52,13 +52,25 @@ template <class V> V permuted(const V& src, const Indices& perm) {
 }
 } // namespace detail
 
+Scalars permuted(const Scalars& src, const Indices& perm) {
+  return detail::permutedView(src, perm);
+}
+Indices permuted(const Indices& src, const Indices& perm) {
+  return detail::permutedView(src, perm);
+}
+template <int Dim> Vectors<Dim> permuted(const Vectors<Dim>& src, const Indices& perm) {
+  return detail::permutedView(src, perm);
+}
+template Vectors<2> permuted<2>(const Vectors<2>&, const Indices&);
+template Vectors<3> permuted<3>(const Vectors<3>&, const Indices&);
+
 template <int Dim> void Particles<Dim>::permute(const Indices& perm) {
-  position = detail::permuted(position, perm);
-  velocity = detail::permuted(velocity, perm);
-  pressure = detail::permuted(pressure, perm);
-  number_density = detail::permuted(number_density, perm);
-  type = detail::permuted(type, perm);
-  free_surface = detail::permuted(free_surface, perm);
+  position = permuted(position, perm);
+  velocity = permuted(velocity, perm);
+  pressure = permuted(pressure, perm);
+  number_density = permuted(number_density, perm);
+  type = permuted(type, perm);
+  free_surface = permuted(free_surface, perm);
 }
 
 template <int Dim> int Particles<Dim>::countOfType(ParticleType t) const {

@@ -44,14 +44,8 @@ void KondoSource::compute(const Scalars& n_star, const Indices&, int count, doub
 }
 
 void KondoSource::permute(const Indices& perm) {
-  for (Scalars* v : {&_n_k, &_n_km1}) {
-    Scalars src = *v;
-    Scalars dst(Kokkos::view_alloc(Kokkos::WithoutInitializing, src.label()), src.extent(0));
-    Kokkos::parallel_for(
-        "mpsk::KondoSource::permute", Policy(0, src.extent(0)),
-        KOKKOS_LAMBDA(int k) { dst(k) = src(perm(k)); });
-    *v = dst;
-  }
+  _n_k = permuted(_n_k, perm);
+  _n_km1 = permuted(_n_km1, perm);
 }
 
 std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd) {

@@ -16,6 +16,11 @@ struct ParticleSeed {
   std::size_t count() const { return type.size(); }
 };
 
+// A copy of a per-particle array with entry k taken from perm(k) (same label).
+Scalars permuted(const Scalars& src, const Indices& perm);
+Indices permuted(const Indices& src, const Indices& perm);
+template <int Dim> Vectors<Dim> permuted(const Vectors<Dim>& src, const Indices& perm);
+
 template <int Dim> struct Particles {
   int count = 0;
   Vectors<Dim> position;
