@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(mpsk VERSION 0.1.0 LANGUAGES C CXX) # C: FindHDF5 probes the C library
 
 option(MPSK_ENABLE_TESTS "Build the GoogleTest suite" ON)
+option(MPSK_ENABLE_BENCHMARKS "Build the benchmark driver in perf/" ON)
 
 # Kokkos sets the C++ standard, architecture and backend flags; we add none of our own.
 find_package(Kokkos REQUIRED)
@@ -28,6 +29,7 @@ add_library(mpsk_core STATIC
   src/output.cpp
   src/particles.cpp
   src/ppe.cpp
+  src/preconditioner.cpp
   src/pressure_solver.cpp
   src/pressure_source.cpp
   src/probes.cpp
@@ -47,6 +49,10 @@ endif()
 
 add_executable(mpsk src/main.cpp)
 target_link_libraries(mpsk PRIVATE mpsk_core CLI11::CLI11)
+
+if(MPSK_ENABLE_BENCHMARKS)
+  add_subdirectory(perf)
+endif()
 
 if(MPSK_ENABLE_TESTS)
   enable_testing()

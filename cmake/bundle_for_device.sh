@@ -1,14 +1,20 @@
 #!/usr/bin/env bash
-# Packs a CUDA build for a bare GPU machine: the binaries plus every shared library they need
-# beyond glibc and the CUDA runtime, in .device/ (ignored by git). There:
-#   export LD_LIBRARY_PATH=$PWD/.device/lib:$LD_LIBRARY_PATH; .device/bin/mpsk --version
+# Packs a CUDA build for a bare GPU machine into .device/bundle.tar.xz (ignored by git; the
+# device tool carries at most 64 MiB, and the fat CUDA binaries take ~20 MB each unpacked): the
+# binaries plus every shared library they need beyond glibc and the CUDA runtime.
+# perf/gpu_session.sh unpacks it there into .device/bin and .device/lib; by hand:
+#   tar -C .device -xJf .device/bundle.tar.xz; export LD_LIBRARY_PATH=$PWD/.device/lib
 # Regression tests take MPSK_BINARY, MPSK_SOURCE_DIR and MPSK_WORK_DIR from the environment.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/cuda-hopper}
-mkdir -p .device/bin .device/lib
-cp "$build/mpsk" "$build/tests/mpsk_unit_tests" "$build/tests/mpsk_regression_tests" .device/bin/
+stage=$build/device-bundle
+rm -rf "$stage" .device
+mkdir -p "$stage/bin" "$stage/lib" .device
+cp "$build/mpsk" "$build/perf/mpsk_bench" "$build/tests/mpsk_unit_tests" \
+  "$build/tests/mpsk_regression_tests" "$stage/bin/"
 ldd "$build/mpsk" | awk '/=>/ {print $3}' |
   grep -v -E '/(libc|libm|libdl|libpthread|librt)\.so|libcudart' |
-  while read -r lib; do cp -L "$lib" .device/lib/; done
-du -sh .device
+  while read -r lib; do cp -L "$lib" "$stage/lib/"; done
+tar -C "$stage" -cJf .device/bundle.tar.xz bin lib
+du -sh .device/bundle.tar.xz

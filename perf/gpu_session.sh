@@ -1,27 +1,45 @@
 #!/usr/bin/env bash
-# One batch of GPU work on a bare machine that received the bundle of cmake/bundle_for_device.sh:
-# the CUDA unit and regression tests, a frame for the CUDA/OpenMP comparison, timings of
-# hydrostatic_3d and of the drop-impact scene at both resolutions. Results land in $OUT.
+# One batch of GPU work on a bare machine that received the bundle of cmake/bundle_for_device.sh
+# (call with carry [".device"]).
+#   perf/gpu_session.sh tests   the CUDA unit and regression tests, a frame for the CUDA/OpenMP
+#                               comparison, the run summary of hydrostatic_3d
+#   perf/gpu_session.sh bench   perf/run_benchmarks.py --backend cuda (OPTIONS after the word)
+#   perf/gpu_session.sh study   the drop-impact scene at full resolution (Table 1), to 40 ms
+# Results land in $OUT.
 set -u
 OUT=${OUT:-/tmp/mpsk-gpu}
 mkdir -p "$OUT"
+[ -f .device/bundle.tar.xz ] && tar -C .device -xJf .device/bundle.tar.xz
 export LD_LIBRARY_PATH=$PWD/.device/lib:${LD_LIBRARY_PATH:-}
 B=$PWD/.device/bin
-nvidia-smi -L
+what=${1:-tests}
+shift || true
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
 ldd "$B/mpsk" | grep -i "not found"
 "$B/mpsk" --version
-echo "== unit"; "$B/mpsk_unit_tests" 2>&1 | tail -4
-echo "== regression"
-MPSK_BINARY=$B/mpsk MPSK_SOURCE_DIR=$PWD MPSK_WORK_DIR=/tmp/reg "$B/mpsk_regression_tests" 2>&1 |
-  grep -E "hydrostatic|dam break|drop impact|noise|OK|FAILED|PASSED"
-echo "== hydrostatic_2d frame (compare with OpenMP)"
-"$B/mpsk" run inputs/hydrostatic_2d.toml -o "$OUT/h2d" --set output.interval=1.0 --set output.progress_interval=0
-rm -f "$OUT/h2d/frame_000000.h5"
-echo "== hydrostatic_3d"; "$B/mpsk" run inputs/hydrostatic_3d.toml -o /tmp/h3d --set output.progress_interval=0
-echo "== droplet coarse"
-"$B/mpsk" run inputs/droplet_impact_coarse.toml -o /tmp/dc --set output.progress_interval=30
-cp /tmp/dc/crater.csv "$OUT/crater_coarse_gpu.csv"
-echo "== droplet full"
-timeout 330 "$B/mpsk" run inputs/droplet_impact.toml -o /tmp/df --set output.interval=0.005 --set output.progress_interval=20
-echo "exit $?"
-cp /tmp/df/crater.csv "$OUT/crater_full_gpu.csv"; cp /tmp/df/timeseries.csv "$OUT/timeseries_full_gpu.csv"
+case $what in
+tests)
+  echo "== unit"
+  timeout 300 "$B/mpsk_unit_tests" > "$OUT/unit.log" 2>&1
+  echo "unit exit $?"
+  grep -E "^\[  FAILED|PASSED|tests ran" "$OUT/unit.log"
+  echo "== regression"
+  MPSK_BINARY=$B/mpsk MPSK_SOURCE_DIR=$PWD MPSK_WORK_DIR=/tmp/reg \
+    timeout 400 "$B/mpsk_regression_tests" > "$OUT/regression.log" 2>&1
+  echo "regression exit $?"
+  grep -E "^\[  FAILED|PASSED|tests ran|hydrostatic|dam break|drop impact|noise" "$OUT/regression.log"
+  echo "== hydrostatic_2d frame (compare with OpenMP)"
+  "$B/mpsk" run inputs/hydrostatic_2d.toml -o "$OUT/h2d" --set output.interval=1.0 \
+    --set output.progress_interval=0 | tail -2
+  rm -f "$OUT/h2d/frame_000000.h5" "$OUT"/h2d/*.csv
+  ;;
+bench)
+  python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" --out "$OUT" "$@"
+  ;;
+study)
+  timeout 560 "$B/mpsk" run inputs/droplet_impact.toml -o /tmp/df --set simulation.end_time=0.04 \
+    --set output.interval=0.002 --set output.progress_interval=30 "$@"
+  echo "exit $?"
+  for f in crater.csv timeseries.csv probes.csv; do cp /tmp/df/$f "$OUT/full_$f"; done
+  ;;
+esac

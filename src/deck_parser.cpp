@@ -404,7 +404,11 @@ void readPressure(Section s, Deck& d) {
   d.compressibility =
       s.real("compressibility", 0.0, 0.0, 1e-3, false, "the compressibility alpha in 1/Pa, >= 0");
   d.clip_negative = s.boolean("clip_negative", true);
-  d.preconditioner = s.choice("preconditioner", "jacobi", {"jacobi", "none"});
+  d.preconditioner = s.choice("preconditioner", "jacobi", {"jacobi", "polynomial", "sgs", "none"});
+  d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
+  if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
+    s.fail("polynomial_degree", s.node("polynomial_degree"),
+           "an even degree in [2, 16] (odd degrees are not positive definite)");
   d.tolerance = s.real("tolerance", 1e-8, 0.0, 0.1, true, "a relative residual in (0, 0.1]");
   d.max_iterations = s.integer("max_iterations", 2000, 1, 100000000, "an iteration limit >= 1");
   const std::string policy = s.choice("on_failure", "stop", {"stop", "warn"});

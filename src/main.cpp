@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -84,7 +85,7 @@ int check(const Deck& deck) {
   std::printf("domain      %s - %s m\n", vec(dom[0], deck.dim).c_str(),
               vec(dom[1], deck.dim).c_str());
   std::printf("memory      %.1f MiB estimated on the device\n",
-              estimateMemoryBytes(deck, c.total()) / (1024.0 * 1024.0));
+              estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));
   std::string on, off;
   auto effect = [&](bool enabled, const std::string& text) { (enabled ? on : off) += " " + text; };
   effect(deck.gravity.has_value(),
@@ -118,6 +119,14 @@ int run(const Deck& deck, const std::string& out_dir) {
               "iterations mean %.1f max %d, %d frames in %s\n",
               s.steps, s.time, s.wall_seconds, s.seconds_per_particle_step, s.mean_cg_iterations,
               s.max_cg_iterations, s.frames, s.directory.c_str());
+  std::string split;
+  for (int p = 0; p < PhaseCount; ++p) {
+    char item[64];
+    std::snprintf(item, sizeof item, "%s%s %.0f%%", p ? ", " : "", phaseName(Phase(p)),
+                  100.0 * s.phases.seconds(Phase(p)) / std::max(s.wall_seconds, 1e-12));
+    split += item;
+  }
+  std::printf("mpsk: time per phase: %s\n", split.c_str());
   if (s.max_crater_depth)
     std::printf("mpsk: crater: maximum depth %.4g mm at t = %.4g s (crater.csv)\n",
                 1e3 * *s.max_crater_depth, *s.max_crater_time);

@@ -2,43 +2,24 @@
 
 #include <KokkosBlas1_axpby.hpp>
 #include <KokkosBlas1_dot.hpp>
-#include <KokkosBlas1_mult.hpp>
 #include <KokkosBlas1_nrm2.hpp>
 #include <KokkosSparse_spmv.hpp>
-
-#include <stdexcept>
 
 namespace mpsk {
 
 namespace detail {
 
-// Inverse diagonal of a CRS matrix whose rows hold their diagonal entry.
-void inverseDiagonal(const CrsMatrix& a, Scalars inv_diag) {
-  auto rows = a.graph.row_map;
-  auto cols = a.graph.entries;
-  auto vals = a.values;
-  Kokkos::parallel_for(
-      "mpsk::PressureSolver::inverseDiagonal", Kokkos::RangePolicy<ExecSpace>(0, a.numRows()),
-      KOKKOS_LAMBDA(int i) {
-        double d = 0.0;
-        for (int k = rows(i); k < rows(i + 1); ++k)
-          if (cols(k) == i)
-            d += vals(k);
-        inv_diag(i) = d != 0.0 ? 1.0 / d : 1.0;
-      });
-}
-
 class ConjugateGradient final : public PressureSolver {
 public:
-  ConjugateGradient(bool jacobi, double tolerance, int max_iterations)
-      : _jacobi(jacobi), _tolerance(tolerance), _max_iterations(max_iterations) {}
+  ConjugateGradient(std::unique_ptr<Preconditioner> m, double tolerance, int max_iterations)
+      : _m(std::move(m)), _tolerance(tolerance), _max_iterations(max_iterations) {}
 
-  std::string name() const override { return _jacobi ? "cg+jacobi" : "cg"; }
+  std::string name() const override { return "cg+" + _m->name(); }
+  int spmvPerIteration() const override { return 1 + _m->spmvPerApply(); }
 
   void compute(const CrsMatrix& a) override {
     resize(a.numRows());
-    if (_jacobi)
-      inverseDiagonal(a, _inv_diag);
+    _m->compute(a);
   }
 
   SolveResult solve(const CrsMatrix& a, const Scalars& b, Scalars& x) override {
@@ -55,7 +36,7 @@ public:
     }
     Kokkos::deep_copy(r, bs);
     KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r); // r = b - A x
-    precondition(r, z, n);
+    _m->apply(a, r, z);
     Kokkos::deep_copy(p, z);
     double rz = KokkosBlas::dot(r, z);
     double r_norm = KokkosBlas::nrm2(r);
@@ -68,7 +49,7 @@ public:
       const double alpha = rz / pap;
       KokkosBlas::axpby(alpha, p, 1.0, xs);  // x += alpha p
       KokkosBlas::axpby(-alpha, ap, 1.0, r); // r -= alpha A p
-      precondition(r, z, n);
+      _m->apply(a, r, z);
       const double rz_new = KokkosBlas::dot(r, z);
       KokkosBlas::axpby(1.0, z, rz_new / rz, p); // p = z + beta p
       rz = rz_new;
@@ -89,12 +70,6 @@ private:
   static Scalars sub(const Scalars& v, int n) {
     return Kokkos::subview(v, Kokkos::make_pair(0, n));
   }
-  void precondition(const Scalars& r, const Scalars& z, int n) {
-    if (_jacobi)
-      KokkosBlas::mult(0.0, z, 1.0, sub(_inv_diag, n), r);
-    else
-      Kokkos::deep_copy(z, r);
-  }
   void resize(int n) {
     if (static_cast<int>(_r.extent(0)) >= n)
       return;
@@ -106,23 +81,19 @@ private:
     _z = alloc("mpsk::PressureSolver::z");
     _p = alloc("mpsk::PressureSolver::p");
     _ap = alloc("mpsk::PressureSolver::Ap");
-    if (_jacobi)
-      _inv_diag = alloc("mpsk::PressureSolver::inv_diag");
   }
 
-  bool _jacobi;
+  std::unique_ptr<Preconditioner> _m;
   double _tolerance;
   int _max_iterations;
-  Scalars _r, _z, _p, _ap, _inv_diag;
+  Scalars _r, _z, _p, _ap;
 };
 
 } // namespace detail
 
-std::unique_ptr<PressureSolver> makeCgSolver(const std::string& preconditioner, double tolerance,
-                                             int max_iterations) {
-  if (preconditioner != "jacobi" && preconditioner != "none")
-    throw std::invalid_argument("unknown preconditioner " + preconditioner);
-  return std::make_unique<detail::ConjugateGradient>(preconditioner == "jacobi", tolerance,
+std::unique_ptr<PressureSolver> makeCgSolver(const PreconditionerSettings& preconditioner,
+                                             double tolerance, int max_iterations) {
+  return std::make_unique<detail::ConjugateGradient>(makePreconditioner(preconditioner), tolerance,
                                                      max_iterations);
 }
 

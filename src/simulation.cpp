@@ -78,7 +78,8 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _source_values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"),
                      _p.count),
       _ppe(detail::ppeSettings(deck, _lap)),
-      _solver(makeCgSolver(deck.preconditioner, deck.tolerance, deck.max_iterations)),
+      _solver(makeCgSolver({deck.preconditioner, deck.polynomial_degree}, deck.tolerance,
+                           deck.max_iterations)),
       _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
   if (deck.collision)
     _collision.emplace(*deck.collision, deck.l0);
@@ -156,13 +157,16 @@ template <int Dim> void Simulation<Dim>::explicitStep(double dt) {
     _collision->apply(_p, _search.list(), dt);
 }
 
-template <int Dim> void Simulation<Dim>::pressureStep(double dt, StepReport& r) {
+template <int Dim> void Simulation<Dim>::assemblePressure(double dt, StepReport& r) {
   const auto& nl = _search.list();
   numberDensity(_p, nl, Weight(_nd.re, _deck.l0), _p.number_density);
   r.surface = markFreeSurface(_p, _deck.surface_beta * _nd.n0);
   _source->compute(_p.number_density, _p.type, _p.count, dt, _source_values);
   r.ppe = _ppe.assemble(_p, nl, dt, _source_values);
   _solver->compute(_ppe.matrix());
+}
+
+template <int Dim> void Simulation<Dim>::solvePressure(StepReport& r) {
   r.solve = _solver->solve(_ppe.matrix(), _ppe.rhs(), _p.pressure);
   if (!r.solve.converged) {
     std::ostringstream s;
@@ -175,6 +179,10 @@ template <int Dim> void Simulation<Dim>::pressureStep(double dt, StepReport& r) 
     ++_solver_failures;
     std::fprintf(stderr, "mpsk: warning: %s\n", s.str().c_str());
   }
+}
+
+template <int Dim> void Simulation<Dim>::correctVelocity(double dt, StepReport& r) {
+  const auto& nl = _search.list();
   auto P = _p.pressure;
   if (_deck.clip_negative)
     Kokkos::parallel_for(
@@ -247,18 +255,34 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
 template <int Dim> StepReport Simulation<Dim>::step() {
   StepReport r;
   r.step = _step;
-  if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0) {
+  {
+    auto t = _times.scope(Phase::Neighbours);
+    if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0) {
+      buildNeighbours();
+      const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
+      _p.permute(perm);
+      _source->permute(perm);
+    }
     buildNeighbours();
-    const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
-    _p.permute(perm);
-    _source->permute(perm);
   }
-  buildNeighbours();
-  _source->beginStep(_p, _search.list());
-  const double dt = chooseTimeStep();
+  double dt = 0.0;
+  {
+    auto t = _times.scope(Phase::Explicit);
+    _source->beginStep(_p, _search.list());
+    dt = chooseTimeStep();
+    explicitStep(dt);
+  }
   r.dt = dt;
-  explicitStep(dt);
-  pressureStep(dt, r);
+  {
+    auto t = _times.scope(Phase::Assembly);
+    assemblePressure(dt, r);
+  }
+  {
+    auto t = _times.scope(Phase::Solve);
+    solvePressure(r);
+  }
+  auto t = _times.scope(Phase::Update);
+  correctVelocity(dt, r);
   if (_wall_guard)
     r.wall_corrections = _wall_guard->apply(_p);
   if (_crater)
@@ -408,6 +432,7 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
 
   double last_output = -1.0;
   auto writeOutput = [&]() {
+    auto t = _times.scope(Phase::Output);
     frames.write(frame());
     const auto [ke, pe] = energies();
     std::vector<double> row = {_time, double(_step), ke, pe, _max_speed};
@@ -468,26 +493,45 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   sum.mean_cg_iterations = _step ? double(cg_total) / _step : 0.0;
   sum.frames = frames.frames();
   sum.solver_failures = _solver_failures;
+  sum.phases = _times;
   return sum;
 }
 
-double estimateMemoryBytes(const Deck& deck, long particles) {
+double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
+                           const std::array<Vec3, 2>& domain) {
   const int d = deck.dim;
-  const double pairs = latticeConstants(d, deck.largestRadius(), deck.l0).neighbours;
-  const double lap = latticeConstants(d, deck.re_laplacian, deck.l0).neighbours;
-  const double slack = 1.125; // capacity growth of the lists
-  double per = 0.0;
-  per += 3.0 * d * 8;            // position, velocity, work vector
-  per += 2 * 8 + 2 * 4;          // pressure, number density, type, surface flag
-  per += 3 * 4;                  // cell of, cell order, neighbour offsets
-  per += pairs * 4 * slack;      // neighbour indices
-  per += 4 + 4 + 8;              // PPE row map, connectivity, rhs
-  per += (lap + 1) * 12 * slack; // PPE entries and values
-  per += 5 * 8 * slack;          // CG vectors
+  const double n = double(c.total());
+  const double slack = 1.125; // capacity growth of the lists and CG vectors
+  // Neighbour pairs: a full sphere for fluid and wall particles, about 3/4 of one for dummy
+  // particles (the outer layers see nothing beyond the tank).
+  const double nb = latticeConstants(d, deck.largestRadius(), deck.l0).neighbours;
+  const double pairs = nb * (c.fluid + c.wall + 0.75 * c.dummy);
+  // PPE entries: fluid rows hold the Laplacian stencil, wall rows about half of it (their dummy
+  // neighbours carry no unknown), dummy and free-surface rows only the diagonal.
+  const double lap = latticeConstants(d, deck.re_laplacian, deck.l0).neighbours + 1.0;
+  const double nnz = c.fluid * lap + c.wall * 0.5 * lap + c.dummy;
+  double bytes = 0.0;
+  bytes += n * (3 * d * 8);         // position, velocity, work vector
+  bytes += n * (8 + 8 + 8 + 4 + 4); // pressure, number density, source, type, surface flag
+  bytes += n * (4 * 4);             // cell of, cell members, neighbour offsets, PPE row map
+  bytes += n * (4 + 8);             // PPE connectivity, right-hand side
+  bytes += n * 8 * d;               // the largest array once more while particles are permuted
+  bytes += pairs * 4 * slack;       // neighbour indices
+  bytes += nnz * 12 * slack;        // PPE column indices and values
+  bytes += n * 4 * 8 * slack;       // CG vectors r, z, p, Ap
+  if (deck.preconditioner == "jacobi" || deck.preconditioner == "polynomial")
+    bytes += n * 8 * slack * (deck.preconditioner == "polynomial" ? 2 : 1);
+  if (deck.preconditioner == "sgs")
+    bytes += nnz * 12 * slack + n * 16; // permuted copy of the matrix, colours
   if (deck.collision)
-    per += d * 8;
-  per += 2 * 3 * 8; // permutation temporaries (largest array twice)
-  return per * double(particles);
+    bytes += n * 8 * d;
+  if (deck.source_model == SourceModel::Kondo2011)
+    bytes += n * 2 * 8;
+  double cells = 1.0;
+  for (int k = 0; k < d; ++k)
+    cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));
+  bytes += cells * 8; // cell starts and fill counters
+  return bytes;
 }
 
 RunSummary runDeck(const Deck& deck, const RunOptions& options) {

@@ -103,7 +103,8 @@ struct Deck {
   double kondo_gamma = 0.1;
   double compressibility = 0.0; // alpha, 1/Pa
   bool clip_negative = true;
-  std::string preconditioner = "jacobi";
+  std::string preconditioner = "jacobi"; // jacobi, polynomial, sgs, none
+  int polynomial_degree = 2;
   double tolerance = 1e-8;
   int max_iterations = 2000;
   FailurePolicy on_failure = FailurePolicy::Stop;

@@ -1,15 +1,12 @@
 #pragma once
 // Preconditioned conjugate gradients on a Kokkos Kernels CRS matrix (spmv, dot, axpby).
+#include "mpsk/preconditioner.hpp"
 #include "mpsk/types.hpp"
-
-#include <KokkosSparse_CrsMatrix.hpp>
 
 #include <memory>
 #include <string>
 
 namespace mpsk {
-
-using CrsMatrix = KokkosSparse::CrsMatrix<double, int, DeviceType, void, int>;
 
 struct SolveResult {
   int iterations = 0;
@@ -25,10 +22,11 @@ public:
   virtual void compute(const CrsMatrix& a) = 0;
   // Solves A x = b from the initial guess in x.
   virtual SolveResult solve(const CrsMatrix& a, const Scalars& b, Scalars& x) = 0;
+  // Matrix-vector products per iteration, the preconditioner's included.
+  virtual int spmvPerIteration() const = 0;
 };
 
-// preconditioner: "jacobi" or "none"
-std::unique_ptr<PressureSolver> makeCgSolver(const std::string& preconditioner, double tolerance,
-                                             int max_iterations);
+std::unique_ptr<PressureSolver> makeCgSolver(const PreconditionerSettings& preconditioner,
+                                             double tolerance, int max_iterations);
 
 } // namespace mpsk

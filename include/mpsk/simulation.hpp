@@ -2,10 +2,12 @@
 // One semi-implicit MPS time step (MPS_SPEC.md section 2) and the run loop around it.
 #include "mpsk/deck.hpp"
 #include "mpsk/effects.hpp"
+#include "mpsk/geometry.hpp"
 #include "mpsk/lattice.hpp"
 #include "mpsk/neighbours.hpp"
 #include "mpsk/output.hpp"
 #include "mpsk/particles.hpp"
+#include "mpsk/phase_timer.hpp"
 #include "mpsk/ppe.hpp"
 #include "mpsk/pressure_solver.hpp"
 #include "mpsk/pressure_source.hpp"
@@ -43,6 +45,7 @@ struct RunSummary {
   int solver_failures = 0; // non-converged solves accepted under on_failure = "warn"
   std::optional<double> max_crater_depth, max_crater_time;
   std::string directory;
+  PhaseTimes phases; // wall time per phase over the whole run
 };
 
 struct RunOptions {
@@ -68,6 +71,9 @@ public:
   const LatticeConstants& laplacianConstants() const { return _lap; }
   const NeighbourSearch<Dim>& neighbours() const { return _search; }
   const PressurePoissonSystem<Dim>& ppe() const { return _ppe; }
+  const PressureSolver& ppeSolver() const { return *_solver; }
+  // Wall time per phase since construction or the last reset.
+  PhaseTimes& phaseTimes() { return _times; }
 
   // Rebuilds neighbours and number density at the current positions and copies a frame out.
   FrameData frame();
@@ -82,7 +88,9 @@ public:
   void buildNeighbours();
   double chooseTimeStep() const;
   void explicitStep(double dt);
-  void pressureStep(double dt, StepReport& r);
+  void assemblePressure(double dt, StepReport& r);
+  void solvePressure(StepReport& r);
+  void correctVelocity(double dt, StepReport& r);
   void checkHealth(StepReport& r);
 
 private:
@@ -105,10 +113,13 @@ private:
   double _max_speed = 0.0;
   double _speed_limit = 0.0;
   int _solver_failures = 0;
+  PhaseTimes _times;
 };
 
-// Estimated device memory of a scene in bytes (what `mpsk check` reports).
-double estimateMemoryBytes(const Deck& deck, long particles);
+// Estimated device memory of a scene in bytes (what `mpsk check` reports), from its particle
+// counts by type and its domain; tests hold it against what a run allocates.
+double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
+                           const std::array<Vec3, 2>& domain);
 
 // Runs a deck of either dimension.
 RunSummary runDeck(const Deck& deck, const RunOptions& options);

@@ -91,7 +91,8 @@ TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
   sim.buildNeighbours();
   sim.explicitStep(deck.dt);
   StepReport r;
-  sim.pressureStep(deck.dt, r);
+  sim.assemblePressure(deck.dt, r);
+  sim.solvePressure(r);
   ASSERT_TRUE(r.solve.converged);
   const int n = sim.particles().count;
   const HostCrs a(sim.ppe().matrix());
@@ -104,6 +105,43 @@ TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
   EXPECT_GT(r.solve.iterations, 1);
   EXPECT_LT(r.solve.iterations, unknowns); // CG must beat its n-step bound by far
   EXPECT_EQ(r.ppe.unconnected, 0);
+}
+
+// Every preconditioner solves the same assembled PPE to the tolerance (true residual), and the
+// stronger ones need fewer iterations than Jacobi.
+TEST(PressureSolver, PreconditionersMeetToleranceAndBeatJacobi) {
+  const Deck deck = parseDeck(tank_deck, "tank");
+  Simulation<2> sim(deck, buildParticles(deck));
+  for (int s = 0; s < 5; ++s)
+    sim.step();
+  sim.buildNeighbours();
+  sim.explicitStep(deck.dt);
+  StepReport r;
+  sim.assemblePressure(deck.dt, r);
+  const int n = sim.particles().count;
+  const HostCrs host(sim.ppe().matrix());
+  const auto b = toHost(sim.ppe().rhs(), n);
+  std::map<std::string, int> iterations;
+  for (const PreconditionerSettings m : {PreconditionerSettings{"jacobi"},
+                                         {"none"},
+                                         {"sgs"},
+                                         {"polynomial", 2},
+                                         {"polynomial", 4}}) {
+    auto solver = makeCgSolver(m, deck.tolerance, 5000);
+    solver->compute(sim.ppe().matrix());
+    Scalars x("x", n);
+    const SolveResult res = solver->solve(sim.ppe().matrix(), sim.ppe().rhs(), x);
+    const std::string name = solver->name();
+    EXPECT_TRUE(res.converged) << name;
+    EXPECT_LT(host.trueRelativeResidual(b, toHost(x, n)), 10 * deck.tolerance) << name;
+    iterations[name] = res.iterations;
+  }
+  const int jacobi = iterations["cg+jacobi"];
+  EXPECT_LT(iterations["cg+sgs"], 0.8 * jacobi);
+  EXPECT_LT(iterations["cg+polynomial(2)"], 0.8 * jacobi);
+  EXPECT_LT(iterations["cg+polynomial(4)"], iterations["cg+polynomial(2)"]);
+  for (const auto& [name, it] : iterations)
+    std::printf("%-20s %d iterations\n", name.c_str(), it);
 }
 
 // Two clusters: one touches a Dirichlet particle, the other has none (a splash droplet that is all
@@ -141,7 +179,7 @@ TEST(PressureSolver, ClusterWithoutDirichletParticleIsSolved) {
   const PpeStats stats = ppe.assemble(p, search.list(), 1e-3, source);
   EXPECT_EQ(stats.unconnected, p.count - na);
   EXPECT_EQ(stats.dirichlet, 1);
-  auto solver = makeCgSolver("jacobi", 1e-10, 5000);
+  auto solver = makeCgSolver({"jacobi"}, 1e-10, 5000);
   solver->compute(ppe.matrix());
   Scalars x("x", p.count);
   const SolveResult r = solver->solve(ppe.matrix(), ppe.rhs(), x);

@@ -1,0 +1,106 @@
+// Device memory: `mpsk check`'s estimate holds against what a run really allocates (counted by
+// Kokkos Tools callbacks) within a stated margin, and the study scene fits a 12 GB TITAN X.
+#include "mpsk/deck_parser.hpp"
+#include "mpsk/geometry.hpp"
+#include "mpsk/memory_meter.hpp"
+#include "mpsk/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+using namespace mpsk;
+
+// A small drop-impact scene (pool, drop, walled tank) with every effect that allocates.
+const char* scene3d = R"(
+[simulation]
+dim = 3
+l0 = 0.001
+dt = 1e-4
+end_time = 1.0
+[fluid]
+viscosity = 1e-3
+[effects]
+gravity = [0.0, 0.0, -9.81]
+viscosity = true
+collision = true
+surface_tension = { sigma = 0.07 }
+[operators]
+gradient = "iribe"
+[pressure]
+source = "kondo2011"
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0, 0.0]
+max = [0.012, 0.012, 0.006]
+[[geometry.fluid]]
+shape = "sphere"
+centre = [0.006, 0.006, 0.009]
+radius = 0.002
+[[geometry.tank]]
+min = [0.0, 0.0, 0.0]
+max = [0.012, 0.012, 0.012]
+)";
+
+const char* scene2d = R"(
+[simulation]
+dim = 2
+l0 = 0.005
+dt = 1e-3
+end_time = 1.0
+[effects]
+gravity = [0.0, -9.81]
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0]
+max = [0.3, 0.2]
+[[geometry.tank]]
+min = [0.0, 0.0]
+max = [0.6, 0.4]
+)";
+
+template <int Dim>
+void expectEstimateHolds(const std::string& text, const std::vector<std::string>& overrides) {
+  const Deck deck = parseDeck(text, "memory.toml", overrides);
+  const ParticleSeed seed = buildParticles(deck);
+  const double estimate = estimateMemoryBytes(deck, countParticles(seed), sceneDomain(deck, seed));
+  double peak = 0.0;
+  {
+    DeviceMemoryMeter meter;
+    Simulation<Dim> sim(deck, seed);
+    for (int s = 0; s < 3; ++s)
+      sim.step();
+    peak = meter.peakBytes();
+  }
+  std::printf("%dD, %zu particles, %s: measured %.2f MiB, estimated %.2f MiB (%.2f)\n", Dim,
+              seed.count(), deck.preconditioner.c_str(), peak / 1048576, estimate / 1048576,
+              estimate / peak);
+  // Measured 1.07-1.20 on the shipped decks: the estimate errs on the safe side, by < 30 %.
+  EXPECT_GE(estimate, peak);
+  EXPECT_LE(estimate, 1.3 * peak);
+}
+
+TEST(Memory, EstimateHoldsFor3dDropImpactScene) {
+  for (const char* m : {"jacobi", "sgs", "polynomial"})
+    expectEstimateHolds<3>(scene3d, {std::string("pressure.preconditioner=\"") + m + "\""});
+}
+
+TEST(Memory, EstimateHoldsFor2dTank) {
+  expectEstimateHolds<2>(scene2d, {});
+}
+
+TEST(Memory, StudySceneFitsTitanX) {
+  const char* dir = std::getenv("MPSK_SOURCE_DIR");
+  const Deck deck =
+      loadDeck(std::string(dir && *dir ? dir : MPSK_SOURCE_DIR) + "/inputs/droplet_impact.toml");
+  const ParticleSeed seed = buildParticles(deck);
+  const SceneCounts c = countParticles(seed);
+  const double estimate = estimateMemoryBytes(deck, c, sceneDomain(deck, seed));
+  std::printf("study scene: %ld particles, %.0f MiB estimated\n", c.total(), estimate / 1048576);
+  EXPECT_LT(estimate, 0.8 * 12e9); // the TITAN X Pascal's 12 GB, with room for the CUDA context
+}
+
+} // namespace
