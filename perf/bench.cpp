@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -57,6 +58,49 @@ double copyBandwidth(std::size_t bytes_per_array) {
   return 2.0 * 8.0 * double(n) / bestOf(10, [&]() { copyKernel(a, b); });
 }
 
+// Wall time per kernel label (Kokkos Tools callbacks, fenced: serialises the GPU, so only for
+// finding hot kernels, not for the figures of the record).
+struct KernelClock {
+  static std::map<std::string, std::pair<double, long>>& totals() {
+    static std::map<std::string, std::pair<double, long>> t;
+    return t;
+  }
+  static std::vector<std::pair<std::string, Clock::time_point>>& open() {
+    static std::vector<std::pair<std::string, Clock::time_point>> o;
+    return o;
+  }
+  static void begin(const char* name, uint32_t, uint64_t* id) {
+    Kokkos::fence();
+    *id = open().size();
+    open().emplace_back(name, Clock::now());
+  }
+  static void end(uint64_t id) {
+    Kokkos::fence();
+    auto& [name, t0] = open()[id];
+    auto& [sum, calls] = totals()[name];
+    sum += seconds(t0, Clock::now());
+    ++calls;
+  }
+  static void install() {
+    namespace kt = Kokkos::Tools::Experimental;
+    kt::set_begin_parallel_for_callback(begin);
+    kt::set_begin_parallel_reduce_callback(begin);
+    kt::set_begin_parallel_scan_callback(begin);
+    kt::set_end_parallel_for_callback(end);
+    kt::set_end_parallel_reduce_callback(end);
+    kt::set_end_parallel_scan_callback(end);
+  }
+  static void report(int steps) {
+    std::vector<std::pair<double, std::string>> rows;
+    for (const auto& [name, v] : totals())
+      rows.emplace_back(v.first, name);
+    std::sort(rows.rbegin(), rows.rend());
+    for (const auto& [t, name] : rows)
+      std::fprintf(stderr, "kernel %-50s %9.3f ms per step, %6.1f calls per step\n", name.c_str(),
+                   1e3 * t / steps, double(totals()[name].second) / steps);
+  }
+};
+
 struct Record {
   std::ostringstream s;
   bool first = true;
@@ -84,7 +128,7 @@ struct Options {
   std::vector<std::string> overrides;
   int steps = 10, warmup = 2;
   double copy_mib = 256.0;
-  bool memory_report = false;
+  bool memory_report = false, kernel_report = false;
 };
 
 template <int Dim> std::string bench(const Deck& deck, const Options& o) {
@@ -95,6 +139,8 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   for (int s = 0; s < o.warmup; ++s)
     sim.step();
   sim.phaseTimes().reset();
+  if (o.kernel_report)
+    KernelClock::install();
   long cg = 0;
   int cg_max = 0;
   const auto t0 = Clock::now();
@@ -105,6 +151,8 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   }
   Kokkos::fence();
   const double wall = seconds(t0, Clock::now());
+  if (o.kernel_report)
+    KernelClock::report(o.steps);
   const double peak_memory = meter.peakBytes();
   if (o.memory_report)
     for (const auto& [label, bytes] : meter.bytesByLabel())
@@ -192,6 +240,8 @@ int main(int argc, char* argv[]) {
     app.add_option("--label", o.label, "name of the run in the record");
     app.add_option("--copy-mib", o.copy_mib, "size of each copy-kernel array in MiB")
         ->check(CLI::PositiveNumber);
+    app.add_flag("--kernel-report", o.kernel_report,
+                 "print fenced time per kernel label (slows the run; figures then not comparable)");
     app.add_flag("--memory-report", o.memory_report, "print live device memory per label");
     try {
       app.parse(argc, argv);

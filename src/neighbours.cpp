@@ -146,17 +146,56 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
     for (int d = 0; d < Dim; ++d)
       c[d] = math::min(grid.coord(x(i, d), d), grid.n[d] - 1);
   };
-  Kokkos::parallel_for(
-      "mpsk::Neighbours::countPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
-        int c[Dim];
-        cellCoords(i, c);
-        int count = 0;
-        grid.forEachNearby(c, cell_start, members, [&](int j) {
-          if (j != i && separation<Dim>(x, i, j).norm2() < cut2)
-            ++count;
-        });
-        offsets(i) = count;
-      });
+  // One pass into fixed-capacity rows; a particle with more neighbours than the capacity only
+  // counts them, and the build then falls back to counting first and filling second.
+  int max_count = _capacity + 1;
+  if (_capacity > 0) {
+    const long slots = long(n) * _capacity;
+    if (long(_scratch.extent(0)) < slots)
+      _scratch =
+          Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::scratch"),
+                  slots + slots / 8);
+    auto scratch = _scratch;
+    const int cap = _capacity;
+    max_count = 0;
+    Kokkos::parallel_reduce(
+        "mpsk::Neighbours::gatherPairs", Policy(0, n),
+        KOKKOS_LAMBDA(int i, int& most) {
+          int c[Dim];
+          cellCoords(i, c);
+          const long base = long(i) * cap;
+          int count = 0;
+          grid.forEachNearby(c, cell_start, members, [&](int j) {
+            if (j != i && separation<Dim>(x, i, j).norm2() < cut2) {
+              if (count < cap)
+                scratch(base + count) = j;
+              ++count;
+            }
+          });
+          offsets(i) = count;
+          most = math::max(most, count);
+        },
+        Kokkos::Max<int>(max_count));
+  } else {
+    Kokkos::parallel_reduce(
+        "mpsk::Neighbours::countPairs", Policy(0, n),
+        KOKKOS_LAMBDA(int i, int& most) {
+          int c[Dim];
+          cellCoords(i, c);
+          int count = 0;
+          grid.forEachNearby(c, cell_start, members, [&](int j) {
+            if (j != i && separation<Dim>(x, i, j).norm2() < cut2)
+              ++count;
+          });
+          offsets(i) = count;
+          most = math::max(most, count);
+        },
+        Kokkos::Max<int>(max_count));
+  }
+  const bool gathered = _capacity > 0 && max_count <= _capacity;
+  // Room for a quarter more neighbours than the most seen: compression between builds.
+  if (!gathered)
+    _capacity = max_count + max_count / 4 + 4;
   int pairs = 0;
   Kokkos::parallel_scan(
       "mpsk::Neighbours::pairOffsets", Policy(0, n + 1),
@@ -172,16 +211,27 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
         Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::indices"),
                 pairs + pairs / 8);
   auto indices = _list.indices;
-  Kokkos::parallel_for(
-      "mpsk::Neighbours::fillPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
-        int c[Dim];
-        cellCoords(i, c);
-        int k = offsets(i);
-        grid.forEachNearby(c, cell_start, members, [&](int j) {
-          if (j != i && separation<Dim>(x, i, j).norm2() < cut2)
-            indices(k++) = j;
+  if (gathered) {
+    auto scratch = _scratch;
+    const int cap = _capacity;
+    Kokkos::parallel_for(
+        "mpsk::Neighbours::compactPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
+          const long base = long(i) * cap;
+          for (int k = offsets(i); k < offsets(i + 1); ++k)
+            indices(k) = scratch(base + k - offsets(i));
         });
-      });
+  } else {
+    Kokkos::parallel_for(
+        "mpsk::Neighbours::fillPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
+          int c[Dim];
+          cellCoords(i, c);
+          int k = offsets(i);
+          grid.forEachNearby(c, cell_start, members, [&](int j) {
+            if (j != i && separation<Dim>(x, i, j).norm2() < cut2)
+              indices(k++) = j;
+          });
+        });
+  }
   _list.particles = n;
   _list.pairs = pairs;
   return -1;

@@ -517,8 +517,9 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   bytes += n * (4 + 8);             // PPE connectivity, right-hand side
   bytes += n * 8 * d;               // the largest array once more while particles are permuted
   bytes += pairs * 4 * slack;       // neighbour indices
-  bytes += nnz * 12 * slack;        // PPE column indices and values
-  bytes += n * 4 * 8 * slack;       // CG vectors r, z, p, Ap
+  bytes += n * (1.25 * nb + 4) * 4 * slack; // fixed-capacity rows of the one-pass pair search
+  bytes += nnz * 12 * slack;                // PPE column indices and values
+  bytes += n * 4 * 8 * slack;               // CG vectors r, z, p, Ap
   if (deck.preconditioner == "jacobi" || deck.preconditioner == "polynomial")
     bytes += n * 8 * slack * (deck.preconditioner == "polynomial" ? 2 : 1);
   if (deck.preconditioner == "sgs")

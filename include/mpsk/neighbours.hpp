@@ -1,5 +1,7 @@
 #pragma once
-// Cell binning (count, scan, fill) and CRS neighbour lists, rebuilt every step: O(N).
+// Cell binning (count, scan, fill) and CRS neighbour lists, rebuilt every step: O(N). The pair
+// search runs once per build: candidates go to a fixed-capacity scratch row per particle and are
+// compacted to CRS; the capacity comes from the previous build (two passes when it overflows).
 #include "mpsk/types.hpp"
 
 namespace mpsk {
@@ -37,6 +39,8 @@ private:
   Indices _cell_start;     // CRS offsets into _cell_particles
   Indices _cell_fill;      // scratch cursor per cell
   Indices _cell_particles; // particles grouped by cell
+  Indices _scratch;        // `_capacity` neighbour slots per particle
+  int _capacity = 0;       // 0 until the first build has counted
   NeighbourList _list;
 };
 
