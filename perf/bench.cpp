@@ -134,6 +134,9 @@ struct Options {
 template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   const ParticleSeed seed = buildParticles(deck);
   const SceneCounts counts = countParticles(seed);
+  // The roof is measured before and after the scene and the better kept: a shared machine's
+  // neighbour would otherwise lower it for one measurement and flatter every ratio.
+  const double copy_before = copyBandwidth(std::size_t(o.copy_mib * 1024 * 1024));
   DeviceMemoryMeter meter;
   Simulation<Dim> sim(deck, seed);
   for (int s = 0; s < o.warmup; ++s)
@@ -168,7 +171,8 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   Kokkos::deep_copy(x, 1.0);
   const double spmv_s = bestOf(20, [&]() { KokkosSparse::spmv("N", 1.0, a, x, 0.0, y); });
   const double spmv_bytes = 12.0 * nnz + 4.0 * (rows + 1) + 16.0 * rows;
-  const double copy_bw = copyBandwidth(std::size_t(o.copy_mib * 1024 * 1024));
+  const double copy_bw =
+      std::max(copy_before, copyBandwidth(std::size_t(o.copy_mib * 1024 * 1024)));
 
   // Bytes each phase must move per step (perf/README.md derives them).
   const double n = counts.total(), d = Dim, pairs = sim.neighbours().list().pairs;

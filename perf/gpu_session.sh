@@ -5,6 +5,7 @@
 #                               comparison, the run summary of hydrostatic_3d
 #   perf/gpu_session.sh bench   perf/run_benchmarks.py --backend cuda (OPTIONS after the word)
 #   perf/gpu_session.sh study   the drop-impact scene at full resolution (Table 1), to 40 ms
+#   perf/gpu_session.sh all     tests, study and a short bench in one call (< 600 s)
 # Results land in $OUT.
 set -u
 OUT=${OUT:-/tmp/mpsk-gpu}
@@ -31,15 +32,26 @@ tests)
   echo "== hydrostatic_2d frame (compare with OpenMP)"
   "$B/mpsk" run inputs/hydrostatic_2d.toml -o "$OUT/h2d" --set output.interval=1.0 \
     --set output.progress_interval=0 | tail -2
-  rm -f "$OUT/h2d/frame_000000.h5" "$OUT"/h2d/*.csv
+  rm -f "$OUT/h2d/frame_000000.h5" "$OUT"/h2d/*.csv "$OUT"/h2d/*.xdmf
   ;;
 bench)
   python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" --out "$OUT" "$@"
   ;;
 study)
-  timeout 560 "$B/mpsk" run inputs/droplet_impact.toml -o /tmp/df --set simulation.end_time=0.04 \
+  timeout "${STUDY_SECONDS:-560}" "$B/mpsk" run inputs/droplet_impact.toml -o /tmp/df --set simulation.end_time=0.04 \
     --set output.interval=0.002 --set output.progress_interval=30 "$@"
   echo "exit $?"
-  for f in crater.csv timeseries.csv probes.csv; do cp /tmp/df/$f "$OUT/full_$f"; done
+  tail -4 /tmp/df/timeseries.csv
+  for f in crater.csv timeseries.csv; do cp /tmp/df/$f "$OUT/full_$f"; done
+  ;;
+all)
+  start=$SECONDS
+  bash "$0" tests
+  STUDY_SECONDS=240 bash "$0" study
+  left=$((570 - (SECONDS - start)))
+  echo "== bench ($left s left)"
+  timeout $left python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" \
+    --out "$OUT" --steps 5 "$@"
+  rm -f "$OUT/results.csv"
   ;;
 esac

@@ -24,9 +24,7 @@ HYDROSTATIC_L0 = {
 
 
 def scenes(args):
-    h3d = os.path.join(ROOT, "inputs", "hydrostatic_3d.toml")
-    for l0 in HYDROSTATIC_L0[args.backend]:
-        yield f"hydrostatic_3d_l0={l0:g}", h3d, [f"simulation.l0={l0}"]
+    # The drop-impact scenes first: the preconditioner comparison matters most when time is short.
     coarse = os.path.join(ROOT, "inputs", "droplet_impact_coarse.toml")
     full = os.path.join(ROOT, "inputs", "droplet_impact.toml")
     for m in args.preconditioners:
@@ -34,6 +32,9 @@ def scenes(args):
         yield f"droplet_coarse_{m}", coarse, over
         if args.backend == "cuda" or args.full:
             yield f"droplet_full_{m}", full, over
+    h3d = os.path.join(ROOT, "inputs", "hydrostatic_3d.toml")
+    for l0 in HYDROSTATIC_L0[args.backend]:
+        yield f"hydrostatic_3d_l0={l0:g}", h3d, [f"simulation.l0={l0}"]
 
 
 def run_one(args, label, deck, overrides, threads):
@@ -114,8 +115,8 @@ def main():
             rec = run_one(args, label, deck, over, t)
             if rec:
                 records.append(rec)
-    with open(os.path.join(out, "results.json"), "w") as f:
-        json.dump(records, f, indent=1)
+                with open(os.path.join(out, "results.json"), "w") as f:
+                    json.dump(records, f, indent=1)
     rows = [flatten(r) for r in records]
     if rows:
         with open(os.path.join(out, "results.csv"), "w", newline="") as f:

@@ -61,3 +61,15 @@ foreach(deck ${bad_decks})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.cmake)
   set_tests_properties(deck.bad.${name} PROPERTIES LABELS "deck")
 endforeach()
+
+# The benchmark driver's record is self-consistent (phases add up, floors bound the phases, the
+# memory estimate covers the allocation); no timing is asserted.
+if(MPSK_ENABLE_BENCHMARKS)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME perf.bench_record
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/perf/check_bench_record.py
+                     $<TARGET_FILE:mpsk_bench> ${PROJECT_SOURCE_DIR}/inputs/hydrostatic_3d.toml)
+    set_tests_properties(perf.bench_record PROPERTIES LABELS "perf" ENVIRONMENT "OMP_NUM_THREADS=2")
+  endif()
+endif()

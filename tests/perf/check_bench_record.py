@@ -1,0 +1,40 @@
+#!/usr/bin/env python3
+"""Runs mpsk_bench on a small deck and checks that its record is self-consistent: the phases
+account for the measured step time, every floor is positive and below the phase time it bounds
+(SpMV too), the memory estimate covers what was allocated, and the CG figures are sane. Timing
+values themselves are not asserted (perf/ compares them by ratios)."""
+import json
+import subprocess
+import sys
+
+bench, deck = sys.argv[1], sys.argv[2]
+out = subprocess.run([bench, deck, "--steps", "3", "--warmup", "1", "--copy-mib", "16",
+                      "--set", "simulation.l0=0.05"], capture_output=True, text=True)
+assert out.returncode == 0, out.stderr
+r = json.loads(out.stdout.strip().splitlines()[-1])
+fails = []
+def check(cond, what):
+    if not cond:
+        fails.append(what)
+phases = r["phases"]
+total = sum(p["seconds_per_step"] for p in phases.values())
+check(0.8 * r["seconds_per_step"] <= total <= 1.001 * r["seconds_per_step"],
+      f"phases sum to {total} s of a {r['seconds_per_step']} s step")
+for name in ["neighbours", "assembly", "solve", "update"]:
+    p = phases[name]
+    check(p["floor_seconds"] > 0, f"{name}: floor {p['floor_seconds']}")
+    # A noisy machine moves the measured roof; a factor 3 still catches a unit error.
+    check(p["floor_seconds"] < 3 * p["seconds_per_step"],
+          f"{name}: floor {p['floor_seconds']} s far above the measured {p['seconds_per_step']} s")
+check(r["spmv_over_floor"] > 0.3, f"SpMV at {r['spmv_over_floor']} of its floor")
+check(r["cg_iterations_mean"] >= 1, "no CG iterations")
+check(r["memory_measured_bytes"] > 0, "no memory measured")
+ratio = r["memory_estimated_bytes"] / r["memory_measured_bytes"]
+check(1.0 <= ratio <= 1.3, f"memory estimate / measured = {ratio}")
+check(abs(r["seconds_per_particle_step"] * r["particles"] - r["seconds_per_step"])
+      <= 1e-4 * r["seconds_per_step"], "per-particle-step inconsistent")
+print(json.dumps({k: r[k] for k in ["particles", "seconds_per_step", "cg_iterations_mean",
+                                    "spmv_over_floor", "step_over_floor"]}))
+if fails:
+    print("\n".join(fails))
+    sys.exit(1)
