@@ -47,8 +47,8 @@ study)
 all)
   start=$SECONDS
   bash "$0" tests
-  STUDY_SECONDS=240 bash "$0" study
-  left=$((570 - (SECONDS - start)))
+  STUDY_SECONDS=200 bash "$0" study
+  left=$((470 - (SECONDS - start)))
   echo "== bench ($left s left)"
   timeout $left python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" \
     --out "$OUT" --steps 5 "$@"

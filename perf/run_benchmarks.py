@@ -68,15 +68,19 @@ def flatten(rec):
 
 
 def table(records):
-    head = ("| run | thr | particles | ms/step | ns/particle-step | CG it | "
+    head = ("| run | thr | particles | ms/step | ns/particle-step | CG it | non-CG ns/particle-step | "
+            "CG ns/particle-iteration | "
             + " | ".join(PHASES) + " | step/floor | SpMV GB/s | copy GB/s | SpMV/floor | memory MiB (est.) |")
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in records:
         shares = " | ".join(f"{100 * r['phases'][p]['share']:.0f}%" for p in PHASES)
+        solve = r["phases"]["solve"]["seconds_per_step"]
+        rest = (r["seconds_per_step"] - solve) / r["particles"]
+        per_it = solve / max(r["cg_iterations_mean"], 1.0) / r["particles"]
         lines.append(
             f"| {r['label']} | {r['threads']} | {r['particles']:.0f} | "
             f"{1e3 * r['seconds_per_step']:.2f} | {1e9 * r['seconds_per_particle_step']:.1f} | "
-            f"{r['cg_iterations_mean']:.0f} | {shares} | {r['step_over_floor']:.1f} | "
+            f"{r['cg_iterations_mean']:.0f} | {1e9 * rest:.0f} | {1e9 * per_it:.1f} | {shares} | {r['step_over_floor']:.1f} | "
             f"{r['spmv_bandwidth'] / 1e9:.0f} | {r['copy_bandwidth'] / 1e9:.0f} | "
             f"{r['spmv_over_floor']:.2f} | {r['memory_measured_bytes'] / 2**20:.0f} "
             f"({r['memory_estimated_bytes'] / 2**20:.0f}) |")
