@@ -1,0 +1,15 @@
+# The deck fuzzer builds on its own with clang (libFuzzer), from the parser's sources alone: the
+# parser never touches Kokkos, so no Kokkos build for clang is needed.
+#   cmake -S tests/fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build/fuzz
+cmake_minimum_required(VERSION 3.16)
+project(mpsk_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(tomlplusplus REQUIRED)
+set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+add_executable(mpsk_deck_fuzzer deck_fuzzer.cpp ${root}/src/deck_parser.cpp)
+target_include_directories(mpsk_deck_fuzzer PRIVATE ${root}/include)
+target_link_libraries(mpsk_deck_fuzzer PRIVATE tomlplusplus::tomlplusplus)
+target_compile_options(mpsk_deck_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
+                                                -fno-sanitize-recover=undefined)
+target_link_options(mpsk_deck_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
