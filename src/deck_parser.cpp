@@ -404,7 +404,8 @@ void readPressure(Section s, Deck& d) {
   d.compressibility =
       s.real("compressibility", 0.0, 0.0, 1e-3, false, "the compressibility alpha in 1/Pa, >= 0");
   d.clip_negative = s.boolean("clip_negative", true);
-  d.preconditioner = s.choice("preconditioner", "jacobi", {"jacobi", "polynomial", "sgs", "none"});
+  d.preconditioner =
+      s.choice("preconditioner", "polynomial", {"jacobi", "polynomial", "sgs", "none"});
   d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
   if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
     s.fail("polynomial_degree", s.node("polynomial_degree"),
@@ -438,6 +439,10 @@ void readOutput(Section s, Deck& d) {
   }
   d.progress_interval = s.real("progress_interval", 5.0, 0.0, 1e6, false,
                                "wall-clock seconds between progress lines, >= 0 (0: off)");
+  // One checkpoint.h5, replaced atomically: a killed run restarts from the latest.
+  d.checkpoint_interval =
+      s.real("checkpoint_interval", d.output_interval, 0.0, 1e9, false,
+             "the simulated time between checkpoints in seconds, >= 0 (0: none)");
   s.finish();
 }
 
@@ -586,6 +591,8 @@ Deck parseDeck(const std::string& text, const std::string& source,
 
   Deck d;
   d.source = source;
+  d.text = text;
+  d.overrides = overrides;
   const DeckText lines(text);
   Section top(&root, "", d.source, &lines);
   readSimulation(top.sub("simulation"), d);

@@ -1,4 +1,5 @@
 // mpsk command line: run, check, --version. Kokkos consumes its --kokkos-* flags first.
+#include "mpsk/checkpoint.hpp"
 #include "mpsk/deck_parser.hpp"
 #include "mpsk/errors.hpp"
 #include "mpsk/geometry.hpp"
@@ -12,8 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -111,10 +114,13 @@ int check(const Deck& deck) {
   return ExitOk;
 }
 
-int run(const Deck& deck, const std::string& out_dir) {
+int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart) {
   RunOptions options;
   options.output_directory = out_dir;
-  const RunSummary s = runDeck(deck, options);
+  // SIGINT/SIGTERM finish the step, write a checkpoint and stop (exit code 8).
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  const RunSummary s = restart ? restartRun(deck, *restart, options) : runDeck(deck, options);
   std::printf("mpsk: done: %d steps to t = %.6g s in %.2f s wall (%.3g s per particle-step), CG "
               "iterations mean %.1f max %d, %d frames in %s\n",
               s.steps, s.time, s.wall_seconds, s.seconds_per_particle_step, s.mean_cg_iterations,
@@ -148,11 +154,18 @@ int main(int argc, char* argv[]) {
     CLI::App app{"mpsk: incompressible free-surface flow by the MPS method, on Kokkos"};
     app.set_version_flag("--version", versionText());
     app.require_subcommand(1);
-    std::string deck_path, out_dir;
+    std::string deck_path, out_dir, restart_path;
     std::vector<std::string> overrides;
     auto* run_cmd = app.add_subcommand("run", "run a deck and write frames and time series");
-    run_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
-    run_cmd->add_option("-o,--output", out_dir, "output directory (overrides output.directory)");
+    auto* deck_opt = run_cmd->add_option("deck", deck_path, "input deck (TOML)");
+    run_cmd->add_option("-o,--output", out_dir,
+                        "output directory (overrides output.directory; with --restart: the "
+                        "checkpoint's directory)");
+    run_cmd
+        ->add_option("--restart", restart_path,
+                     "continue the run saved in a checkpoint.h5 (its deck; --set may change "
+                     "e.g. simulation.end_time)")
+        ->excludes(deck_opt);
     run_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
     auto* check_cmd = app.add_subcommand("check", "validate a deck and print what a run would be");
     check_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
@@ -166,8 +179,26 @@ int main(int argc, char* argv[]) {
       return code;
     }
     try {
-      const Deck deck = loadDeck(deck_path, overrides);
-      code = run_cmd->parsed() ? run(deck, out_dir) : check(deck);
+      if (run_cmd->parsed() && restart_path.empty() && deck_path.empty())
+        throw CLI::RequiredError("deck (or --restart FILE)");
+    } catch (const CLI::ParseError& e) {
+      const int status = app.exit(e);
+      Kokkos::finalize();
+      return status == 0 ? ExitOk : ExitUsage;
+    }
+    try {
+      if (!restart_path.empty()) {
+        const Checkpoint c = readCheckpoint(restart_path);
+        std::vector<std::string> all = c.overrides;
+        all.insert(all.end(), overrides.begin(), overrides.end());
+        const Deck deck = parseDeck(c.deck_text, c.deck_source, all);
+        const std::string dir =
+            out_dir.empty() ? std::filesystem::path(restart_path).parent_path().string() : out_dir;
+        code = run(deck, dir.empty() ? "." : dir, &c);
+      } else {
+        const Deck deck = loadDeck(deck_path, overrides);
+        code = run_cmd->parsed() ? run(deck, out_dir, nullptr) : check(deck);
+      }
     } catch (const DeckError& e) {
       std::fprintf(stderr, "mpsk: error: %s\n", e.what());
       code = ExitDeck;

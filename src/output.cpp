@@ -1,8 +1,12 @@
 #include "mpsk/output.hpp"
 
+#include "mpsk/checkpoint.hpp"
+
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -170,14 +174,39 @@ FrameData readFrameHdf5(const std::string& path, const std::vector<std::string>&
   return f;
 }
 
-FrameSeries::FrameSeries(std::string directory) : _dir(std::move(directory)) {
+FrameSeries::FrameSeries(std::string directory, const Resume* resume) : _dir(std::move(directory)) {
   ensureDirectory(_dir);
+  if (resume) {
+    // A restart keeps the frames up to its checkpoint and rewrites any written after it.
+    for (std::size_t k = 0; k < resume->times.size(); ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06zu.h5", k);
+      _entries.push_back({name, resume->times[k], std::size_t(resume->counts[k]), resume->extras});
+    }
+    for (const auto& entry : fs::directory_iterator(_dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".h5" &&
+          std::atoi(name.c_str() + 6) >= frames())
+        fs::remove(entry.path());
+    }
+    return;
+  }
   // Frames of an earlier run in the same directory would mix with this run's in a file browser.
   for (const auto& entry : fs::directory_iterator(_dir)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".h5")
       fs::remove(entry.path());
   }
+}
+
+FrameSeries::Resume FrameSeries::resumeState() const {
+  Resume r;
+  for (const auto& e : _entries) {
+    r.times.push_back(e.time);
+    r.counts.push_back(double(e.count));
+    r.extras = e.extras;
+  }
+  return r;
 }
 
 std::string FrameSeries::write(const FrameData& f) {
@@ -231,8 +260,14 @@ void FrameSeries::writeXdmf(int dim) const {
   writeTextAtomically((fs::path(_dir) / "series.xdmf").string(), x.str());
 }
 
-CsvSeries::CsvSeries(const std::string& path, const std::vector<std::string>& columns)
+CsvSeries::CsvSeries(const std::string& path, const std::vector<std::string>& columns, bool append)
     : _columns(columns.size()), _path(path) {
+  if (append && fs::exists(path) && fs::file_size(path) > 0) {
+    _file = std::fopen(path.c_str(), "a");
+    if (!_file)
+      throw OutputError("cannot append to " + path);
+    return;
+  }
   _file = std::fopen(path.c_str(), "w");
   if (!_file)
     throw OutputError("cannot create " + path);
@@ -259,6 +294,140 @@ void CsvSeries::row(const std::vector<double>& values) {
 void CsvSeries::flush() {
   if (std::fflush(_file) != 0)
     throw OutputError("cannot write " + _path);
+}
+
+namespace {
+
+constexpr int checkpoint_version = 1;
+
+std::string join(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& i : items)
+    s += i + '\n';
+  return s;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (std::size_t end; (end = s.find('\n', start)) != std::string::npos; start = end + 1)
+    items.push_back(s.substr(start, end - start));
+  return items;
+}
+
+void writeText(hid_t file, const char* name, const std::string& text) {
+  writeDataset(file, name, H5T_NATIVE_CHAR, text.data(), text.size(), 1);
+}
+
+std::string readText(hid_t file, const char* name) {
+  const auto chars = readDataset<char>(file, name, H5T_NATIVE_CHAR);
+  return std::string(chars.begin(), chars.end());
+}
+
+} // namespace
+
+double Checkpoint::scalar(const std::string& name) const {
+  const auto it = scalars.find(name);
+  if (it == scalars.end())
+    throw OutputError("checkpoint has no value '" + name + "'");
+  return it->second;
+}
+
+const std::vector<double>& Checkpoint::array(const std::string& name) const {
+  const auto it = arrays.find(name);
+  if (it == arrays.end())
+    throw OutputError("checkpoint has no array '" + name + "'");
+  return it->second;
+}
+
+void writeCheckpoint(const std::string& path, const Checkpoint& c) {
+  const std::string tmp = path + ".tmp";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0)
+    throw OutputError("HDF5: cannot create " + tmp);
+  try {
+    writeAttribute(file, "mpsk_checkpoint_version", H5T_NATIVE_INT, checkpoint_version);
+    writeAttribute(file, "dim", H5T_NATIVE_INT, c.dim);
+    writeText(file, "deck_text", c.deck_text);
+    writeText(file, "deck_source", c.deck_source);
+    writeText(file, "overrides", join(c.overrides));
+    std::vector<std::string> names;
+    std::vector<double> values;
+    for (const auto& [k, v] : c.scalars) {
+      names.push_back(k);
+      values.push_back(v);
+    }
+    writeText(file, "scalar_names", join(names));
+    writeDataset(file, "scalar_values", H5T_NATIVE_DOUBLE, values.data(), values.size(), 1);
+    names.clear();
+    for (const auto& [k, v] : c.arrays) {
+      names.push_back(k);
+      writeDataset(file, ("array_" + k).c_str(), H5T_NATIVE_DOUBLE, v.data(), v.size(), 1);
+    }
+    writeText(file, "array_names", join(names));
+  } catch (...) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw;
+  }
+  check(H5Fclose(file), "cannot close " + tmp);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec)
+    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+Checkpoint readCheckpoint(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0)
+    throw OutputError("cannot open checkpoint " + path);
+  Checkpoint c;
+  try {
+    const int version = readAttribute<int>(file, "mpsk_checkpoint_version", H5T_NATIVE_INT);
+    if (version != checkpoint_version)
+      throw OutputError(path + ": checkpoint version " + std::to_string(version) +
+                        ", this mpsk reads version " + std::to_string(checkpoint_version));
+    c.dim = readAttribute<int>(file, "dim", H5T_NATIVE_INT);
+    c.deck_text = readText(file, "deck_text");
+    c.deck_source = readText(file, "deck_source");
+    c.overrides = split(readText(file, "overrides"));
+    const auto names = split(readText(file, "scalar_names"));
+    const auto values = readDataset<double>(file, "scalar_values", H5T_NATIVE_DOUBLE);
+    if (names.size() != values.size())
+      throw OutputError(path + ": scalar names and values differ in number");
+    for (std::size_t i = 0; i < names.size(); ++i)
+      c.scalars[names[i]] = values[i];
+    for (const auto& k : split(readText(file, "array_names")))
+      c.arrays[k] = readDataset<double>(file, ("array_" + k).c_str(), H5T_NATIVE_DOUBLE);
+  } catch (const OutputError& e) {
+    H5Fclose(file);
+    throw OutputError(std::string(e.what()) + " (reading " + path + ")");
+  }
+  H5Fclose(file);
+  return c;
+}
+
+void truncateCsv(const std::string& path, int step_column, double last_step) {
+  std::ifstream in(path);
+  if (!in)
+    return;
+  std::string header, line, kept;
+  std::getline(in, header);
+  while (std::getline(in, line)) {
+    std::size_t pos = 0;
+    for (int c = 0; c < step_column && pos != std::string::npos; ++c)
+      pos = line.find(',', pos) == std::string::npos ? std::string::npos : line.find(',', pos) + 1;
+    if (pos == std::string::npos)
+      continue; // a row cut short by a kill
+    const double step = std::strtod(line.c_str() + pos, nullptr);
+    if (step <= last_step &&
+        std::count(line.begin(), line.end(), ',') == std::count(header.begin(), header.end(), ','))
+      kept += line + '\n';
+  }
+  in.close();
+  writeTextAtomically(path, header + '\n' + kept);
 }
 
 } // namespace mpsk

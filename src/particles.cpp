@@ -52,6 +52,53 @@ template <class V> V permutedView(const V& src, const Indices& perm) {
 }
 } // namespace detail
 
+namespace detail {
+
+template <class V> std::vector<double> hostCopyOf(const V& v, int n, int width) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  std::vector<double> out(std::size_t(n) * width);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < width; ++d)
+      out[std::size_t(i) * width + d] = double(h.access(i, d));
+  return out;
+}
+
+template <class V> void deviceCopyOf(const std::vector<double>& in, const V& v, int width) {
+  auto h = Kokkos::create_mirror_view(v);
+  const std::size_t n = in.size() / width;
+  if (n > v.extent(0))
+    throw std::invalid_argument("deviceCopy: more values than the view holds");
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < width; ++d)
+      h.access(i, d) = static_cast<typename V::non_const_value_type>(in[i * width + d]);
+  Kokkos::deep_copy(v, h);
+}
+
+} // namespace detail
+
+std::vector<double> hostCopy(const Scalars& v, int n) {
+  return detail::hostCopyOf(v, n, 1);
+}
+std::vector<double> hostCopy(const Indices& v, int n) {
+  return detail::hostCopyOf(v, n, 1);
+}
+template <int Dim> std::vector<double> hostCopy(const Vectors<Dim>& v, int n) {
+  return detail::hostCopyOf(v, n, Dim);
+}
+void deviceCopy(const std::vector<double>& h, const Scalars& v) {
+  detail::deviceCopyOf(h, v, 1);
+}
+void deviceCopy(const std::vector<double>& h, const Indices& v) {
+  detail::deviceCopyOf(h, v, 1);
+}
+template <int Dim> void deviceCopy(const std::vector<double>& h, const Vectors<Dim>& v) {
+  detail::deviceCopyOf(h, v, Dim);
+}
+template std::vector<double> hostCopy<2>(const Vectors<2>&, int);
+template std::vector<double> hostCopy<3>(const Vectors<3>&, int);
+template void deviceCopy<2>(const std::vector<double>&, const Vectors<2>&);
+template void deviceCopy<3>(const std::vector<double>&, const Vectors<3>&);
+
 Scalars permuted(const Scalars& src, const Indices& perm) {
   return detail::permutedView(src, perm);
 }

@@ -48,6 +48,24 @@ void KondoSource::permute(const Indices& perm) {
   _n_km1 = permuted(_n_km1, perm);
 }
 
+void KondoSource::save(Checkpoint& c, int count) const {
+  c.scalars["kondo_first"] = _first ? 1.0 : 0.0;
+  if (!_first) {
+    c.arrays["kondo_n_k"] = hostCopy(_n_k, count);
+    c.arrays["kondo_n_km1"] = hostCopy(_n_km1, count);
+  }
+}
+
+void KondoSource::restore(const Checkpoint& c, int count) {
+  _first = c.scalar("kondo_first") != 0.0;
+  if (_first)
+    return;
+  _n_k = Scalars("mpsk::KondoSource::n_k", count);
+  _n_km1 = Scalars("mpsk::KondoSource::n_km1", count);
+  deviceCopy(c.array("kondo_n_k"), _n_k);
+  deviceCopy(c.array("kondo_n_km1"), _n_km1);
+}
+
 std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd) {
   if (deck.source_model == SourceModel::Kondo2011)
     return std::make_unique<KondoSource>(deck.kondo_beta, deck.kondo_gamma, nd, deck.l0);

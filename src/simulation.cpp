@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace mpsk {
@@ -328,6 +330,54 @@ template <int Dim> std::optional<double> Simulation<Dim>::surfaceEnergy() const 
   return _surface_tension->surfaceEnergy(_p, _search.list());
 }
 
+template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
+  const int n = _p.count;
+  c.dim = Dim;
+  c.deck_text = _deck.text;
+  c.deck_source = _deck.source;
+  c.overrides = _deck.overrides;
+  c.arrays["position"] = hostCopy(_p.position, n);
+  c.arrays["velocity"] = hostCopy(_p.velocity, n);
+  c.arrays["pressure"] = hostCopy(_p.pressure, n);
+  c.arrays["number_density"] = hostCopy(_p.number_density, n);
+  c.arrays["type"] = hostCopy(_p.type, n);
+  c.arrays["free_surface"] = hostCopy(_p.free_surface, n);
+  // The binning domain, so that a restart bins (and sums neighbours) in the same order.
+  std::vector<double> domain(6, 0.0);
+  for (int d = 0; d < Dim; ++d) {
+    domain[d] = _search.domain().lo[d];
+    domain[3 + d] = _search.domain().hi[d];
+  }
+  c.arrays["domain"] = domain;
+  c.scalars["particles"] = n;
+  c.scalars["step"] = _step;
+  c.scalars["time"] = _time;
+  c.scalars["max_speed"] = _max_speed;
+  c.scalars["speed_limit"] = _speed_limit;
+  c.scalars["solver_failures"] = _solver_failures;
+  _source->save(c, n);
+}
+
+template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& c) {
+  const int n = _p.count;
+  if (c.dim != Dim || int(c.scalar("particles")) != n)
+    throw OutputError("checkpoint holds " + std::to_string(int(c.scalar("particles"))) +
+                      " particles in " + std::to_string(c.dim) + "D, the scene " +
+                      std::to_string(n) + " in " + std::to_string(Dim) + "D");
+  deviceCopy(c.array("position"), _p.position);
+  deviceCopy(c.array("velocity"), _p.velocity);
+  deviceCopy(c.array("pressure"), _p.pressure);
+  deviceCopy(c.array("number_density"), _p.number_density);
+  deviceCopy(c.array("type"), _p.type);
+  deviceCopy(c.array("free_surface"), _p.free_surface);
+  _step = int(c.scalar("step"));
+  _time = c.scalar("time");
+  _max_speed = c.scalar("max_speed");
+  _speed_limit = c.scalar("speed_limit");
+  _solver_failures = int(c.scalar("solver_failures"));
+  _source->restore(c, n);
+}
+
 template <int Dim> FrameData Simulation<Dim>::frame() {
   buildNeighbours();
   numberDensity(_p, _search.list(), Weight(_nd.re, _deck.l0), _p.number_density);
@@ -371,6 +421,8 @@ template <int Dim> FrameData Simulation<Dim>::frame() {
 
 namespace detail {
 
+volatile std::sig_atomic_t stop_signal = 0;
+
 struct Progress {
   using Clock = std::chrono::steady_clock;
   Clock::time_point start = Clock::now(), last = start;
@@ -401,9 +453,20 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   RunSummary sum;
   sum.directory =
       options.output_directory.empty() ? _deck.output_directory : options.output_directory;
-  FrameSeries frames(sum.directory);
   namespace fs = std::filesystem;
   auto csvPath = [&](const char* name) { return (fs::path(sum.directory) / name).string(); };
+  const Checkpoint* restart = options.restart;
+  std::optional<FrameSeries::Resume> resume;
+  if (restart) {
+    ensureDirectory(sum.directory);
+    resume = FrameSeries::Resume{restart->array("frame_times"), restart->array("frame_counts"),
+                                 _deck.extra_fields};
+    // Rows written after the checkpoint (a run killed later) are dropped, then appended anew.
+    truncateCsv(csvPath("timeseries.csv"), 0, _step - 1);
+    truncateCsv(csvPath("probes.csv"), 1, _step);
+    truncateCsv(csvPath("crater.csv"), 1, _step);
+  }
+  FrameSeries frames(sum.directory, restart ? &*resume : nullptr);
   const bool iribe = _deck.gradient == GradientModel::Iribe;
   std::vector<std::string> step_columns = {"step",
                                            "time",
@@ -416,21 +479,44 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
                                            "max_speed"};
   if (iribe)
     step_columns.push_back("gradient_fallbacks");
-  CsvSeries steps(csvPath("timeseries.csv"), step_columns);
+  CsvSeries steps(csvPath("timeseries.csv"), step_columns, restart);
   std::vector<std::string> probe_columns = {"time", "step", "kinetic_energy", "potential_energy",
                                             "max_speed"};
   if (_surface_tension)
     probe_columns.push_back("surface_energy");
-  CsvSeries probes(csvPath("probes.csv"), probe_columns);
+  CsvSeries probes(csvPath("probes.csv"), probe_columns, restart);
   std::optional<CsvSeries> crater;
   if (_crater)
     crater.emplace(csvPath("crater.csv"),
-                   std::vector<std::string>{"time", "step", "crater_depth", "crater_floor_z"});
+                   std::vector<std::string>{"time", "step", "crater_depth", "crater_floor_z"},
+                   restart);
   std::optional<CraterSample> last_crater;
-  if (_crater)
-    last_crater = _crater->sample(_p, _search.list());
-
   double last_output = -1.0;
+  double next_output = _deck.output_interval;
+  const double never = std::numeric_limits<double>::infinity();
+  double next_checkpoint = _deck.checkpoint_interval > 0 ? _deck.checkpoint_interval : never;
+  long cg_total = 0;
+  long particle_steps = 0;
+  double wall_before = 0.0; // wall time of the run's earlier parts (restarts)
+  if (restart) {
+    last_output = restart->scalar("last_output");
+    next_output = restart->scalar("next_output");
+    next_checkpoint = _deck.checkpoint_interval > 0 ? restart->scalar("next_checkpoint") : never;
+    cg_total = long(restart->scalar("cg_total"));
+    particle_steps = long(restart->scalar("particle_steps"));
+    sum.max_cg_iterations = int(restart->scalar("max_cg_iterations"));
+    wall_before = restart->scalar("wall_seconds");
+    if (restart->has("max_crater_depth")) {
+      sum.max_crater_depth = restart->scalar("max_crater_depth");
+      sum.max_crater_time = restart->scalar("max_crater_time");
+    }
+    if (_crater && restart->has("crater_depth"))
+      last_crater = CraterSample{restart->scalar("crater_depth"), restart->scalar("crater_z_min"),
+                                 restart->scalar("crater_found") != 0.0};
+  } else if (_crater) {
+    last_crater = _crater->sample(_p, _search.list());
+  }
+
   auto writeOutput = [&]() {
     auto t = _times.scope(Phase::Output);
     frames.write(frame());
@@ -449,10 +535,39 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   };
 
   detail::Progress progress(options.progress ? _deck.progress_interval : 0.0);
-  writeOutput();
-  double next_output = _deck.output_interval;
-  long cg_total = 0;
-  long particle_steps = 0;
+  const std::string checkpoint_path = csvPath("checkpoint.h5");
+  auto writeCheckpointNow = [&]() {
+    auto t = _times.scope(Phase::Output);
+    steps.flush(); // the checkpoint never refers to rows that are not on disk
+    probes.flush();
+    if (crater)
+      crater->flush();
+    Checkpoint c;
+    saveState(c);
+    const FrameSeries::Resume series = frames.resumeState();
+    c.arrays["frame_times"] = series.times;
+    c.arrays["frame_counts"] = series.counts;
+    c.scalars["last_output"] = last_output;
+    c.scalars["next_output"] = next_output;
+    c.scalars["next_checkpoint"] = next_checkpoint;
+    c.scalars["cg_total"] = double(cg_total);
+    c.scalars["particle_steps"] = double(particle_steps);
+    c.scalars["max_cg_iterations"] = sum.max_cg_iterations;
+    c.scalars["wall_seconds"] = wall_before + progress.elapsed();
+    if (sum.max_crater_depth) {
+      c.scalars["max_crater_depth"] = *sum.max_crater_depth;
+      c.scalars["max_crater_time"] = *sum.max_crater_time;
+    }
+    if (last_crater) {
+      c.scalars["crater_depth"] = last_crater->depth;
+      c.scalars["crater_z_min"] = last_crater->z_min;
+      c.scalars["crater_found"] = last_crater->found ? 1.0 : 0.0;
+    }
+    writeCheckpoint(checkpoint_path, c);
+  };
+
+  if (!restart)
+    writeOutput();
   while (_time < _deck.end_time - 1e-12 * _deck.end_time) {
     StepReport r = step();
     particle_steps += _p.count;
@@ -482,19 +597,40 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
       while (next_output <= _time + 1e-9 * r.dt)
         next_output += _deck.output_interval;
     }
+    if (_time >= next_checkpoint - 1e-9 * r.dt) {
+      while (next_checkpoint <= _time + 1e-9 * r.dt)
+        next_checkpoint += _deck.checkpoint_interval;
+      writeCheckpointNow();
+    }
+    if (detail::stop_signal) {
+      if (last_output < _time)
+        writeOutput();
+      writeCheckpointNow();
+      std::ostringstream s;
+      s << "stopped by signal " << int(detail::stop_signal) << " after step " << _step
+        << " (t = " << _time << " s); the last frame and " << checkpoint_path
+        << " hold the state: continue with mpsk run --restart " << checkpoint_path;
+      throw RunError(ExitInterrupted, s.str());
+    }
     progress.maybePrint(r, _deck.end_time);
   }
   if (last_output < _time)
     writeOutput();
+  if (_deck.checkpoint_interval > 0)
+    writeCheckpointNow(); // lets a finished run be extended (--restart with a later end_time)
   sum.steps = _step;
   sum.time = _time;
-  sum.wall_seconds = progress.elapsed();
+  sum.wall_seconds = wall_before + progress.elapsed();
   sum.seconds_per_particle_step = particle_steps ? sum.wall_seconds / particle_steps : 0.0;
   sum.mean_cg_iterations = _step ? double(cg_total) / _step : 0.0;
   sum.frames = frames.frames();
   sum.solver_failures = _solver_failures;
   sum.phases = _times;
   return sum;
+}
+
+void requestStop(int signal) {
+  detail::stop_signal = signal;
 }
 
 double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
@@ -533,6 +669,28 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
     cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));
   bytes += cells * 8; // cell starts and fill counters
   return bytes;
+}
+
+RunSummary restartRun(const Deck& deck, const Checkpoint& c, const RunOptions& options) {
+  ParticleSeed seed;
+  seed.dim = c.dim;
+  seed.position = c.array("position");
+  seed.velocity = c.array("velocity");
+  for (double t : c.array("type"))
+    seed.type.push_back(int(t));
+  Deck d = deck;
+  const auto& box = c.array("domain");
+  d.domain = std::array<Vec3, 2>{Vec3{box[0], box[1], box[2]}, Vec3{box[3], box[4], box[5]}};
+  RunOptions o = options;
+  o.restart = &c;
+  if (c.dim == 2) {
+    Simulation<2> sim(d, seed);
+    sim.restoreState(c);
+    return sim.run(o);
+  }
+  Simulation<3> sim(d, seed);
+  sim.restoreState(c);
+  return sim.run(o);
 }
 
 RunSummary runDeck(const Deck& deck, const RunOptions& options) {

@@ -64,6 +64,8 @@ enum class SourceModel { Standard, Kondo2011 };
 
 struct Deck {
   std::string source; // file the deck came from
+  std::string text;   // the deck as written, and the overrides applied: kept in checkpoints
+  std::vector<std::string> overrides;
 
   // [simulation]
   int dim = 2;
@@ -103,7 +105,7 @@ struct Deck {
   double kondo_gamma = 0.1;
   double compressibility = 0.0; // alpha, 1/Pa
   bool clip_negative = true;
-  std::string preconditioner = "jacobi"; // jacobi, polynomial, sgs, none
+  std::string preconditioner = "polynomial"; // jacobi, polynomial, sgs, none (measured: perf/)
   int polynomial_degree = 2;
   double tolerance = 1e-8;
   int max_iterations = 2000;
@@ -111,6 +113,7 @@ struct Deck {
 
   // [output]
   double output_interval = 0.0;
+  double checkpoint_interval = 0.0; // simulated s between checkpoints; 0 = none
   std::string output_directory = "results";
   std::vector<std::string> extra_fields;
   double progress_interval = 5.0; // wall seconds between progress lines; 0 = off

@@ -14,6 +14,7 @@ enum ExitCode : int {
   ExitLeftDomain = 5, // a particle left the domain box
   ExitOutput = 6,     // results could not be written
   ExitInternal = 7,
+  ExitInterrupted = 8, // SIGINT/SIGTERM: the step finished, a checkpoint was written
 };
 
 class RunError : public std::runtime_error {

@@ -35,7 +35,15 @@ FrameData readFrameHdf5(const std::string& path, const std::vector<std::string>&
 
 class FrameSeries {
 public:
-  explicit FrameSeries(std::string directory);
+  // The frames of a series so far, as a checkpoint keeps them.
+  struct Resume {
+    std::vector<double> times, counts;
+    std::vector<std::string> extras;
+  };
+  // A new series deletes frames of an earlier run in `directory`; a resumed one keeps the frames
+  // it lists and deletes later ones.
+  explicit FrameSeries(std::string directory, const Resume* resume = nullptr);
+  Resume resumeState() const;
   // Writes frame_NNNNNN.h5 and rewrites series.xdmf; returns the frame's path.
   std::string write(const FrameData& f);
   const std::string& directory() const { return _dir; }
@@ -56,7 +64,8 @@ private:
 // A CSV file with a header row; rows are flushed so that a crash keeps what was written.
 class CsvSeries {
 public:
-  CsvSeries(const std::string& path, const std::vector<std::string>& columns);
+  // `append`: continue an existing file (a restart; its header is kept) instead of replacing it.
+  CsvSeries(const std::string& path, const std::vector<std::string>& columns, bool append = false);
   ~CsvSeries();
   CsvSeries(const CsvSeries&) = delete;
   CsvSeries& operator=(const CsvSeries&) = delete;

@@ -17,6 +17,14 @@ struct ParticleSeed {
 };
 
 // A copy of a per-particle array with entry k taken from perm(k) (same label).
+// Host copies of the first n entries as doubles (checkpoints), and back.
+std::vector<double> hostCopy(const Scalars& v, int n);
+std::vector<double> hostCopy(const Indices& v, int n);
+template <int Dim> std::vector<double> hostCopy(const Vectors<Dim>& v, int n);
+void deviceCopy(const std::vector<double>& h, const Scalars& v);
+void deviceCopy(const std::vector<double>& h, const Indices& v);
+template <int Dim> void deviceCopy(const std::vector<double>& h, const Vectors<Dim>& v);
+
 Scalars permuted(const Scalars& src, const Indices& perm);
 Indices permuted(const Indices& src, const Indices& perm);
 template <int Dim> Vectors<Dim> permuted(const Vectors<Dim>& src, const Indices& perm);

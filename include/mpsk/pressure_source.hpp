@@ -1,5 +1,6 @@
 #pragma once
 // Source term of the pressure Poisson equation, A P = S with A = -(1/rho) Laplacian.
+#include "mpsk/checkpoint.hpp"
 #include "mpsk/deck.hpp"
 #include "mpsk/lattice.hpp"
 #include "mpsk/neighbours.hpp"
@@ -21,6 +22,9 @@ public:
                        Scalars source) = 0;
   // Per-particle state follows the particles when they are reordered.
   virtual void permute(const Indices&) {}
+  // State a restarted run needs (none for a source of the current state alone).
+  virtual void save(Checkpoint&, int /*count*/) const {}
+  virtual void restore(const Checkpoint&, int /*count*/) {}
 };
 
 // S = (gamma / dt^2) (n* - n0) / n0
@@ -47,6 +51,8 @@ public:
   void compute(const Scalars& n_star, const Indices& type, int count, double dt,
                Scalars source) override;
   void permute(const Indices& perm) override;
+  void save(Checkpoint& c, int count) const override;
+  void restore(const Checkpoint& c, int count) override;
   const Scalars& current() const { return _n_k; }
   const Scalars& previous() const { return _n_km1; }
 

@@ -1,5 +1,6 @@
 #pragma once
 // One semi-implicit MPS time step (MPS_SPEC.md section 2) and the run loop around it.
+#include "mpsk/checkpoint.hpp"
 #include "mpsk/deck.hpp"
 #include "mpsk/effects.hpp"
 #include "mpsk/geometry.hpp"
@@ -51,6 +52,7 @@ struct RunSummary {
 struct RunOptions {
   std::string output_directory; // overrides the deck's when non-empty
   bool progress = true;
+  const Checkpoint* restart = nullptr; // continue from this state (the simulation restored it)
 };
 
 template <int Dim> class Simulation {
@@ -74,6 +76,10 @@ public:
   const PressureSolver& ppeSolver() const { return *_solver; }
   // Wall time per phase since construction or the last reset.
   PhaseTimes& phaseTimes() { return _times; }
+
+  // The state a restart needs, and putting it back (same deck, same particles).
+  void saveState(Checkpoint& c) const;
+  void restoreState(const Checkpoint& c);
 
   // Rebuilds neighbours and number density at the current positions and copies a frame out.
   FrameData frame();
@@ -123,5 +129,10 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
 
 // Runs a deck of either dimension.
 RunSummary runDeck(const Deck& deck, const RunOptions& options);
+// Continues the run saved in `c`; `deck` is the checkpoint's deck (with any new overrides).
+RunSummary restartRun(const Deck& deck, const Checkpoint& c, const RunOptions& options);
+
+// Set from SIGINT/SIGTERM: the run loop finishes its step, writes a checkpoint and stops.
+void requestStop(int signal);
 
 } // namespace mpsk

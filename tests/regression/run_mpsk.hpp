@@ -12,6 +12,7 @@
 #include <iterator>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 namespace mpsk::test {
@@ -22,6 +23,7 @@ struct RunResult {
   int exit_code = -1;
   fs::path directory;
   std::vector<fs::path> frames;
+  fs::path log;
 };
 
 // Compiled-in locations, overridable from the environment (a build carried to another machine).
@@ -30,27 +32,87 @@ inline std::string setting(const char* env, const char* fallback) {
   return v && *v ? v : fallback;
 }
 
+inline std::string binary() {
+  return setting("MPSK_BINARY", MPSK_BINARY);
+}
+inline std::string sourcePath(const std::string& rel) {
+  return setting("MPSK_SOURCE_DIR", MPSK_SOURCE_DIR) + "/" + rel;
+}
+
+// An empty working directory for one test.
+inline fs::path workDir(const std::string& name) {
+  const fs::path dir = fs::path(setting("MPSK_WORK_DIR", MPSK_WORK_DIR)) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+inline std::vector<fs::path> framesIn(const fs::path& dir) {
+  std::vector<fs::path> frames;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".h5" && e.path().filename().string().rfind("frame_", 0) == 0)
+      frames.push_back(e.path());
+  std::sort(frames.begin(), frames.end());
+  return frames;
+}
+
+// Runs `mpsk ARGS` (progress off) with its output in DIR/log_N.txt; frames read from DIR.
+inline RunResult runMpsk(const std::string& args, const fs::path& dir) {
+  static int calls = 0;
+  RunResult r;
+  r.directory = dir;
+  r.log = dir / ("log_" + std::to_string(++calls) + ".txt");
+  const std::string cmd = "\"" + binary() + "\" " + args +
+                          " --set output.progress_interval=0 > \"" + r.log.string() + "\" 2>&1";
+  const int status = std::system(cmd.c_str());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.frames = framesIn(dir);
+  return r;
+}
+
+// A run in the background, for tests that signal it.
+struct Background {
+  pid_t pid = -1;
+};
+
+inline Background startMpsk(const std::string& deck, const fs::path& dir,
+                            const std::string& extra = "") {
+  const std::string cmd = "exec \"" + binary() + "\" run \"" + sourcePath(deck) + "\" -o \"" +
+                          dir.string() + "\" --set output.progress_interval=0 " + extra + " > \"" +
+                          (dir / "log.txt").string() + "\" 2>&1";
+  Background b;
+  b.pid = fork();
+  if (b.pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return b;
+}
+
+// Exit code of a background run; -signal if a signal ended it.
+inline int waitFor(const Background& b) {
+  int status = 0;
+  waitpid(b.pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
 inline RunResult runDeck(const std::string& deck, const std::string& name,
                          const std::string& extra = "") {
   RunResult r;
-  r.directory = fs::path(setting("MPSK_WORK_DIR", MPSK_WORK_DIR)) / name;
-  fs::remove_all(r.directory);
-  fs::create_directories(r.directory);
+  r.directory = workDir(name);
   const std::string cmd = "\"" + setting("MPSK_BINARY", MPSK_BINARY) + "\" run \"" +
                           setting("MPSK_SOURCE_DIR", MPSK_SOURCE_DIR) + "/" + deck + "\" -o \"" +
                           r.directory.string() + "\" --set output.progress_interval=0 " + extra +
                           " > \"" + (r.directory / "log.txt").string() + "\" 2>&1";
   const int status = std::system(cmd.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  for (const auto& e : fs::directory_iterator(r.directory))
-    if (e.path().extension() == ".h5")
-      r.frames.push_back(e.path());
-  std::sort(r.frames.begin(), r.frames.end());
+  r.frames = framesIn(r.directory);
+  r.log = r.directory / "log.txt";
   return r;
 }
 
 inline std::string logOf(const RunResult& r) {
-  std::ifstream in(r.directory / "log.txt");
+  std::ifstream in(r.log.empty() ? r.directory / "log.txt" : r.log);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
