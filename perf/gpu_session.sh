@@ -21,12 +21,12 @@ ldd "$B/mpsk" | grep -i "not found"
 case $what in
 tests)
   echo "== unit"
-  timeout 300 "$B/mpsk_unit_tests" > "$OUT/unit.log" 2>&1
+  timeout "${UNIT_SECONDS:-150}" "$B/mpsk_unit_tests" > "$OUT/unit.log" 2>&1
   echo "unit exit $?"
   grep -E "^\[  FAILED|PASSED|tests ran" "$OUT/unit.log"
   echo "== regression"
   MPSK_BINARY=$B/mpsk MPSK_SOURCE_DIR=$PWD MPSK_WORK_DIR=/tmp/reg \
-    timeout 400 "$B/mpsk_regression_tests" > "$OUT/regression.log" 2>&1
+    timeout "${REGRESSION_SECONDS:-200}" "$B/mpsk_regression_tests" > "$OUT/regression.log" 2>&1
   echo "regression exit $?"
   grep -E "^\[  FAILED|PASSED|tests ran|hydrostatic|dam break|drop impact|noise" "$OUT/regression.log"
   echo "== hydrostatic_2d frame (compare with OpenMP)"
@@ -47,8 +47,8 @@ study)
 all)
   start=$SECONDS
   bash "$0" tests
-  STUDY_SECONDS=200 bash "$0" study
-  left=$((470 - (SECONDS - start)))
+  STUDY_SECONDS=${STUDY_SECONDS:-120} bash "$0" study
+  left=$((${ALL_SECONDS:-420} - (SECONDS - start)))
   echo "== bench ($left s left)"
   timeout $left python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" \
     --out "$OUT" --steps 5 "$@"
