@@ -41,6 +41,54 @@ std::string vec(const Vec3& v, int dim) {
   return s.str();
 }
 
+// A fixed time step above a stability limit (adaptive steps honour them): warned by `mpsk check`
+// and at the start of a run. `speed`: the largest initial speed, where known.
+std::vector<std::string> timeStepWarnings(const Deck& deck, double speed) {
+  std::vector<std::string> w;
+  if (deck.courant)
+    return w;
+  char line[256];
+  if (deck.viscosity_enabled) {
+    const double limit = deck.diffusion_number * deck.l0 * deck.l0 * deck.density / deck.viscosity;
+    if (deck.dt > limit) {
+      std::snprintf(line, sizeof line,
+                    "fixed dt = %g s exceeds the viscous limit %g s (diffusion number %g)", deck.dt,
+                    limit, deck.diffusion_number);
+      w.push_back(line);
+    }
+  }
+  if (deck.surface_tension) {
+    const double limit =
+        std::sqrt(deck.density * std::pow(deck.l0, 3) / (2.0 * M_PI * deck.surface_tension->sigma));
+    if (deck.dt > limit) {
+      std::snprintf(line, sizeof line, "fixed dt = %g s exceeds the capillary limit %g s", deck.dt,
+                    limit);
+      w.push_back(line);
+    }
+  }
+  const double courant = speed * deck.dt / deck.l0;
+  if (courant > 0.5) {
+    std::snprintf(line, sizeof line,
+                  "fixed dt = %g s gives Courant %.3g at the initial speed %g m/s (> 0.5)", deck.dt,
+                  courant, speed);
+    w.push_back(line);
+  }
+  for (auto& x : w)
+    x += "; set simulation.courant for an adaptive step";
+  return w;
+}
+
+double initialSpeed(const Deck& deck) {
+  double u = 0.0;
+  for (const auto& f : deck.fluids) {
+    double u2 = 0.0;
+    for (int d = 0; d < deck.dim; ++d)
+      u2 += f.velocity[d] * f.velocity[d];
+    u = std::max(u, std::sqrt(u2));
+  }
+  return u;
+}
+
 int check(const Deck& deck) {
   const ParticleSeed seed = buildParticles(deck);
   const SceneCounts c = countParticles(seed);
@@ -111,10 +159,15 @@ int check(const Deck& deck) {
               deck.max_iterations, deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
   std::printf("output      %s every %g s (%ld frames)\n", deck.output_directory.c_str(),
               deck.output_interval, std::lround(deck.end_time / deck.output_interval) + 1);
+  for (const auto& w : timeStepWarnings(deck, u0))
+    std::printf("warning     %s\n", w.c_str());
   return ExitOk;
 }
 
 int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart) {
+  if (!restart)
+    for (const auto& w : timeStepWarnings(deck, initialSpeed(deck)))
+      std::fprintf(stderr, "mpsk: warning: %s\n", w.c_str());
   RunOptions options;
   options.output_directory = out_dir;
   // SIGINT/SIGTERM finish the step, write a checkpoint and stop (exit code 8).

@@ -74,3 +74,15 @@ if(MPSK_ENABLE_BENCHMARKS)
     set_tests_properties(perf.bench_record PROPERTIES LABELS "perf" ENVIRONMENT "OMP_NUM_THREADS=2")
   endif()
 endif()
+
+# A fixed time step beyond the Courant, viscous or capillary limit is warned about by mpsk check.
+add_test(NAME deck.warn.fixed_dt_courant
+         COMMAND mpsk check ${PROJECT_SOURCE_DIR}/inputs/droplet_impact_coarse.toml
+                 --set simulation.dt=1e-3)
+set_tests_properties(deck.warn.fixed_dt_courant PROPERTIES LABELS "deck"
+                     PASS_REGULAR_EXPRESSION "warning +fixed dt = 0.001 s gives Courant [0-9.]+ at the initial speed 1.93")
+add_test(NAME deck.warn.fixed_dt_capillary
+         COMMAND mpsk check ${CMAKE_CURRENT_SOURCE_DIR}/decks/restart_2d.toml
+                 --set simulation.dt=0.02)
+set_tests_properties(deck.warn.fixed_dt_capillary PROPERTIES LABELS "deck"
+                     PASS_REGULAR_EXPRESSION "warning +fixed dt = 0.02 s exceeds the capillary limit")
