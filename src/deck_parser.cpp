@@ -298,6 +298,7 @@ void readSimulation(Section s, Deck& d) {
   d.courant = s.optionalReal("courant", 0.0, 1.0, true, "a Courant number in (0, 1]");
   d.diffusion_number =
       s.real("diffusion_number", 0.2, 0.0, 0.5, true, "a viscous diffusion number in (0, 0.5]");
+  d.remove_escaped = s.choice("leave_domain", "stop", {"stop", "remove"}) == "remove";
   d.max_speed = s.real("max_speed", 0.0, 0.0, 1e8, false,
                        "a speed limit in m/s above which the run stops, >= 0 (0: derived)");
   d.reorder_interval =

@@ -189,6 +189,10 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart)
   if (s.max_crater_depth)
     std::printf("mpsk: crater: maximum depth %.4g mm at t = %.4g s (crater.csv)\n",
                 1e3 * *s.max_crater_depth, *s.max_crater_time);
+  if (s.removed > 0)
+    std::printf("mpsk: %ld fluid particles left the domain and were removed (timeseries.csv: "
+                "removed_particles)\n",
+                s.removed);
   if (s.solver_failures > 0)
     std::printf("mpsk: warning: %d pressure solves did not converge (pressure.on_failure = warn)\n",
                 s.solver_failures);

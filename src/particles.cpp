@@ -33,16 +33,17 @@ template <int Dim> Particles<Dim> Particles<Dim>::fromSeed(const ParticleSeed& s
 }
 
 namespace detail {
+// dst(k) = src(perm(k)) for k < perm.extent(0) (the live particles; capacity beyond is unused).
 template <class V> V permutedView(const V& src, const Indices& perm) {
   V dst(Kokkos::view_alloc(Kokkos::WithoutInitializing, src.label()), src.extent(0));
   const int rank2 = V::rank > 1 ? static_cast<int>(src.extent(1)) : 1;
   if constexpr (V::rank == 1) {
     Kokkos::parallel_for(
-        "mpsk::Particles::permute", Kokkos::RangePolicy<ExecSpace>(0, src.extent(0)),
+        "mpsk::Particles::permute", Kokkos::RangePolicy<ExecSpace>(0, perm.extent(0)),
         KOKKOS_LAMBDA(int k) { dst(k) = src(perm(k)); });
   } else {
     Kokkos::parallel_for(
-        "mpsk::Particles::permute", Kokkos::RangePolicy<ExecSpace>(0, src.extent(0)),
+        "mpsk::Particles::permute", Kokkos::RangePolicy<ExecSpace>(0, perm.extent(0)),
         KOKKOS_LAMBDA(int k) {
           for (int d = 0; d < rank2; ++d)
             dst(k, d) = src(perm(k), d);

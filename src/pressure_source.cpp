@@ -16,7 +16,7 @@ void StandardSource::compute(const Scalars& n_star, const Indices&, int count, d
 
 template <int Dim> void KondoSource::advance(const Particles<Dim>& p, const NeighbourList& nl) {
   const int n = p.count;
-  if (static_cast<int>(_n_k.extent(0)) != n) {
+  if (static_cast<int>(_n_k.extent(0)) < n) {
     _n_k = Scalars("mpsk::KondoSource::n_k", n);
     _n_km1 = Scalars("mpsk::KondoSource::n_km1", n);
     _first = true;

@@ -105,8 +105,45 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
                                 2.0 * deck.l0 / deck.dt);
 }
 
+template <int Dim> int Simulation<Dim>::removeEscaped() {
+  const int n = _p.count;
+  auto x = _p.position;
+  auto type = _p.type;
+  const Box<Dim> dom = _search.domain();
+  Indices keep(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::keep"), n);
+  int kept = 0;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::findEscaped", Policy(0, n),
+      KOKKOS_LAMBDA(int i, int& k) {
+        bool inside = true;
+        for (int d = 0; d < Dim; ++d)
+          inside = inside && x(i, d) >= dom.lo[d] && x(i, d) < dom.hi[d]; // false for NaN
+        keep(i) = inside || type(i) != Fluid ? 1 : 0; // walls outside still stop the run
+        k += keep(i);
+      },
+      kept);
+  if (kept == n)
+    return 0;
+  // A stable partition: kept particles first, in their order, then the escaped ones.
+  Indices perm(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::perm"), n);
+  Kokkos::parallel_scan(
+      "mpsk::Step::partitionEscaped", Policy(0, n), KOKKOS_LAMBDA(int i, int& before, bool final) {
+        if (final)
+          perm(keep(i) ? before : kept + i - before) = i;
+        before += keep(i);
+      });
+  _p.permute(perm);
+  _source->permute(perm);
+  _p.count = kept;
+  _removed += n - kept;
+  _removed_this_step += n - kept;
+  return n - kept;
+}
+
 template <int Dim> void Simulation<Dim>::buildNeighbours() {
-  const int outside = _search.build(_p.position, _p.count);
+  int outside = _search.build(_p.position, _p.count);
+  if (outside >= 0 && _deck.remove_escaped && removeEscaped() > 0)
+    outside = _search.build(_p.position, _p.count);
   if (outside < 0)
     return;
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.position);
@@ -119,7 +156,8 @@ template <int Dim> void Simulation<Dim>::buildNeighbours() {
     << " left the domain "
     << detail::describe(dom.lo[0], dom.lo[1], Dim == 3 ? dom.lo[Dim - 1] : 0.0, Dim) << " - "
     << detail::describe(dom.hi[0], dom.hi[1], Dim == 3 ? dom.hi[Dim - 1] : 0.0, Dim)
-    << " (enlarge simulation.domain_min/domain_max, or reduce the time step)";
+    << " (enlarge simulation.domain_min/domain_max, reduce the time step, or set "
+       "simulation.leave_domain = \"remove\")";
   throw RunError(ExitLeftDomain, s.str());
 }
 
@@ -257,6 +295,7 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
 template <int Dim> StepReport Simulation<Dim>::step() {
   StepReport r;
   r.step = _step;
+  _removed_this_step = 0;
   {
     auto t = _times.scope(Phase::Neighbours);
     if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0) {
@@ -292,6 +331,7 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   _time += dt;
   ++_step;
   r.time = _time;
+  r.removed = int(_removed_this_step);
   checkHealth(r);
   return r;
 }
@@ -355,6 +395,7 @@ template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
   c.scalars["max_speed"] = _max_speed;
   c.scalars["speed_limit"] = _speed_limit;
   c.scalars["solver_failures"] = _solver_failures;
+  c.scalars["removed"] = double(_removed);
   _source->save(c, n);
 }
 
@@ -375,6 +416,7 @@ template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& c) {
   _max_speed = c.scalar("max_speed");
   _speed_limit = c.scalar("speed_limit");
   _solver_failures = int(c.scalar("solver_failures"));
+  _removed = long(c.scalar("removed"));
   _source->restore(c, n);
 }
 
@@ -479,6 +521,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
                                            "max_speed"};
   if (iribe)
     step_columns.push_back("gradient_fallbacks");
+  if (_deck.remove_escaped)
+    step_columns.push_back("removed_particles");
   CsvSeries steps(csvPath("timeseries.csv"), step_columns, restart);
   std::vector<std::string> probe_columns = {"time", "step", "kinetic_energy", "potential_energy",
                                             "max_speed"};
@@ -584,6 +628,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
                                r.max_speed};
     if (iribe)
       row.push_back(r.gradient_fallbacks);
+    if (_deck.remove_escaped)
+      row.push_back(r.removed);
     steps.row(row);
     if (r.crater) {
       last_crater = r.crater;
@@ -625,6 +671,7 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   sum.mean_cg_iterations = _step ? double(cg_total) / _step : 0.0;
   sum.frames = frames.frames();
   sum.solver_failures = _solver_failures;
+  sum.removed = _removed;
   sum.phases = _times;
   return sum;
 }

@@ -37,7 +37,8 @@ endif()
 add_executable(mpsk_regression_tests test_main.cpp regression/test_hydrostatic.cpp
                                      regression/test_dam_break.cpp
                                      regression/test_droplet_impact.cpp
-                                     regression/test_restart.cpp)
+                                     regression/test_restart.cpp
+                                     regression/test_escape.cpp)
 target_link_libraries(mpsk_regression_tests PRIVATE mpsk_core GTest::gtest)
 target_include_directories(mpsk_regression_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mpsk_regression_tests PRIVATE

@@ -71,10 +71,11 @@ struct Deck {
   int dim = 2;
   double l0 = 0.0;
   double end_time = 0.0;
-  double dt = 0.0;                           // fixed step, or the largest step when courant is set
-  std::optional<double> courant;             // adaptive time step when present
-  double diffusion_number = 0.2;             // viscous limit dt <= diffusion_number l0^2 / nu
-  double max_speed = 0.0;                    // runaway guard; 0 means derived from the scene
+  double dt = 0.0;               // fixed step, or the largest step when courant is set
+  std::optional<double> courant; // adaptive time step when present
+  double diffusion_number = 0.2; // viscous limit dt <= diffusion_number l0^2 / nu
+  bool remove_escaped = false;   // fluid leaving the domain: removed and counted, or the run stops
+  double max_speed = 0.0;        // runaway guard; 0 means derived from the scene
   std::optional<std::array<Vec3, 2>> domain; // particles leaving it stop the run
   int reorder_interval = 100;                // steps between locality sorts of the particles
 

@@ -32,6 +32,7 @@ struct StepReport {
   double max_speed = 0.0;
   int wall_corrections = 0;   // fluid particles moved back out of a tank wall
   int gradient_fallbacks = 0; // corrected-gradient particles that used the standard gradient
+  int removed = 0;            // fluid particles that left the domain (leave_domain = "remove")
   std::optional<CraterSample> crater;
 };
 
@@ -44,6 +45,7 @@ struct RunSummary {
   int max_cg_iterations = 0;
   int frames = 0;
   int solver_failures = 0; // non-converged solves accepted under on_failure = "warn"
+  long removed = 0;        // fluid particles removed on leaving the domain
   std::optional<double> max_crater_depth, max_crater_time;
   std::string directory;
   PhaseTimes phases; // wall time per phase over the whole run
@@ -92,6 +94,8 @@ public:
 
   // The phases of a step; public only because CUDA lambdas may not live in private members.
   void buildNeighbours();
+  // Drops fluid particles outside the domain (kept order otherwise); returns how many.
+  int removeEscaped();
   double chooseTimeStep() const;
   void explicitStep(double dt);
   void assemblePressure(double dt, StepReport& r);
@@ -119,6 +123,7 @@ private:
   double _max_speed = 0.0;
   double _speed_limit = 0.0;
   int _solver_failures = 0;
+  long _removed = 0, _removed_this_step = 0;
   PhaseTimes _times;
 };
 
