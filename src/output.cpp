@@ -70,15 +70,32 @@ void writeTextAtomically(const std::string& path, const std::string& text) {
     throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
 }
 
-} // namespace
-
-void writeFrameHdf5(const std::string& path, const FrameData& f) {
+// Creates `path` under a temporary name, lets `fill` write into it, then renames it: a reader
+// (or a crash) never sees a half-written file.
+template <class Fill> void writeHdf5Atomically(const std::string& path, Fill&& fill) {
   const std::string tmp = path + ".tmp";
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors become exceptions, not stderr dumps
   const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0)
     throw OutputError("HDF5: cannot create " + tmp);
   try {
+    fill(file);
+  } catch (...) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw;
+  }
+  check(H5Fclose(file), "cannot close " + tmp);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec)
+    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+} // namespace
+
+void writeFrameHdf5(const std::string& path, const FrameData& f) {
+  writeHdf5Atomically(path, [&](hid_t file) {
     const std::size_t n = f.count();
     writeDataset(file, "position", H5T_NATIVE_DOUBLE, f.position.data(), n, f.dim);
     writeDataset(file, "velocity", H5T_NATIVE_DOUBLE, f.velocity.data(), n, f.dim);
@@ -91,16 +108,7 @@ void writeFrameHdf5(const std::string& path, const FrameData& f) {
     writeAttribute(file, "step", H5T_NATIVE_INT, f.step);
     writeAttribute(file, "dim", H5T_NATIVE_INT, f.dim);
     writeAttribute(file, "l0", H5T_NATIVE_DOUBLE, f.l0);
-  } catch (...) {
-    H5Fclose(file);
-    std::remove(tmp.c_str());
-    throw;
-  }
-  check(H5Fclose(file), "cannot close " + tmp);
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec)
-    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  });
 }
 
 namespace {
@@ -341,12 +349,7 @@ const std::vector<double>& Checkpoint::array(const std::string& name) const {
 }
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {
-  const std::string tmp = path + ".tmp";
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0)
-    throw OutputError("HDF5: cannot create " + tmp);
-  try {
+  writeHdf5Atomically(path, [&](hid_t file) {
     writeAttribute(file, "mpsk_checkpoint_version", H5T_NATIVE_INT, checkpoint_version);
     writeAttribute(file, "dim", H5T_NATIVE_INT, c.dim);
     writeText(file, "deck_text", c.deck_text);
@@ -366,16 +369,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
       writeDataset(file, ("array_" + k).c_str(), H5T_NATIVE_DOUBLE, v.data(), v.size(), 1);
     }
     writeText(file, "array_names", join(names));
-  } catch (...) {
-    H5Fclose(file);
-    std::remove(tmp.c_str());
-    throw;
-  }
-  check(H5Fclose(file), "cannot close " + tmp);
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec)
-    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  });
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
@@ -418,7 +412,8 @@ void truncateCsv(const std::string& path, int step_column, double last_step) {
   while (std::getline(in, line)) {
     std::size_t pos = 0;
     for (int c = 0; c < step_column && pos != std::string::npos; ++c)
-      pos = line.find(',', pos) == std::string::npos ? std::string::npos : line.find(',', pos) + 1;
+      if ((pos = line.find(',', pos)) != std::string::npos)
+        ++pos;
     if (pos == std::string::npos)
       continue; // a row cut short by a kill
     const double step = std::strtod(line.c_str() + pos, nullptr);

@@ -429,21 +429,12 @@ template <int Dim> FrameData Simulation<Dim>::frame() {
   f.time = _time;
   f.l0 = _deck.l0;
   const int n = _p.count;
-  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.position);
-  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.velocity);
-  auto P = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.pressure);
-  auto nd = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.number_density);
+  f.position = hostCopy(_p.position, n);
+  f.velocity = hostCopy(_p.velocity, n);
+  f.pressure = hostCopy(_p.pressure, n);
+  f.number_density = hostCopy(_p.number_density, n);
   auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
-  f.position.resize(std::size_t(n) * Dim);
-  f.velocity.resize(std::size_t(n) * Dim);
-  f.pressure.assign(P.data(), P.data() + n);
-  f.number_density.assign(nd.data(), nd.data() + n);
   f.type.assign(t.data(), t.data() + n);
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < Dim; ++d) {
-      f.position[std::size_t(i) * Dim + d] = x(i, d);
-      f.velocity[std::size_t(i) * Dim + d] = u(i, d);
-    }
   for (const auto& name : _deck.extra_fields) {
     FrameData::Extra e{name, std::vector<double>(n)};
     if (name == "free_surface") {

@@ -111,9 +111,13 @@ inline RunResult runDeck(const std::string& deck, const std::string& name,
   return r;
 }
 
-inline std::string logOf(const RunResult& r) {
-  std::ifstream in(r.log.empty() ? r.directory / "log.txt" : r.log);
+inline std::string fileText(const fs::path& p) {
+  std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+inline std::string logOf(const RunResult& r) {
+  return fileText(r.log.empty() ? r.directory / "log.txt" : r.log);
 }
 
 } // namespace mpsk::test

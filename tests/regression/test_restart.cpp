@@ -22,11 +22,6 @@ namespace fs = std::filesystem;
 // Iribe gradient, collision, surface tension, air drag, crater probe).
 const char* deck = "tests/decks/restart_2d.toml";
 
-std::string fileText(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 void expectSameFrame(const fs::path& a, const fs::path& b) {
   const FrameData fa = readFrameHdf5(a.string()), fb = readFrameHdf5(b.string());
   ASSERT_EQ(fa.count(), fb.count());
@@ -53,7 +48,7 @@ TEST(Restart, RestartedRunMatchesUninterruptedBitwise) {
   for (std::size_t k = 0; k < whole.frames.size(); ++k)
     expectSameFrame(whole.frames[k], second.frames[k]);
   for (const char* csv : {"timeseries.csv", "probes.csv", "crater.csv"})
-    EXPECT_EQ(fileText(whole.directory / csv), fileText(second.directory / csv)) << csv;
+    EXPECT_EQ(test::fileText(whole.directory / csv), test::fileText(second.directory / csv)) << csv;
 }
 
 TEST(Restart, SigtermWritesCheckpointAndExits8) {
@@ -62,8 +57,8 @@ TEST(Restart, SigtermWritesCheckpointAndExits8) {
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   kill(run.pid, SIGTERM);
   const int code = test::waitFor(run);
-  ASSERT_EQ(code, 8) << fileText(dir / "log.txt");
-  EXPECT_NE(fileText(dir / "log.txt").find("stopped by signal"), std::string::npos);
+  ASSERT_EQ(code, 8) << test::fileText(dir / "log.txt");
+  EXPECT_NE(test::fileText(dir / "log.txt").find("stopped by signal"), std::string::npos);
   const Checkpoint c = readCheckpoint((dir / "checkpoint.h5").string());
   EXPECT_GT(c.scalar("step"), 0);
   const auto more =

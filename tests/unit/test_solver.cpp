@@ -82,16 +82,22 @@ min = [0.0, 0.0]
 max = [0.3, 0.3]
 )";
 
-TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
-  const Deck deck = parseDeck(tank_deck, "tank");
-  Simulation<2> sim(deck, buildParticles(deck));
-  // A few steps so that the source term is not trivially uniform.
+// Advances the tank a few steps (so that the source term is not trivially uniform), then
+// assembles the next step's PPE.
+StepReport assembleTankPpe(Simulation<2>& sim, const Deck& deck) {
   for (int s = 0; s < 5; ++s)
     sim.step();
   sim.buildNeighbours();
   sim.explicitStep(deck.dt);
   StepReport r;
   sim.assemblePressure(deck.dt, r);
+  return r;
+}
+
+TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
+  const Deck deck = parseDeck(tank_deck, "tank");
+  Simulation<2> sim(deck, buildParticles(deck));
+  StepReport r = assembleTankPpe(sim, deck);
   sim.solvePressure(r);
   ASSERT_TRUE(r.solve.converged);
   const int n = sim.particles().count;
@@ -112,12 +118,7 @@ TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
 TEST(PressureSolver, PreconditionersMeetToleranceAndBeatJacobi) {
   const Deck deck = parseDeck(tank_deck, "tank");
   Simulation<2> sim(deck, buildParticles(deck));
-  for (int s = 0; s < 5; ++s)
-    sim.step();
-  sim.buildNeighbours();
-  sim.explicitStep(deck.dt);
-  StepReport r;
-  sim.assemblePressure(deck.dt, r);
+  assembleTankPpe(sim, deck);
   const int n = sim.particles().count;
   const HostCrs host(sim.ppe().matrix());
   const auto b = toHost(sim.ppe().rhs(), n);
