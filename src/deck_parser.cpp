@@ -377,6 +377,10 @@ void readOperators(Section s, Deck& d) {
   d.re_laplacian = s.real("radius_laplacian", d.dim == 2 ? 4.0 : 3.1, 1.5, 5.0, false, what);
   d.surface_beta = s.real("surface_beta", 0.97, 0.0, 1.0, true,
                           "the free-surface threshold beta in (0, 1]: n* < beta n0");
+  d.surface_neighbours =
+      s.real("surface_neighbours", 0.5, 0.0, 1.0, false,
+             "the fraction of the lattice's neighbour count below which a fluid particle is on the "
+             "free surface, in [0, 1]");
   d.gradient = s.choice("gradient", "standard", {"standard", "iribe"}) == "iribe"
                    ? GradientModel::Iribe
                    : GradientModel::Standard;
@@ -388,10 +392,22 @@ void readOperators(Section s, Deck& d) {
 }
 
 void readPressure(Section s, Deck& d) {
-  d.source_model = s.choice("source", "standard", {"standard", "kondo2011"}) == "kondo2011"
-                       ? SourceModel::Kondo2011
-                       : SourceModel::Standard;
+  const std::string source = s.choice("source", "standard", {"standard", "kondo2011", "mixed"});
+  d.source_model = source == "kondo2011" ? SourceModel::Kondo2011
+                   : source == "mixed"   ? SourceModel::Mixed
+                                         : SourceModel::Standard;
   d.gamma = s.real("gamma", 0.2, 0.0, 1.0, true, "the source relaxation gamma in (0, 1]");
+  // The mixed source corrects density drift over a physical time tau (gamma = dt / tau), so that a
+  // smaller dt does not stiffen it; a fixed gamma is used when given instead.
+  if (s.node("relaxation_time") && d.source_model != SourceModel::Mixed)
+    s.fail("relaxation_time", s.node("relaxation_time"),
+           "source = \"mixed\" (only the mixed source takes it)");
+  if (s.node("relaxation_time") && s.node("gamma"))
+    s.fail("relaxation_time", s.node("relaxation_time"),
+           "either gamma or relaxation_time, not both");
+  if (d.source_model == SourceModel::Mixed && !s.node("gamma"))
+    d.relaxation_time =
+        s.real("relaxation_time", 0.2, 0.0, 1e6, true, "the density relaxation time in s, > 0");
   d.kondo_beta = s.real("kondo_beta", 0.9, 0.0, 2.0, true, "Kondo's beta in (0, 2)");
   d.kondo_gamma = s.real("kondo_gamma", 0.1, 0.0, 4.0, true, "Kondo's gamma in (0, 4)");
   // Stability of the density-error recurrence e' = (2 - 2b) e + (2b - g - 1) e_prev.

@@ -165,7 +165,11 @@ void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt
   // Wall and dummy particles both take part, so fluid that reaches a dummy layer is turned back.
   Kokkos::parallel_for(
       "mpsk::Collision::impulse", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
-        Vec<Dim> ui = load<Dim>(u, i);
+        // Every pair sees the velocities from before the collisions, so the impulses on i and j
+        // are equal and opposite: fluid momentum is conserved (a fragment's centre of mass
+        // keeps its ballistic path).
+        const Vec<Dim> u0 = load<Dim>(u, i);
+        Vec<Dim> ui = u0;
         if (type(i) == Fluid)
           for (int k = off(i); k < off(i + 1); ++k) {
             const int j = nb(k);
@@ -176,7 +180,7 @@ void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt
             const double inv_r = 1.0 / math::sqrt(r2);
             double approach = 0.0;
             for (int d = 0; d < Dim; ++d)
-              approach += (ui[d] - u(j, d)) * r[d] * inv_r;
+              approach += (u0[d] - u(j, d)) * r[d] * inv_r;
             if (approach <= 0.0)
               continue;
             // Fluid pairs share the impulse (equal masses); walls do not move, so the fluid

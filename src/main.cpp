@@ -150,13 +150,19 @@ int check(const Deck& deck) {
   effect(deck.air_drag.has_value(), "air_drag");
   effect(deck.gradient == GradientModel::Iribe, "iribe_gradient");
   effect(deck.source_model == SourceModel::Kondo2011, "kondo2011_source");
+  effect(deck.source_model == SourceModel::Mixed, "mixed_source");
   std::printf("effects     on:%s\n            off:%s\n", on.empty() ? " none" : on.c_str(),
               off.empty() ? " none" : off.c_str());
-  std::printf("pressure    %s source, gamma %g, compressibility %g 1/Pa, CG (%s), tolerance %g, "
+  std::ostringstream relaxation;
+  if (deck.source_model == SourceModel::Mixed && deck.relaxation_time > 0.0)
+    relaxation << "gamma = dt / " << deck.relaxation_time << " s";
+  else
+    relaxation << "gamma " << deck.gamma;
+  std::printf("pressure    %s source, %s, compressibility %g 1/Pa, CG (%s), tolerance %g, "
               "at most %d iterations, on failure %s\n",
-              deck.source_model == SourceModel::Kondo2011 ? "kondo2011" : "standard", deck.gamma,
-              deck.compressibility, deck.preconditioner.c_str(), deck.tolerance,
-              deck.max_iterations, deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
+              sourceName(deck.source_model), relaxation.str().c_str(), deck.compressibility,
+              deck.preconditioner.c_str(), deck.tolerance, deck.max_iterations,
+              deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
   std::printf("output      %s every %g s (%ld frames)\n", deck.output_directory.c_str(),
               deck.output_interval, std::lround(deck.end_time / deck.output_interval) + 1);
   for (const auto& w : timeStepWarnings(deck, u0))

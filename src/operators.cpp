@@ -18,15 +18,27 @@ void numberDensity(const Particles<Dim>& p, const NeighbourList& nl, const Weigh
       });
 }
 
-template <int Dim> int markFreeSurface(Particles<Dim>& p, double threshold) {
+template <int Dim>
+int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl, double re,
+                    int min_neighbours) {
+  auto x = p.position;
   auto n = p.number_density;
   auto type = p.type;
   auto surface = p.free_surface;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  const double re2 = re * re;
   int count = 0;
   Kokkos::parallel_reduce(
       "mpsk::Operators::markFreeSurface", Policy(0, p.count),
       KOKKOS_LAMBDA(int i, int& acc) {
-        const int s = type(i) != Dummy && n(i) < threshold ? 1 : 0;
+        int s = type(i) != Dummy && n(i) < threshold ? 1 : 0;
+        if (!s && type(i) == Fluid && min_neighbours > 0) {
+          int within = 0;
+          for (int k = off(i); k < off(i + 1); ++k)
+            within += separation<Dim>(x, i, nb(k)).norm2() < re2 ? 1 : 0;
+          s = within < min_neighbours ? 1 : 0;
+        }
         surface(i) = s;
         acc += s;
       },
@@ -147,6 +159,31 @@ void pressureGradient(const Particles<Dim>& p, const NeighbourList& nl, const La
 }
 
 template <int Dim>
+void velocityDivergence(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
+                        double l0, Scalars div) {
+  auto x = p.position;
+  auto u = p.velocity;
+  auto type = p.type;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  const double re2 = g.re * g.re;
+  const Weight w(g.re, l0);
+  const double coef = Dim / g.n0;
+  Kokkos::parallel_for(
+      "mpsk::Operators::velocityDivergence", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        div(i) = 0.0;
+        if (type(i) == Dummy)
+          return;
+        double sum = 0.0;
+        detail::forGradientNeighbours<Dim>(
+            i, x, type, off, nb, re2, [&](int j, const Vec<Dim>& r, double r2) {
+              sum += separation<Dim>(u, i, j).dot(r) * w(math::sqrt(r2)) / r2;
+            });
+        div(i) = coef * sum;
+      });
+}
+
+template <int Dim>
 int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
                   double l0, bool minimum, double min_det, Vectors<Dim> grad) {
   auto x = p.position;
@@ -204,11 +241,13 @@ int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const Lattic
 #define MPSK_INSTANTIATE(D)                                                                        \
   template void numberDensity<D>(const Particles<D>&, const NeighbourList&, const Weight&,         \
                                  Scalars);                                                         \
-  template int markFreeSurface<D>(Particles<D>&, double);                                          \
+  template int markFreeSurface<D>(Particles<D>&, double, const NeighbourList&, double, int);       \
   template void addViscousAcceleration<D>(const Particles<D>&, const NeighbourList&,               \
                                           const LatticeConstants&, double, double, Vectors<D>);    \
   template void pressureGradient<D>(const Particles<D>&, const NeighbourList&,                     \
                                     const LatticeConstants&, double, bool, Vectors<D>);            \
+  template void velocityDivergence<D>(const Particles<D>&, const NeighbourList&,                   \
+                                      const LatticeConstants&, double, Scalars);                   \
   template int iribeGradient<D>(const Particles<D>&, const NeighbourList&,                         \
                                 const LatticeConstants&, double, bool, double, Vectors<D>);
 MPSK_INSTANTIATE(2)

@@ -2,6 +2,8 @@
 
 #include "mpsk/operators.hpp"
 
+#include <algorithm>
+
 namespace mpsk {
 
 using Policy = Kokkos::RangePolicy<ExecSpace>;
@@ -66,13 +68,45 @@ void KondoSource::restore(const Checkpoint& c, int count) {
   deviceCopy(c.array("kondo_n_km1"), _n_km1);
 }
 
-std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd) {
+// Both arrays are per-step values (no state between steps): nothing to permute or checkpoint.
+template <int Dim> void MixedSource::density(const Particles<Dim>& p, const NeighbourList& nl) {
+  if (static_cast<int>(_n_k.extent(0)) != p.count) {
+    _n_k =
+        Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::MixedSource::n_k"), p.count);
+    _div =
+        Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::MixedSource::div"), p.count);
+  }
+  numberDensity(p, nl, Weight(_nd.re, _l0), _n_k);
+}
+
+template <int Dim> void MixedSource::divergence(const Particles<Dim>& p, const NeighbourList& nl) {
+  velocityDivergence(p, nl, _grad, _l0, _div);
+}
+
+void MixedSource::compute(const Scalars&, const Indices&, int count, double dt, Scalars source) {
+  const double gamma = _tau > 0.0 ? std::min(1.0, dt / _tau) : _gamma;
+  const double a = 1.0 / dt, k = gamma / (dt * dt), n0 = _nd.n0;
+  auto nk = _n_k;
+  auto div = _div;
+  Kokkos::parallel_for(
+      "mpsk::MixedSource::compute", Policy(0, count),
+      KOKKOS_LAMBDA(int i) { source(i) = -a * div(i) + k * (nk(i) - n0) / n0; });
+}
+
+std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd,
+                                                   const LatticeConstants& grad) {
   if (deck.source_model == SourceModel::Kondo2011)
     return std::make_unique<KondoSource>(deck.kondo_beta, deck.kondo_gamma, nd, deck.l0);
+  if (deck.source_model == SourceModel::Mixed)
+    return std::make_unique<MixedSource>(deck.gamma, deck.relaxation_time, nd, grad, deck.l0);
   return std::make_unique<StandardSource>(deck.gamma, nd.n0);
 }
 
 template void KondoSource::advance<2>(const Particles<2>&, const NeighbourList&);
 template void KondoSource::advance<3>(const Particles<3>&, const NeighbourList&);
+template void MixedSource::density<2>(const Particles<2>&, const NeighbourList&);
+template void MixedSource::density<3>(const Particles<3>&, const NeighbourList&);
+template void MixedSource::divergence<2>(const Particles<2>&, const NeighbourList&);
+template void MixedSource::divergence<3>(const Particles<3>&, const NeighbourList&);
 
 } // namespace mpsk

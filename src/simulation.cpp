@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace mpsk {
 
@@ -76,7 +78,7 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _grad(latticeConstants(Dim, deck.re_gradient, deck.l0)),
       _lap(latticeConstants(Dim, deck.re_laplacian, deck.l0)),
       _search(detail::toBox<Dim>(sceneDomain(deck, seed)), deck.largestRadius() * deck.l0),
-      _forces(makeForceEffects<Dim>(deck, _lap)), _source(makePressureSource(deck, _nd)),
+      _forces(makeForceEffects<Dim>(deck, _lap)), _source(makePressureSource(deck, _nd, _grad)),
       _source_values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"),
                      _p.count),
       _ppe(detail::ppeSettings(deck, _lap)),
@@ -95,7 +97,7 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
   // Free-surface flags of the initial state, for effects that act on the surface (air drag).
   buildNeighbours();
   numberDensity(_p, _search.list(), Weight(_nd.re, deck.l0), _p.number_density);
-  markFreeSurface(_p, deck.surface_beta * _nd.n0);
+  markSurface();
   _max_speed = detail::maxFluidSpeed(_p);
   const auto& dom = _search.domain();
   _speed_limit = deck.max_speed > 0.0
@@ -199,8 +201,9 @@ template <int Dim> void Simulation<Dim>::explicitStep(double dt) {
 
 template <int Dim> void Simulation<Dim>::assemblePressure(double dt, StepReport& r) {
   const auto& nl = _search.list();
+  _source->predicted(_p, nl);
   numberDensity(_p, nl, Weight(_nd.re, _deck.l0), _p.number_density);
-  r.surface = markFreeSurface(_p, _deck.surface_beta * _nd.n0);
+  r.surface = markSurface();
   _source->compute(_p.number_density, _p.type, _p.count, dt, _source_values);
   r.ppe = _ppe.assemble(_p, nl, dt, _source_values);
   _solver->compute(_ppe.matrix());
@@ -246,6 +249,68 @@ template <int Dim> void Simulation<Dim>::correctVelocity(double dt, StepReport& 
       });
 }
 
+template <int Dim> int Simulation<Dim>::markSurface() {
+  const int min_neighbours = int(std::ceil(_deck.surface_neighbours * _nd.neighbours));
+  return markFreeSurface(_p, _deck.surface_beta * _nd.n0, _search.list(), _nd.re, min_neighbours);
+}
+
+// The state of particle i and of its nearest neighbours (from this step's list), for a failure
+// report: what went wrong where.
+template <int Dim> std::string Simulation<Dim>::describeNeighbourhood(int i) const {
+  const auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.position);
+  const auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.velocity);
+  const auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.pressure);
+  const auto hn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.number_density);
+  const auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
+  const auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.free_surface);
+  const auto& nl = _search.list();
+  const auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
+  const auto nb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.indices);
+  static const char* const kind[] = {"fluid", "wall", "dummy"};
+  auto line = [&](std::ostringstream& s, int j) {
+    double r2 = 0.0, u2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      r2 += (hx(j, d) - hx(i, d)) * (hx(j, d) - hx(i, d));
+      u2 += hu(j, d) * hu(j, d);
+    }
+    s << "  " << j << " " << kind[ht(j) % 3] << " at "
+      << detail::describe(hx(j, 0), hx(j, 1), Dim == 3 ? hx(j, Dim - 1) : 0.0, Dim)
+      << ", r = " << std::sqrt(r2) / _deck.l0 << " l0, speed " << std::sqrt(u2) << " m/s, p "
+      << hp(j) << " Pa, n/n0 " << hn(j) / _nd.n0 << (hs(j) ? ", free surface" : "") << "\n";
+  };
+  std::ostringstream s;
+  s.precision(6);
+  s << "particle:\n";
+  line(s, i);
+  const bool listed = i < nl.particles;
+  std::vector<std::pair<double, int>> near;
+  if (listed)
+    for (int k = off(i); k < off(i + 1); ++k) {
+      const int j = nb(k);
+      if (j >= _p.count)
+        continue;
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d)
+        r2 += (hx(j, d) - hx(i, d)) * (hx(j, d) - hx(i, d));
+      near.push_back({std::isfinite(r2) ? r2 : std::numeric_limits<double>::max(), j});
+    }
+  std::sort(near.begin(), near.end());
+  int fluid = 0, wall = 0, non_finite = 0;
+  for (const auto& [r2, j] : near) {
+    fluid += ht(j) == Fluid;
+    wall += ht(j) != Fluid;
+    bool ok = std::isfinite(hp(j));
+    for (int d = 0; d < Dim; ++d)
+      ok = ok && std::isfinite(hx(j, d)) && std::isfinite(hu(j, d));
+    non_finite += !ok;
+  }
+  s << near.size() << " neighbours at the start of the step (" << fluid << " fluid, " << wall
+    << " wall or dummy, " << non_finite << " non-finite); the nearest:\n";
+  for (std::size_t k = 0; k < std::min<std::size_t>(near.size(), 8); ++k)
+    line(s, near[k].second);
+  return s.str();
+}
+
 template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
   auto x = _p.position;
   auto u = _p.velocity;
@@ -267,6 +332,13 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
   _max_speed = detail::maxFluidSpeed(_p);
   const double max_u2 = _max_speed * _max_speed * (1.0 - 1e-12); // sqrt then square rounds
   r.max_speed = _max_speed;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::maxPressure", Policy(0, n),
+      KOKKOS_LAMBDA(int i, double& m) {
+        if (type(i) != Dummy)
+          m = math::max(m, P(i));
+      },
+      Kokkos::Max<double>(r.max_pressure));
   if (bad >= n && _max_speed <= _speed_limit)
     return;
   if (bad >= n) {
@@ -279,16 +351,12 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
         Kokkos::Min<int>(fastest));
   }
   const int i = bad < n ? bad : fastest;
-  auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
-  auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
-  auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P);
   std::ostringstream s;
-  s << "step " << _step << ", t = " << _time << " s: particle " << i << " at "
-    << detail::describe(hx(i, 0), hx(i, 1), Dim == 3 ? hx(i, Dim - 1) : 0.0, Dim)
+  s << "step " << _step << ", t = " << _time << " s: particle " << i
     << (bad < n ? " has a non-finite position, velocity or pressure" : " exceeds the speed limit")
-    << " (speed " << std::sqrt(load<Dim>(hu, i).norm2()) << " m/s, limit " << _speed_limit
-    << " m/s, pressure " << hp(i) << " Pa); the run is unstable: reduce simulation.dt or set "
-    << "simulation.courant";
+    << " (limit " << _speed_limit << " m/s); the run is unstable: reduce simulation.dt or set "
+    << "simulation.courant\n"
+    << describeNeighbourhood(i);
   throw RunError(ExitUnstable, s.str());
 }
 
@@ -437,8 +505,7 @@ template <int Dim> FrameData Simulation<Dim>::frame() {
   f.type.assign(t.data(), t.data() + n);
   for (const auto& name : _deck.extra_fields) {
     FrameData::Extra e{name, std::vector<double>(n)};
-    if (name == "free_surface") {
-      markFreeSurface(_p, _deck.surface_beta * _nd.n0);
+    if (name == "free_surface") { // the flags of the last pressure solve
       auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.free_surface);
       for (int i = 0; i < n; ++i)
         e.values[i] = s(i);
@@ -509,7 +576,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
                                            "surface_particles",
                                            "unconnected_particles",
                                            "wall_corrections",
-                                           "max_speed"};
+                                           "max_speed",
+                                           "max_pressure"};
   if (iribe)
     step_columns.push_back("gradient_fallbacks");
   if (_deck.remove_escaped)
@@ -603,8 +671,23 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
 
   if (!restart)
     writeOutput();
+  // A failing step leaves its report beside the last good frame and checkpoint.
+  auto guardedStep = [&]() {
+    try {
+      return step();
+    } catch (const RunError& e) {
+      steps.flush();
+      const std::string path = csvPath("failure.txt");
+      if (std::FILE* f = std::fopen(path.c_str(), "w")) {
+        std::fprintf(f, "%s\n", e.what());
+        std::fclose(f);
+      }
+      const std::string what = e.what();
+      throw RunError(e.code(), what + (what.back() == '\n' ? "" : " ") + "(also in " + path + ")");
+    }
+  };
   while (_time < _deck.end_time - 1e-12 * _deck.end_time) {
-    StepReport r = step();
+    StepReport r = guardedStep();
     particle_steps += _p.count;
     cg_total += r.solve.iterations;
     sum.max_cg_iterations = std::max(sum.max_cg_iterations, r.solve.iterations);
@@ -616,7 +699,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
                                double(r.surface),
                                double(r.ppe.unconnected),
                                double(r.wall_corrections),
-                               r.max_speed};
+                               r.max_speed,
+                               r.max_pressure};
     if (iribe)
       row.push_back(r.gradient_fallbacks);
     if (_deck.remove_escaped)
@@ -700,8 +784,8 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
     bytes += nnz * 12 * slack + n * 16; // permuted copy of the matrix, colours
   if (deck.collision)
     bytes += n * 8 * d;
-  if (deck.source_model == SourceModel::Kondo2011)
-    bytes += n * 2 * 8;
+  if (deck.source_model == SourceModel::Kondo2011 || deck.source_model == SourceModel::Mixed)
+    bytes += n * 2 * 8; // n^k and n^{k-1}, or n^k and div u*
   double cells = 1.0;
   for (int k = 0; k < d; ++k)
     cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));

@@ -49,6 +49,18 @@ gtest_discover_tests(mpsk_regression_tests TEST_PREFIX "regression." DISCOVERY_T
                      PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 1200
                                 PROCESSORS 2)
 
+# The stability suite: hard cases (fast impacts, slams, fragments, long runs) through the binary.
+add_executable(mpsk_stability_tests test_main.cpp stability/test_stability.cpp)
+target_link_libraries(mpsk_stability_tests PRIVATE mpsk_core GTest::gtest)
+target_include_directories(mpsk_stability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mpsk_stability_tests PRIVATE
+  MPSK_BINARY="$<TARGET_FILE:mpsk>" MPSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MPSK_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/stability")
+add_dependencies(mpsk_stability_tests mpsk)
+gtest_discover_tests(mpsk_stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "stability" ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 1200
+                                PROCESSORS 2)
+
 # Broken decks: each names in its first line the message it must produce; exit code 2.
 file(GLOB bad_decks ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.bin)
 # A deck over the 1 MiB limit is generated rather than stored.

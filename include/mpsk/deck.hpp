@@ -60,7 +60,10 @@ struct CraterProbeSettings {
 
 enum class FailurePolicy { Stop, Warn };
 enum class GradientModel { Standard, Iribe };
-enum class SourceModel { Standard, Kondo2011 };
+enum class SourceModel { Standard, Kondo2011, Mixed };
+inline const char* sourceName(SourceModel m) {
+  return m == SourceModel::Kondo2011 ? "kondo2011" : m == SourceModel::Mixed ? "mixed" : "standard";
+}
 
 struct Deck {
   std::string source; // file the deck came from
@@ -95,14 +98,16 @@ struct Deck {
   double re_gradient = 2.1;
   double re_laplacian = 0.0; // default 4.0 (2D) / 3.1 (3D)
   double surface_beta = 0.97;
+  double surface_neighbours = 0.5; // fewer neighbours (x lattice count within re_nd): surface
   GradientModel gradient = GradientModel::Standard;
   bool gradient_minimum = true; // P^_i = neighbourhood minimum; false: P_i (exact for linear P)
   double iribe_min_det = 0.1;   // det(M)/(tr(M)/d)^d below this: standard gradient instead
 
   // [pressure]
   SourceModel source_model = SourceModel::Standard;
-  double gamma = 0.2;      // standard source relaxation
-  double kondo_beta = 0.9; // Kondo & Koshizuka 2011 coefficients (docs/models.md)
+  double gamma = 0.2;           // density-error relaxation of the standard and mixed sources
+  double relaxation_time = 0.0; // mixed source: gamma = dt / relaxation_time when > 0
+  double kondo_beta = 0.9;      // Kondo & Koshizuka 2011 coefficients (docs/models.md)
   double kondo_gamma = 0.1;
   double compressibility = 0.0; // alpha, 1/Pa
   bool clip_negative = true;

@@ -11,8 +11,12 @@ namespace mpsk {
 template <int Dim>
 void numberDensity(const Particles<Dim>& p, const NeighbourList& nl, const Weight& w, Scalars out);
 
-// Flags fluid and wall particles with n* < threshold (= beta n0) as free surface; returns count.
-template <int Dim> int markFreeSurface(Particles<Dim>& p, double threshold);
+// Flags fluid and wall particles with n* < threshold (= beta n0) as free surface, and fluid
+// particles with fewer than min_neighbours neighbours within re (a splash fragment squeezed by
+// surface tension reaches n0 with a handful of neighbours); returns the count.
+template <int Dim>
+int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl, double re,
+                    int min_neighbours);
 
 // acc_i += nu (2d / (lambda n0)) sum_j (u_j - u_i) w_ij for fluid particles.
 template <int Dim>
@@ -24,6 +28,12 @@ void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
 template <int Dim>
 void pressureGradient(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
                       double l0, bool minimum, Vectors<Dim> grad);
+
+// MPS divergence (d/n0) sum_j (u_j - u_i) . r_ij w_ij / r^2 over fluid and wall neighbours, on
+// fluid and wall particles (walls at rest); zero on dummies.
+template <int Dim>
+void velocityDivergence(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
+                        double l0, Scalars div);
 
 // Iribe's corrected gradient: M_i^-1 (1/n0) sum_j w_ij (P_j - P^_i)/r e_ij with
 // M_i = (1/n0) sum_j w_ij e_ij e_ij^T; exact for linear P with P^_i = P_i. Where M_i is nearly

@@ -17,6 +17,9 @@ public:
   // Called at the start of a step, positions x^k, neighbours built.
   virtual void beginStep(const Particles<2>&, const NeighbourList&) {}
   virtual void beginStep(const Particles<3>&, const NeighbourList&) {}
+  // Called after the explicit step, with the predicted positions x* and velocities u*.
+  virtual void predicted(const Particles<2>&, const NeighbourList&) {}
+  virtual void predicted(const Particles<3>&, const NeighbourList&) {}
   // S_i from the number density n* held in the particles.
   virtual void compute(const Scalars& n_star, const Indices& type, int count, double dt,
                        Scalars source) = 0;
@@ -67,6 +70,34 @@ private:
   bool _first = true;
 };
 
-std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd);
+// Tanaka & Masunaga 2010 (JCP 229) mixed source: the divergence of the predicted velocity plus a
+// slow correction of the density drift, S = -(1/dt) div u* + (gamma/dt^2) (n^k - n0)/n0, with
+// gamma = dt / tau when a relaxation time tau > 0 is given. The velocity noise it leaves does not
+// grow as dt falls (the density source alone turns density noise into velocity noise ~ 1/dt).
+class MixedSource final : public PressureSource {
+public:
+  MixedSource(double gamma, double tau, const LatticeConstants& nd, const LatticeConstants& grad,
+              double l0)
+      : _gamma(gamma), _tau(tau), _nd(nd), _grad(grad), _l0(l0) {}
+  const char* name() const override { return "mixed"; }
+  void beginStep(const Particles<2>& p, const NeighbourList& nl) override { density(p, nl); }
+  void beginStep(const Particles<3>& p, const NeighbourList& nl) override { density(p, nl); }
+  void predicted(const Particles<2>& p, const NeighbourList& nl) override { divergence(p, nl); }
+  void predicted(const Particles<3>& p, const NeighbourList& nl) override { divergence(p, nl); }
+  void compute(const Scalars& n_star, const Indices& type, int count, double dt,
+               Scalars source) override;
+
+  template <int Dim> void density(const Particles<Dim>& p, const NeighbourList& nl);
+  template <int Dim> void divergence(const Particles<Dim>& p, const NeighbourList& nl);
+
+private:
+  double _gamma, _tau;
+  LatticeConstants _nd, _grad;
+  double _l0;
+  Scalars _n_k, _div;
+};
+
+std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd,
+                                                   const LatticeConstants& grad);
 
 } // namespace mpsk

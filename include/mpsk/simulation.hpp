@@ -30,6 +30,7 @@ struct StepReport {
   PpeStats ppe;
   int surface = 0;
   double max_speed = 0.0;
+  double max_pressure = 0.0;  // over fluid and wall particles (slamming loads)
   int wall_corrections = 0;   // fluid particles moved back out of a tank wall
   int gradient_fallbacks = 0; // corrected-gradient particles that used the standard gradient
   int removed = 0;            // fluid particles that left the domain (leave_domain = "remove")
@@ -102,6 +103,8 @@ public:
   void solvePressure(StepReport& r);
   void correctVelocity(double dt, StepReport& r);
   void checkHealth(StepReport& r);
+  std::string describeNeighbourhood(int i) const;
+  int markSurface();
 
 private:
   Deck _deck;

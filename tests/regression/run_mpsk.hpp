@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -114,6 +115,43 @@ inline RunResult runDeck(const std::string& deck, const std::string& name,
 inline std::string fileText(const fs::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A CSV written by mpsk: header row, then numbers.
+struct Csv {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  bool has(const std::string& name) const {
+    return std::find(columns.begin(), columns.end(), name) != columns.end();
+  }
+  std::vector<double> column(const std::string& name) const {
+    const auto at = std::find(columns.begin(), columns.end(), name);
+    EXPECT_NE(at, columns.end()) << "no column " << name;
+    std::vector<double> v;
+    if (at != columns.end())
+      for (const auto& r : rows)
+        v.push_back(r[std::size_t(at - columns.begin())]);
+    return v;
+  }
+};
+
+inline Csv readCsv(const fs::path& path) {
+  Csv c;
+  std::ifstream in(path);
+  std::string line, cell;
+  if (!std::getline(in, line))
+    return c;
+  std::istringstream header(line);
+  while (std::getline(header, cell, ','))
+    c.columns.push_back(cell);
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::vector<double> r;
+    while (std::getline(row, cell, ','))
+      r.push_back(std::stod(cell));
+    c.rows.push_back(r);
+  }
+  return c;
 }
 
 inline std::string logOf(const RunResult& r) {

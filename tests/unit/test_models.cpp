@@ -57,7 +57,7 @@ TEST(Models, AirDragOfMovingSphereMatchesSphereLaw) {
   Scene<3> scene(s, l0, 2.1);
   const auto nd = latticeConstants(3, 2.1, l0);
   numberDensity(scene.p, scene.search.list(), Weight(nd.re, l0), scene.p.number_density);
-  markFreeSurface(scene.p, 0.97 * nd.n0);
+  markFreeSurface(scene.p, 0.97 * nd.n0, scene.search.list(), nd.re, 0);
   AirDragSettings a;
   a.length = 2 * R;
   AirDrag<3> drag(a, nd, l0, rho);

@@ -1,5 +1,6 @@
 // Operator properties on a lattice: number density equals n0, the Laplacian of a quadratic and
-// the gradient of a linear field are exact in the bulk (to round-off, tolerance 1e-9 relative).
+// the gradient and divergence of a linear field are exact in the bulk (to round-off, tolerance
+// 1e-9 relative).
 #include "lattice_scene.hpp"
 #include "mpsk/neighbours.hpp"
 #include "mpsk/operators.hpp"
@@ -95,6 +96,35 @@ TEST(Operators, GradientOfLinearFieldIsExactInBulk) {
   gradientOfLinear<2>(3.1);
   gradientOfLinear<3>(2.1);
   gradientOfLinear<3>(3.1);
+}
+
+// u = A x + c: the MPS divergence recovers tr(A) on the lattice (the mixed source's operator).
+template <int Dim> void divergenceOfLinear(double re) {
+  Bulk<Dim> b(re);
+  const auto k = latticeConstants(Dim, re, b.l0);
+  const double a[3][3] = {{3.0, 1.5, 0.0}, {-2.0, -7.0, 0.5}, {0.25, 1.0, 2.0}};
+  auto u = Kokkos::create_mirror_view(b.p.velocity);
+  for (int i = 0; i < b.p.count; ++i)
+    for (int r = 0; r < Dim; ++r) {
+      u(i, r) = 0.3; // a uniform velocity has no divergence
+      for (int c = 0; c < Dim; ++c)
+        u(i, r) += a[r][c] * b.seed.position[i * Dim + c];
+    }
+  Kokkos::deep_copy(b.p.velocity, u);
+  Scalars div("div", b.p.count);
+  velocityDivergence(b.p, b.search.list(), k, b.l0, div);
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), div);
+  double trace = 0.0;
+  for (int d = 0; d < Dim; ++d)
+    trace += a[d][d];
+  EXPECT_NEAR(h(b.centre), trace, 1e-9 * 7.0) << Dim << "D re=" << re;
+}
+
+TEST(Operators, DivergenceOfLinearFieldIsExactInBulk) {
+  divergenceOfLinear<2>(2.1);
+  divergenceOfLinear<2>(3.1);
+  divergenceOfLinear<3>(2.1);
+  divergenceOfLinear<3>(3.1);
 }
 
 // The standard gradient is not exact next to a free surface: the truncated kernel under-counts.

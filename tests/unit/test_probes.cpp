@@ -33,7 +33,7 @@ TEST(CraterProbe, MeasuresKnownDepth) {
   ASSERT_EQ(search.build(p.position, p.count), -1);
   const auto nd = latticeConstants(2, 2.1, l0);
   numberDensity(p, search.list(), Weight(nd.re, l0), p.number_density);
-  markFreeSurface(p, 0.97 * nd.n0);
+  markFreeSurface(p, 0.97 * nd.n0, search.list(), nd.re, 0);
   CraterProbeSettings cs;
   cs.axis = {0.0, 0.0, 0.0};
   cs.radius = 2 * l0;
