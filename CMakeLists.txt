@@ -20,6 +20,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 add_library(mpsk_core STATIC
+  src/cost_model.cpp
   src/deck_parser.cpp
   src/effects.cpp
   src/geometry.cpp

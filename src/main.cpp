@@ -1,5 +1,6 @@
 // mpsk command line: run, check, --version. Kokkos consumes its --kokkos-* flags first.
 #include "mpsk/checkpoint.hpp"
+#include "mpsk/cost_model.hpp"
 #include "mpsk/deck_parser.hpp"
 #include "mpsk/errors.hpp"
 #include "mpsk/geometry.hpp"
@@ -89,6 +90,18 @@ double initialSpeed(const Deck& deck) {
   return u;
 }
 
+// 42 s, 3.5 min, 2.1 h.
+std::string duration(double seconds) {
+  char b[32];
+  if (seconds < 120.0)
+    std::snprintf(b, sizeof b, "%.0f s", seconds);
+  else if (seconds < 7200.0)
+    std::snprintf(b, sizeof b, "%.1f min", seconds / 60.0);
+  else
+    std::snprintf(b, sizeof b, "%.1f h", seconds / 3600.0);
+  return b;
+}
+
 int check(const Deck& deck) {
   const ParticleSeed seed = buildParticles(deck);
   const SceneCounts c = countParticles(seed);
@@ -137,6 +150,27 @@ int check(const Deck& deck) {
               vec(dom[1], deck.dim).c_str());
   std::printf("memory      %.1f MiB estimated on the device\n",
               estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));
+  // The price of the run before paying it: adaptive steps at the Courant limit of the speed the
+  // fluid reaches falling its own height.
+  double fluid_lo = 1e300, fluid_hi = -1e300;
+  for (std::size_t i = 0; i < seed.count(); ++i)
+    if (seed.type[i] == Fluid) {
+      fluid_lo = std::min(fluid_lo, seed.position[i * deck.dim + deck.dim - 1]);
+      fluid_hi = std::max(fluid_hi, seed.position[i * deck.dim + deck.dim - 1]);
+    }
+  const double fluid_fall =
+      std::sqrt(u0 * u0 + 2.0 * g * std::max(0.0, fluid_hi - fluid_lo + deck.l0));
+  const CostEstimate cost =
+      estimateRunCost(deck, c, fluid_fall, ExecSpace::name(), ExecSpace().concurrency());
+  std::printf("cost        %ld steps x %ld particles = %.3g particle-steps, about %.0f CG "
+              "iterations per step (estimated)\n",
+              cost.steps, c.total(), cost.particle_steps, cost.cg_iterations);
+  if (cost.seconds)
+    std::printf("            expected wall time %s on %s with %d threads (%s)\n",
+                duration(*cost.seconds).c_str(), ExecSpace::name(), ExecSpace().concurrency(),
+                cost.basis.c_str());
+  else
+    std::printf("            expected wall time: %s\n", cost.basis.c_str());
   std::string on, off;
   auto effect = [&](bool enabled, const std::string& text) { (enabled ? on : off) += " " + text; };
   effect(deck.gravity.has_value(),

@@ -13,7 +13,8 @@ add_executable(mpsk_unit_tests
   unit/test_probes.cpp
   unit/test_effects_cost.cpp
   unit/test_models.cpp
-  unit/test_memory.cpp)
+  unit/test_memory.cpp
+  unit/test_cost_model.cpp)
 target_link_libraries(mpsk_unit_tests PRIVATE mpsk_core GTest::gtest)
 target_include_directories(mpsk_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mpsk_unit_tests PRIVATE MPSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,217 @@
+#!/usr/bin/env python3
+"""The accuracy-cost study (docs/accuracy-cost.md): for each knob that trades time for accuracy,
+run the cases below through the mpsk binary, measure the error against an analytic result or a
+measurement and the cost (wall time, time per step, CG iterations, particles), write one CSV row
+per run.
+
+  perf/accuracy_cost.py --mpsk build/openmp-release/mpsk --sizes reduced --out perf/results/accuracy
+  perf/accuracy_cost.py --mpsk .device/bin/mpsk --sizes full --out $OUT/accuracy     # on the GPU
+
+Cases and error measures:
+  hydrostatic  inputs/hydrostatic_2d.toml to 1 s: RMS of (p - rho g (H - z)) / (rho g H) over fluid
+               particles, mean over the frames of 0.5-1 s.
+  dam_break    inputs/dam_break_2d.toml: RMS relative error of the surge front x/a against Martin &
+               Moyce (1952) at the measured times before the front reaches the far wall.
+  drop         inputs/droplet_impact_coarse.toml (reduced) or droplet_impact.toml (full) to 20 ms:
+               maximum crater depth against the measured 4.115 mm (relative error).
+Frames are read with h5py (Debian: python3-h5py; run with /usr/bin/python3).
+"""
+import argparse
+import csv
+import glob
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+
+try:
+    import h5py
+    import numpy as np
+except ImportError:
+    sys.exit("accuracy_cost.py needs h5py and numpy (apt-get install python3-h5py; /usr/bin/python3)")
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MEASURED_CRATER_MM = 4.115
+# Martin & Moyce 1952, square column (T = t sqrt(2g/a), Z = x_front/a); as in tests/regression.
+MARTIN_MOYCE = [(0.832, 1.217), (1.219, 1.474), (1.997, 2.292), (2.547, 2.995), (3.345, 4.134)]
+
+
+def knobs(case, sizes):
+    """(knob, value label, --set overrides) for each run of a case; the first is the reference."""
+    if case == "hydrostatic":
+        yield "reference", "defaults", []
+        for l0 in ([0.02, 0.005] if sizes == "reduced" else [0.02, 0.005, 0.0025]):
+            yield "l0", f"{l0:g}", [f"simulation.l0={l0}"]
+        for dt in [2e-3, 5e-4]:
+            yield "dt", f"{dt:g}", [f"simulation.dt={dt}"]
+        for s in ["kondo2011", "mixed"]:
+            yield "source", s, [f'pressure.source="{s}"']
+        yield "gradient", "iribe", ['operators.gradient="iribe"']
+        for r in [2.1, 4.0]:
+            yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
+        for tol in [1e-4, 1e-6, 1e-10]:
+            yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
+        for m in ["jacobi", "sgs"]:
+            yield "preconditioner", m, [f'pressure.preconditioner="{m}"']
+        # The quiet long-run settings of tests/decks/stability/hydrostatic_long_2d.toml.
+        for l0, dt in ([(0.02, 1e-3), (0.01, 1e-3), (0.01, 5e-4), (0.005, 1e-3)] if sizes == "reduced"
+                       else [(0.02, 1e-3), (0.01, 1e-3), (0.01, 5e-4), (0.005, 1e-3), (0.0025, 1e-3)]):
+            yield "quiet", f"l0={l0:g},dt={dt:g}", QUIET + [f"simulation.l0={l0}", f"simulation.dt={dt}"]
+    elif case == "dam_break":
+        yield "reference", "defaults", []
+        for l0 in ([0.01, 0.0025] if sizes == "reduced" else [0.01, 0.0025, 0.00125]):
+            yield "l0", f"{l0:g}", [f"simulation.l0={l0}"]
+        for c in [0.1, 0.4]:
+            yield "courant", f"{c:g}", [f"simulation.courant={c}"]
+        for s in ["kondo2011", "mixed"]:
+            yield "source", s, [f'pressure.source="{s}"']
+        yield "gradient", "iribe", ['operators.gradient="iribe"']
+        for r in [3.1]:
+            yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
+        for tol in [1e-4, 1e-6]:
+            yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
+        yield "quiet", "l0=0.005", QUIET
+    elif case == "drop":
+        yield "reference", "defaults", []
+        yield "surface_tension_radius", "2.1", ["effects.surface_tension.radius=2.1"]
+        yield "sigma", "0.02361", ["effects.surface_tension.sigma=0.02361"]
+        yield "gradient", "standard", ['operators.gradient="standard"']
+        yield "source", "standard", ['pressure.source="standard"']
+        if sizes == "full":
+            for l0 in [0.0004, 0.0003]:
+                yield "l0", f"{l0:g}", [f"simulation.l0={l0}"]
+
+
+QUIET = ['pressure.source="mixed"', 'operators.gradient="iribe"', "operators.surface_beta=0.95",
+         "effects.collision={distance=0.9,restitution=0.2}"]
+
+DECKS = {
+    "hydrostatic": ("inputs/hydrostatic_2d.toml", ["output.interval=0.05"]),
+    "dam_break": ("inputs/dam_break_2d.toml", ["output.interval=0.01"]),
+    "drop": (None, ["simulation.end_time=0.02", "output.interval=0.002"]),
+}
+
+
+def frames(directory):
+    for path in sorted(glob.glob(os.path.join(directory, "frame_*.h5"))):
+        with h5py.File(path, "r") as f:
+            yield {k: np.array(f[k]) for k in ("position", "pressure", "type")} | {
+                "time": float(f.attrs["time"]), "l0": float(f.attrs["l0"])}
+
+
+def hydrostatic_error(directory):
+    errors = []
+    H = None
+    for f in frames(directory):
+        fluid = f["type"] == 0
+        y = f["position"][fluid][:, -1]
+        if H is None:
+            H = y.max() + 0.5 * f["l0"]  # the initial column height
+        if f["time"] < 0.5 - 1e-9:
+            continue
+        rho_g = 1000.0 * 9.81
+        e = (f["pressure"][fluid] - rho_g * (H - y)) / (rho_g * H)
+        errors.append(math.sqrt(float(np.mean(e * e))))
+    return sum(errors) / len(errors) if errors else float("nan")
+
+
+def dam_break_error(directory):
+    a, g, width = 0.1, 9.81, 0.4
+    front = []
+    for f in frames(directory):
+        fluid = f["type"] == 0
+        x = f["position"][fluid][:, 0].max() + 0.5 * f["l0"]
+        front.append((f["time"] * math.sqrt(2 * g / a), x / a))
+    errs = []
+    for T, Z in MARTIN_MOYCE:
+        if Z > width / a - 0.2 or not front or front[-1][0] < T:
+            continue
+        for (T0, Z0), (T1, Z1) in zip(front, front[1:]):
+            if T1 >= T:
+                z = Z0 + (T - T0) / (T1 - T0) * (Z1 - Z0)
+                errs.append((z - Z) / Z)
+                break
+    return math.sqrt(sum(e * e for e in errs) / len(errs)) if errs else float("nan")
+
+
+def drop_error(log):
+    m = re.search(r"crater: maximum depth ([0-9.eE+-]+) mm", log)
+    return abs(float(m.group(1)) - MEASURED_CRATER_MM) / MEASURED_CRATER_MM if m else float("nan")
+
+
+def run(args, case, knob, value, overrides):
+    deck, fixed = DECKS[case]
+    if case == "drop":
+        deck = "inputs/droplet_impact.toml" if args.sizes == "full" else "inputs/droplet_impact_coarse.toml"
+    label = f"{case}_{knob}_{value}".replace("/", "_")
+    out = os.path.join(args.out, "runs", label)
+    cmd = [args.mpsk, "run", os.path.join(ROOT, deck), "-o", out, "--set", "output.progress_interval=0"]
+    for o in fixed + overrides:
+        cmd += ["--set", o]
+    start = time.time()
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.time() - start
+    log = p.stdout + p.stderr
+    row = {"case": case, "knob": knob, "value": value, "overrides": " ".join(overrides),
+           "exit_code": p.returncode, "wall_seconds": round(wall, 3)}
+    m = re.search(r"done: (\d+) steps to t = ([0-9.eE+-]+) s in ([0-9.eE+-]+) s wall \(([0-9.eE+-]+) s "
+                  r"per particle-step\), CG iterations mean ([0-9.]+) max (\d+)", log)
+    if m:
+        steps = int(m.group(1))
+        row.update(steps=steps, run_seconds=float(m.group(3)),
+                   seconds_per_step=float(m.group(3)) / max(steps, 1),
+                   seconds_per_particle_step=float(m.group(4)), cg_iterations_mean=float(m.group(5)),
+                   cg_iterations_max=int(m.group(6)))
+        row["particles"] = round(float(m.group(3)) / float(m.group(4)) / max(steps, 1))
+    if p.returncode != 0:
+        row["error"] = float("nan")
+        row["note"] = log.strip().splitlines()[-1][:200] if log.strip() else ""
+    elif case == "hydrostatic":
+        row["error"] = hydrostatic_error(out)
+    elif case == "dam_break":
+        row["error"] = dam_break_error(out)
+    else:
+        row["error"] = drop_error(log)
+    if not args.keep:
+        for f in glob.glob(os.path.join(out, "*.h5")):
+            os.remove(f)
+    return row
+
+
+FIELDS = ["case", "knob", "value", "overrides", "exit_code", "error", "wall_seconds", "run_seconds",
+          "steps", "seconds_per_step", "seconds_per_particle_step", "cg_iterations_mean",
+          "cg_iterations_max", "particles", "machine", "backend", "note"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--mpsk", required=True, help="the mpsk binary")
+    ap.add_argument("--sizes", choices=["reduced", "full"], default="reduced")
+    ap.add_argument("--cases", default="hydrostatic,dam_break,drop")
+    ap.add_argument("--out", default=os.path.join(ROOT, "perf", "results", "accuracy"))
+    ap.add_argument("--machine", default=os.uname().nodename)
+    ap.add_argument("--keep", action="store_true", help="keep the frames of every run")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    version = subprocess.run([args.mpsk, "--version"], capture_output=True, text=True).stdout
+    backend = re.search(r"backend (\w+)", version)
+    path = os.path.join(args.out, "accuracy_cost.csv")
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
+        w.writeheader()
+        for case in args.cases.split(","):
+            for knob, value, overrides in knobs(case, args.sizes):
+                row = run(args, case, knob, value, overrides)
+                row.update(machine=args.machine, backend=backend.group(1) if backend else "?")
+                w.writerow(row)
+                f.flush()
+                print(f"{case:12s} {knob:22s} {value:10s} error {row['error']:.4g} "
+                      f"wall {row['wall_seconds']:.1f} s, CG {row.get('cg_iterations_mean', '-')}",
+                      flush=True)
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()

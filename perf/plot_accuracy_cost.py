@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Pareto plots of the accuracy-cost study: error against wall time, one panel per case, one
+marker per knob, the Pareto front drawn through the runs no other run beats on both.
+
+    perf/plot_accuracy_cost.py perf/results/accuracy/accuracy_cost.csv docs/img/accuracy_cost.png [TABLE.md]
+
+With TABLE.md, also writes the runs as a markdown table (error and cost relative to the case's
+reference run).
+
+Needs Debian's python3-matplotlib; run with /usr/bin/python3.
+"""
+import csv
+import math
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("needs matplotlib: apt-get install python3-matplotlib, then run with /usr/bin/python3")
+
+PHYSICS = {"sigma"}
+
+LABELS = {
+    "hydrostatic": "hydrostatic 2D: RMS (p - rho g (H-z)) / rho g H",
+    "dam_break": "dam break 2D: RMS front error vs Martin & Moyce",
+    "drop": "drop impact: |crater - 4.115 mm| / 4.115 mm",
+}
+
+
+def table(all_rows, path):
+    lines = ["| case | knob | value | error | error / reference | run time [s] | time / reference "
+             "| time per step [ms] | CG iterations | particles | exit |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    ref = {r["case"]: r for r in all_rows if r["knob"] == "reference" and r["exit_code"] == "0"}
+    for r in all_rows:
+        base = ref.get(r["case"])
+        ok = r["exit_code"] == "0" and r["error"] not in ("", "nan")
+        t = float(r["run_seconds"]) if r["run_seconds"] else None
+        e = float(r["error"]) if ok else None
+        ratio_e = f"{e / float(base['error']):.2f}" if ok and base else "-"
+        ratio_t = f"{t / float(base['run_seconds']):.2f}" if t and base else "-"
+        step = f"{1e3 * float(r['seconds_per_step']):.2f}" if r["seconds_per_step"] else "-"
+        err = f"{e:.4f}" if ok else "failed"
+        run = f"{t:.1f}" if t else "-"
+        lines.append(f"| {r['case']} | {r['knob']} | {r['value']} | {err} | {ratio_e} | {run} | "
+                     f"{ratio_t} | {step} | {r['cg_iterations_mean'] or '-'} | "
+                     f"{r['particles'] or '-'} | {r['exit_code']} |")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"wrote {path}")
+
+
+def main():
+    if len(sys.argv) not in (3, 4):
+        sys.exit(__doc__)
+    all_rows = list(csv.DictReader(open(sys.argv[1])))
+    if len(sys.argv) == 4:
+        table(all_rows, sys.argv[3])
+    rows = [r for r in all_rows if r["exit_code"] == "0" and r["error"] not in ("", "nan")]
+    cases = [c for c in LABELS if any(r["case"] == c for r in rows)]
+    fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.2), squeeze=False)
+    for ax, case in zip(axes[0], cases):
+        runs = [r for r in rows if r["case"] == case]
+        for knob in dict.fromkeys(r["knob"] for r in runs):
+            pts = [(float(r["run_seconds"] or r["wall_seconds"]), float(r["error"]), r["value"])
+                   for r in runs if r["knob"] == knob]
+            ax.scatter([p[0] for p in pts], [p[1] for p in pts], label=knob, s=28,
+                       marker="*" if knob == "reference" else "o")
+            for t, e, v in pts:
+                ax.annotate(v, (t, e), fontsize=6, xytext=(3, 2), textcoords="offset points")
+        # The sigma reading changes the physics, not the numerics: not an option on the front.
+        pts = sorted((float(r["run_seconds"] or r["wall_seconds"]), float(r["error"]))
+                     for r in runs if r["knob"] not in PHYSICS)
+        front, best = [], math.inf
+        for t, e in pts:
+            if e < best:
+                front.append((t, e))
+                best = e
+        ax.plot([p[0] for p in front], [p[1] for p in front], "k--", lw=0.8, label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time of the run [s]")
+        ax.set_ylabel("error")
+        ax.set_title(LABELS[case], fontsize=9)
+        ax.grid(True, which="both", lw=0.3)
+        ax.legend(fontsize=6)
+    machine = {r["machine"] + " (" + r["backend"] + ")" for r in rows}
+    fig.suptitle("mpsk accuracy against cost, " + ", ".join(sorted(machine)), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(sys.argv[2], dpi=130)
+    print(f"wrote {sys.argv[2]}")
+
+
+if __name__ == "__main__":
+    main()
