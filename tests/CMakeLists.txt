@@ -33,34 +33,28 @@ else()
   set_tests_properties(unit.serial PROPERTIES LABELS "unit")
 endif()
 
+# A GoogleTest executable that runs the mpsk binary on decks; its tests carry LABEL.
+function(mpsk_binary_tests target label)
+  add_executable(${target} test_main.cpp ${ARGN})
+  target_link_libraries(${target} PRIVATE mpsk_core GTest::gtest)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    MPSK_BINARY="$<TARGET_FILE:mpsk>" MPSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MPSK_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/${label}")
+  add_dependencies(${target} mpsk)
+  gtest_discover_tests(${target} TEST_PREFIX "${label}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${label}" ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 1200
+                                  PROCESSORS 2)
+endfunction()
+
 # Regression runs of the mpsk binary on the shipped decks, compared with analytic results and
 # measurements.
-add_executable(mpsk_regression_tests test_main.cpp regression/test_hydrostatic.cpp
-                                     regression/test_dam_break.cpp
-                                     regression/test_droplet_impact.cpp
-                                     regression/test_restart.cpp
-                                     regression/test_escape.cpp)
-target_link_libraries(mpsk_regression_tests PRIVATE mpsk_core GTest::gtest)
-target_include_directories(mpsk_regression_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(mpsk_regression_tests PRIVATE
-  MPSK_BINARY="$<TARGET_FILE:mpsk>" MPSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MPSK_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/regression")
-add_dependencies(mpsk_regression_tests mpsk)
-gtest_discover_tests(mpsk_regression_tests TEST_PREFIX "regression." DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 1200
-                                PROCESSORS 2)
+mpsk_binary_tests(mpsk_regression_tests regression
+  regression/test_hydrostatic.cpp regression/test_dam_break.cpp regression/test_droplet_impact.cpp
+  regression/test_restart.cpp regression/test_escape.cpp)
 
 # The stability suite: hard cases (fast impacts, slams, fragments, long runs) through the binary.
-add_executable(mpsk_stability_tests test_main.cpp stability/test_stability.cpp)
-target_link_libraries(mpsk_stability_tests PRIVATE mpsk_core GTest::gtest)
-target_include_directories(mpsk_stability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(mpsk_stability_tests PRIVATE
-  MPSK_BINARY="$<TARGET_FILE:mpsk>" MPSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MPSK_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/stability")
-add_dependencies(mpsk_stability_tests mpsk)
-gtest_discover_tests(mpsk_stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS "stability" ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 1200
-                                PROCESSORS 2)
+mpsk_binary_tests(mpsk_stability_tests stability stability/test_stability.cpp)
 
 # Broken decks: each names in its first line the message it must produce; exit code 2.
 file(GLOB bad_decks ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.bin)
