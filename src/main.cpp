@@ -106,12 +106,16 @@ int check(const Deck& deck) {
   const ParticleSeed seed = buildParticles(deck);
   const SceneCounts c = countParticles(seed);
   const auto dom = sceneDomain(deck, seed);
-  double u0 = 0.0;
+  double u0 = 0.0, fluid_lo = 1e300, fluid_hi = -1e300; // fastest particle; fluid's height
   for (std::size_t i = 0; i < seed.count(); ++i) {
     double u2 = 0.0;
     for (int d = 0; d < deck.dim; ++d)
       u2 += seed.velocity[i * deck.dim + d] * seed.velocity[i * deck.dim + d];
     u0 = std::max(u0, std::sqrt(u2));
+    if (seed.type[i] == Fluid) {
+      fluid_lo = std::min(fluid_lo, seed.position[i * deck.dim + deck.dim - 1]);
+      fluid_hi = std::max(fluid_hi, seed.position[i * deck.dim + deck.dim - 1]);
+    }
   }
   const double g = deck.gravityMagnitude();
   const double fall = std::sqrt(u0 * u0 + 2.0 * g * (dom[1][deck.dim - 1] - dom[0][deck.dim - 1]));
@@ -152,12 +156,6 @@ int check(const Deck& deck) {
               estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));
   // The price of the run before paying it: adaptive steps at the Courant limit of the speed the
   // fluid reaches falling its own height.
-  double fluid_lo = 1e300, fluid_hi = -1e300;
-  for (std::size_t i = 0; i < seed.count(); ++i)
-    if (seed.type[i] == Fluid) {
-      fluid_lo = std::min(fluid_lo, seed.position[i * deck.dim + deck.dim - 1]);
-      fluid_hi = std::max(fluid_hi, seed.position[i * deck.dim + deck.dim - 1]);
-    }
   const double fluid_fall =
       std::sqrt(u0 * u0 + 2.0 * g * std::max(0.0, fluid_hi - fluid_lo + deck.l0));
   const CostEstimate cost =

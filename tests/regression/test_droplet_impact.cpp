@@ -4,9 +4,8 @@
 // 4.115 mm needs the full resolution, docs/validation.md).
 #include "regression/run_mpsk.hpp"
 
-#include <fstream>
+#include <cstdio>
 #include <limits>
-#include <sstream>
 
 namespace {
 
@@ -16,21 +15,16 @@ TEST(DropletImpact, CoarseDeckDigsACraterWithinBand) {
   const auto run = test::runDeck("inputs/droplet_impact_coarse.toml", "droplet_impact_coarse",
                                  "--set simulation.end_time=0.02 --set output.interval=0.002");
   ASSERT_EQ(run.exit_code, 0) << test::logOf(run);
-  std::ifstream csv(run.directory / "crater.csv");
-  std::string line;
-  std::getline(csv, line);
-  ASSERT_EQ(line, "time,step,crater_depth,crater_floor_z");
+  const test::Csv crater = test::readCsv(run.directory / "crater.csv");
+  ASSERT_EQ(crater.columns,
+            (std::vector<std::string>{"time", "step", "crater_depth", "crater_floor_z"}));
   double max_depth = -std::numeric_limits<double>::infinity(), at = 0.0;
-  while (std::getline(csv, line)) {
-    std::istringstream row(line);
-    double t, step, depth, z;
-    char c;
-    row >> t >> c >> step >> c >> depth >> c >> z;
-    if (depth > max_depth) {
-      max_depth = depth;
-      at = t;
+  const auto t = crater.column("time"), depth = crater.column("crater_depth");
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (depth[k] > max_depth) {
+      max_depth = depth[k];
+      at = t[k];
     }
-  }
   // The run's summary holds the per-step maximum; frames (every 2 ms) may fall either side of it.
   const std::string log = test::logOf(run);
   const auto pos = log.find("crater: maximum depth ");

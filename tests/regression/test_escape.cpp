@@ -3,8 +3,6 @@
 // with "stop" the run ends with exit code 5 and a message naming the particle.
 #include "regression/run_mpsk.hpp"
 
-#include <fstream>
-#include <sstream>
 
 namespace {
 
@@ -22,13 +20,11 @@ TEST(Escape, RemovedParticlesAreCountedAndTheRunFinishes) {
   const auto at = log.find(" fluid particles left the domain and were removed");
   ASSERT_NE(at, std::string::npos) << log;
   removed = std::stol(log.substr(log.rfind(' ', at - 1) + 1));
-  std::ifstream csv(run.directory / "timeseries.csv");
-  std::string header, line;
-  std::getline(csv, header);
-  ASSERT_EQ(header.substr(header.rfind(',') + 1), "removed_particles");
+  const test::Csv steps = test::readCsv(run.directory / "timeseries.csv");
+  ASSERT_EQ(steps.columns.back(), "removed_particles");
   long sum = 0;
-  while (std::getline(csv, line))
-    sum += std::stol(line.substr(line.rfind(',') + 1));
+  for (double r : steps.column("removed_particles"))
+    sum += long(r);
   EXPECT_EQ(sum, removed);
   const FrameData first = readFrameHdf5(run.frames.front().string());
   const FrameData last = readFrameHdf5(run.frames.back().string());
