@@ -313,6 +313,21 @@ void readSimulation(Section s, Deck& d) {
         s.fail("domain_max", s.node("domain_max"), "each component above domain_min's");
     d.domain = std::array<Vec3, 2>{*lo, *hi};
   }
+  if (const toml::node* n = s.node("periodic")) {
+    const std::string expected =
+        "an array of " + std::to_string(d.dim) + " booleans (which axes wrap around the domain)";
+    const toml::array* a = n->as_array();
+    if (!a || static_cast<int>(a->size()) != d.dim)
+      s.fail("periodic", n, expected);
+    for (int k = 0; k < d.dim; ++k) {
+      if (!(*a)[k].is_boolean())
+        s.fail("periodic", n, expected);
+      d.periodic[k] = (*a)[k].value<bool>().value();
+    }
+    if (!d.domain && (d.periodic[0] || d.periodic[1] || d.periodic[2]))
+      s.missing("domain_min",
+                "domain_min and domain_max: a periodic axis wraps at the domain's faces");
+  }
   if (d.dt > d.end_time)
     s.fail("dt", s.node("dt"), "a time step not above simulation.end_time");
   s.finish();
@@ -326,7 +341,18 @@ void readFluid(Section s, Deck& d) {
 
 void readEffects(Section s, Deck& d) {
   d.gravity = s.vector("gravity", d.dim, "the gravitational acceleration in m/s^2");
-  d.viscosity_enabled = s.boolean("viscosity", false);
+  if (const toml::node* n = s.node("viscosity"); n && n->is_table()) {
+    Section v = s.sub("viscosity");
+    d.viscosity_enabled = true;
+    d.viscous_wall = v.choice("wall", "fixed", {"fixed", "mirror"}) == "mirror"
+                         ? Deck::WallVelocity::Mirror
+                         : Deck::WallVelocity::Fixed;
+    v.finish();
+  } else if (n && !n->is_boolean()) {
+    s.fail("viscosity", n, "true, false or a table {wall = \"fixed\" or \"mirror\"}");
+  } else {
+    d.viscosity_enabled = s.boolean("viscosity", false);
+  }
   if (const toml::node* n = s.node("collision")) {
     if (n->is_boolean()) {
       if (n->value<bool>().value())
@@ -573,6 +599,32 @@ void readGeometry(Section s, Deck& d) {
   s.finish();
 }
 
+// A periodic axis needs the whole lattice to repeat: a length of whole l0, room for the
+// neighbour stencil, and tanks that span it (their walls stand on the other axes only).
+void checkPeriodic(Section s, const Deck& d) {
+  for (int k = 0; k < d.dim; ++k) {
+    if (!d.periodic[k])
+      continue;
+    const double length = (*d.domain)[1][k] - (*d.domain)[0][k];
+    const double cells = length / d.l0;
+    if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+      s.fail("periodic", s.node("periodic"),
+             "a periodic axis whose domain length is a whole number of l0 (axis " +
+                 std::to_string(k) + " is " + std::to_string(cells) + " l0)");
+    if (length < 3.0 * d.largestRadius() * d.l0 * (1.0 + 1e-9))
+      s.fail("periodic", s.node("periodic"),
+             "a periodic axis at least 3 times the largest radius long (axis " + std::to_string(k) +
+                 " is " + std::to_string(cells) + " l0, needs " +
+                 std::to_string(3.0 * d.largestRadius()) + ")");
+    for (const auto& t : d.tanks)
+      if (std::abs(t.min[k] - (*d.domain)[0][k]) > 1e-6 * d.l0 ||
+          std::abs(t.max[k] - (*d.domain)[1][k]) > 1e-6 * d.l0)
+        s.fail("periodic", s.node("periodic"),
+               "tanks that span the domain along each periodic axis (tank \"" + t.name +
+                   "\" does not along axis " + std::to_string(k) + ")");
+  }
+}
+
 } // namespace
 
 double Deck::largestRadius() const {
@@ -620,6 +672,12 @@ Deck parseDeck(const std::string& text, const std::string& source,
   readOutput(top.sub("output"), d);
   readProbes(top.sub("probes"), d);
   readGeometry(top.sub("geometry"), d);
+  checkPeriodic(top.sub("simulation"), d);
+  if (d.viscous_wall == Deck::WallVelocity::Mirror && d.tanks.empty()) {
+    Section v = top.sub("effects").sub("viscosity");
+    v.fail("wall", v.node("wall"),
+           "\"fixed\" without a [[geometry.tank]]: \"mirror\" mirrors across tank faces");
+  }
   top.finish();
   return d;
 }

@@ -30,9 +30,25 @@ void Gravity<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList&
 }
 
 template <int Dim>
+Viscosity<Dim>::Viscosity(const LatticeConstants& lap, double l0, double nu,
+                          double diffusion_number, const std::vector<TankShape>& tanks,
+                          const std::array<bool, 3>& periodic)
+    : Viscosity(lap, l0, nu, diffusion_number) {
+  _faces.emplace(tanks, l0, 0.0, periodic);
+}
+
+template <int Dim>
 void Viscosity<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                                      Vectors<Dim> acc) {
-  addViscousAcceleration(p, nl, _lap, _l0, _nu, acc);
+  if (!_faces) {
+    addViscousAcceleration(p, nl, _lap, _l0, _nu, acc);
+    return;
+  }
+  if (static_cast<int>(_face_distance.extent(0)) < p.count)
+    _face_distance = Scalars(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Viscosity::face_distance"), p.count);
+  _faces->faceDistance(p, _face_distance);
+  addViscousAcceleration(p, nl, _lap, _l0, _nu, acc, _face_distance);
 }
 
 template <int Dim>
@@ -50,6 +66,7 @@ template <int Dim>
 void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                                           Vectors<Dim> acc) {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto type = p.type;
   auto off = nl.offsets;
   auto nb = nl.indices;
@@ -67,7 +84,7 @@ void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const Neighbo
           const double c = type(j) == Fluid ? c_fluid : type(j) == Wall ? c_wall : 0.0;
           if (c == 0.0)
             continue;
-          const Vec<Dim> r = separation<Dim>(x, i, j);
+          const Vec<Dim> r = separation<Dim>(x, i, j, per);
           const double r2 = r.norm2();
           if (r2 >= re2 || r2 == 0.0)
             continue;
@@ -82,6 +99,7 @@ void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const Neighbo
 template <int Dim>
 double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto type = p.type;
   auto off = nl.offsets;
   auto nb = nl.indices;
@@ -98,7 +116,7 @@ double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const Neighbo
           const int j = nb(k);
           if (type(j) != Fluid)
             continue;
-          const double r2 = separation<Dim>(x, i, j).norm2();
+          const double r2 = separation<Dim>(x, i, j, per).norm2();
           if (r2 >= re2)
             continue;
           s += pot.value(math::sqrt(r2));
@@ -113,6 +131,7 @@ template <int Dim>
 void AirDrag<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                                    Vectors<Dim> acc) {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto u = p.velocity;
   auto type = p.type;
   auto surface = p.free_surface;
@@ -131,7 +150,7 @@ void AirDrag<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList&
           return;
         Vec<Dim> normal = Vec<Dim>::zero(); // away from the neighbours
         for (int k = off(i); k < off(i + 1); ++k) {
-          const Vec<Dim> r = separation<Dim>(x, i, nb(k));
+          const Vec<Dim> r = separation<Dim>(x, i, nb(k), per);
           const double dist = math::sqrt(r.norm2());
           normal += r * (-w(dist) / dist);
         }
@@ -155,6 +174,7 @@ void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt
     _new_velocity = Vectors<Dim>(
         Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Collision::velocity"), p.count);
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto u = p.velocity;
   auto type = p.type;
   auto off = nl.offsets;
@@ -173,7 +193,7 @@ void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt
         if (type(i) == Fluid)
           for (int k = off(i); k < off(i + 1); ++k) {
             const int j = nb(k);
-            const Vec<Dim> r = separation<Dim>(x, i, j);
+            const Vec<Dim> r = separation<Dim>(x, i, j, per);
             const double r2 = r.norm2();
             if (r2 >= reach2 || r2 == 0.0)
               continue;
@@ -207,7 +227,11 @@ std::vector<std::unique_ptr<ForceEffect<Dim>>> makeForceEffects(const Deck& deck
   std::vector<std::unique_ptr<ForceEffect<Dim>>> effects;
   if (deck.gravity)
     effects.push_back(std::make_unique<Gravity<Dim>>(*deck.gravity));
-  if (deck.viscosity_enabled)
+  if (deck.viscosity_enabled && deck.viscous_wall == Deck::WallVelocity::Mirror)
+    effects.push_back(std::make_unique<Viscosity<Dim>>(lap, deck.l0, deck.viscosity / deck.density,
+                                                       deck.diffusion_number, deck.tanks,
+                                                       deck.periodic));
+  else if (deck.viscosity_enabled)
     effects.push_back(std::make_unique<Viscosity<Dim>>(lap, deck.l0, deck.viscosity / deck.density,
                                                        deck.diffusion_number));
   if (deck.surface_tension)

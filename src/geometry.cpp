@@ -97,14 +97,15 @@ void addSphere(SeedBuilder& b, const FluidShape& s, double l0, int shape) {
       }
 }
 
-void addTank(SeedBuilder& b, const TankShape& t, double l0, int shape, const std::string& source) {
+void addTank(SeedBuilder& b, const TankShape& t, double l0, int shape, const std::string& source,
+             const std::array<bool, 3>& periodic) {
   const int dim = b.seed.dim;
   const int layers = t.wall_layers + t.dummy_layers;
   int n[3] = {1, 1, 1}, lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
   for (int d = 0; d < dim; ++d) {
     n[d] = cellsAlong(t.max[d] - t.min[d], l0, source + ": " + t.name);
-    lo[d] = -layers;
-    hi[d] = n[d] + layers;
+    lo[d] = periodic[d] ? 0 : -layers; // a periodic axis has no walls across it
+    hi[d] = periodic[d] ? n[d] : n[d] + layers;
   }
   if (t.open_top)
     hi[dim - 1] = n[dim - 1];
@@ -216,7 +217,7 @@ ParticleSeed buildParticles(const Deck& deck) {
   }
   for (const auto& t : deck.tanks) {
     names.push_back(t.name);
-    addTank(b, t, deck.l0, static_cast<int>(names.size() - 1), deck.source);
+    addTank(b, t, deck.l0, static_cast<int>(names.size() - 1), deck.source, deck.periodic);
   }
   checkOverlaps(b, deck, names);
   if (deck.domain) {

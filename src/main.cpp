@@ -150,8 +150,13 @@ int check(const Deck& deck) {
     std::printf("capillary   dt limit %g s (sqrt(rho l0^3 / (2 pi sigma)))\n",
                 std::sqrt(deck.density * std::pow(deck.l0, 3) /
                           (2.0 * M_PI * deck.surface_tension->sigma)));
-  std::printf("domain      %s - %s m\n", vec(dom[0], deck.dim).c_str(),
-              vec(dom[1], deck.dim).c_str());
+  std::string periodic;
+  for (int k = 0; k < deck.dim; ++k)
+    if (deck.periodic[k])
+      periodic += std::string(periodic.empty() ? "" : ", ") + "xyz"[k];
+  std::printf("domain      %s - %s m%s\n", vec(dom[0], deck.dim).c_str(),
+              vec(dom[1], deck.dim).c_str(),
+              periodic.empty() ? "" : (", periodic along " + periodic).c_str());
   std::printf("memory      %.1f MiB estimated on the device\n",
               estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));
   // The price of the run before paying it: adaptive steps at the Courant limit of the speed the
@@ -173,7 +178,9 @@ int check(const Deck& deck) {
   auto effect = [&](bool enabled, const std::string& text) { (enabled ? on : off) += " " + text; };
   effect(deck.gravity.has_value(),
          deck.gravity ? "gravity" + vec(*deck.gravity, deck.dim) : std::string("gravity"));
-  effect(deck.viscosity_enabled, "viscosity");
+  effect(deck.viscosity_enabled, deck.viscous_wall == Deck::WallVelocity::Mirror
+                                     ? "viscosity(mirrored no-slip walls)"
+                                     : "viscosity");
   effect(deck.collision.has_value(), "collision");
   effect(deck.surface_tension.has_value(),
          deck.surface_tension

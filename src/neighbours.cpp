@@ -7,14 +7,25 @@
 namespace mpsk {
 
 template <int Dim>
-NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff)
-    : _domain(domain), _cutoff(cutoff) {
+NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
+                                      const Periodic<Dim>& periodic)
+    : _domain(domain), _cutoff(cutoff), _periodic(periodic) {
   long total = 1;
   for (int d = 0; d < Dim; ++d) {
     const double extent = domain.hi[d] - domain.lo[d];
     if (!(extent > 0.0))
       throw std::invalid_argument("neighbour search: empty domain");
-    _cells_per_axis[d] = std::max(1, static_cast<int>(std::ceil(extent / cutoff)));
+    if (periodic.length[d] > 0.0) {
+      // Whole cells no smaller than the cutoff: the 3-cell stencil then sees every image.
+      _cells_per_axis[d] = static_cast<int>(std::floor(extent / cutoff));
+      if (_cells_per_axis[d] < 3)
+        throw std::invalid_argument("neighbour search: a periodic axis must be at least 3 "
+                                    "neighbour radii long");
+      _inv_cell[d] = _cells_per_axis[d] / extent;
+    } else {
+      _cells_per_axis[d] = std::max(1, static_cast<int>(std::ceil(extent / cutoff)));
+      _inv_cell[d] = 1.0 / cutoff;
+    }
     total *= _cells_per_axis[d];
   }
   if (total > (1L << 30))
@@ -29,11 +40,12 @@ namespace detail {
 
 template <int Dim> struct CellGrid {
   Vec<Dim> lo;
-  double inv_cell;
+  Kokkos::Array<double, Dim> inv_cell;
   Kokkos::Array<int, Dim> n;
+  Periodic<Dim> periodic;
 
   KOKKOS_INLINE_FUNCTION int coord(double x, int d) const {
-    return static_cast<int>(math::floor((x - lo[d]) * inv_cell));
+    return static_cast<int>(math::floor((x - lo[d]) * inv_cell[d]));
   }
   KOKKOS_INLINE_FUNCTION int linear(const int* c) const {
     int idx = 0;
@@ -53,6 +65,8 @@ template <int Dim> struct CellGrid {
       for (int d = 0; d < Dim; ++d) {
         nb[d] = c[d] + rest % 3 - 1;
         rest /= 3;
+        if (periodic.length[d] > 0.0)
+          nb[d] = (nb[d] + n[d]) % n[d];
         inside = inside && nb[d] >= 0 && nb[d] < n[d];
       }
       if (!inside)
@@ -68,7 +82,8 @@ template <int Dim> struct CellGrid {
 
 template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  detail::CellGrid<Dim> grid{_domain.lo, 1.0 / _cutoff, _cells_per_axis};
+  detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _periodic};
+  const Periodic<Dim> per = _periodic;
   const Box<Dim> dom = _domain;
 
   if (static_cast<int>(_cell_of.extent(0)) < n) {
@@ -166,7 +181,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
           const long base = long(i) * cap;
           int count = 0;
           grid.forEachNearby(c, cell_start, members, [&](int j) {
-            if (j != i && separation<Dim>(x, i, j).norm2() < cut2) {
+            if (j != i && separation<Dim>(x, i, j, per).norm2() < cut2) {
               if (count < cap)
                 scratch(base + count) = j;
               ++count;
@@ -184,7 +199,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
           cellCoords(i, c);
           int count = 0;
           grid.forEachNearby(c, cell_start, members, [&](int j) {
-            if (j != i && separation<Dim>(x, i, j).norm2() < cut2)
+            if (j != i && separation<Dim>(x, i, j, per).norm2() < cut2)
               ++count;
           });
           offsets(i) = count;
@@ -227,7 +242,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
           cellCoords(i, c);
           int k = offsets(i);
           grid.forEachNearby(c, cell_start, members, [&](int j) {
-            if (j != i && separation<Dim>(x, i, j).norm2() < cut2)
+            if (j != i && separation<Dim>(x, i, j, per).norm2() < cut2)
               indices(k++) = j;
           });
         });

@@ -7,13 +7,14 @@ using Policy = Kokkos::RangePolicy<ExecSpace>;
 template <int Dim>
 void numberDensity(const Particles<Dim>& p, const NeighbourList& nl, const Weight& w, Scalars out) {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto off = nl.offsets;
   auto nb = nl.indices;
   Kokkos::parallel_for(
       "mpsk::Operators::numberDensity", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
         double n = 0.0;
         for (int k = off(i); k < off(i + 1); ++k)
-          n += w(math::sqrt(separation<Dim>(x, i, nb(k)).norm2()));
+          n += w(math::sqrt(separation<Dim>(x, i, nb(k), per).norm2()));
         out(i) = n;
       });
 }
@@ -22,6 +23,7 @@ template <int Dim>
 int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl, double re,
                     int min_neighbours) {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto n = p.number_density;
   auto type = p.type;
   auto surface = p.free_surface;
@@ -36,7 +38,7 @@ int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl
         if (!s && type(i) == Fluid && min_neighbours > 0) {
           int within = 0;
           for (int k = off(i); k < off(i + 1); ++k)
-            within += separation<Dim>(x, i, nb(k)).norm2() < re2 ? 1 : 0;
+            within += separation<Dim>(x, i, nb(k), per).norm2() < re2 ? 1 : 0;
           s = within < min_neighbours ? 1 : 0;
         }
         surface(i) = s;
@@ -48,14 +50,18 @@ int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl
 
 template <int Dim>
 void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
-                            const LatticeConstants& lap, double l0, double nu, Vectors<Dim> acc) {
+                            const LatticeConstants& lap, double l0, double nu, Vectors<Dim> acc,
+                            const Scalars& face_distance) {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto u = p.velocity;
   auto type = p.type;
   auto off = nl.offsets;
   auto nb = nl.indices;
   const Weight w(lap.re, l0);
   const double coef = nu * 2.0 * Dim / (lap.lambda * lap.n0);
+  const bool mirror = face_distance.extent(0) > 0;
+  auto dist = face_distance;
   Kokkos::parallel_for(
       "mpsk::Operators::viscosity", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
         if (type(i) != Fluid)
@@ -63,7 +69,16 @@ void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
         Vec<Dim> lap_u = Vec<Dim>::zero();
         for (int k = off(i); k < off(i + 1); ++k) {
           const int j = nb(k);
-          const double wij = w(math::sqrt(separation<Dim>(x, i, j).norm2()));
+          const double wij = w(math::sqrt(separation<Dim>(x, i, j, per).norm2()));
+          if (mirror && type(j) != Fluid) {
+            // u_j - u_i = -(1 + ratio) u_i: u_i's profile continued linearly through zero at the
+            // face (fluid outside every tank has d_i = 1e300, ratio 0: the wall at rest).
+            const double ratio =
+                math::min(dist(j) / math::max(dist(i), 1e-3 * l0), mirror_ratio_cap);
+            for (int d = 0; d < Dim; ++d)
+              lap_u[d] -= (1.0 + ratio) * u(i, d) * wij;
+            continue;
+          }
           for (int d = 0; d < Dim; ++d)
             lap_u[d] += (u(j, d) - u(i, d)) * wij;
         }
@@ -76,14 +91,14 @@ namespace detail {
 
 // Calls f(j, r_ij, |r_ij|^2) for the neighbours a gradient uses: fluid and wall within re.
 template <int Dim, class F>
-KOKKOS_INLINE_FUNCTION void forGradientNeighbours(int i, const Vectors<Dim>& x, const Indices& type,
-                                                  const Indices& off, const Indices& nb, double re2,
-                                                  F&& f) {
+KOKKOS_INLINE_FUNCTION void
+forGradientNeighbours(int i, const Vectors<Dim>& x, const Periodic<Dim>& per, const Indices& type,
+                      const Indices& off, const Indices& nb, double re2, F&& f) {
   for (int k = off(i); k < off(i + 1); ++k) {
     const int j = nb(k);
     if (type(j) == Dummy)
       continue;
-    const Vec<Dim> r = separation<Dim>(x, i, j);
+    const Vec<Dim> r = separation<Dim>(x, i, j, per);
     const double r2 = r.norm2();
     if (r2 < re2)
       f(j, r, r2);
@@ -92,12 +107,13 @@ KOKKOS_INLINE_FUNCTION void forGradientNeighbours(int i, const Vectors<Dim>& x, 
 
 // P^_i: the minimum pressure over i and its fluid/wall neighbours within re, or P_i itself.
 template <int Dim>
-KOKKOS_INLINE_FUNCTION double referencePressure(int i, const Vectors<Dim>& x, const Scalars& P,
+KOKKOS_INLINE_FUNCTION double referencePressure(int i, const Vectors<Dim>& x,
+                                                const Periodic<Dim>& per, const Scalars& P,
                                                 const Indices& type, const Indices& off,
                                                 const Indices& nb, double re2, bool minimum) {
   double pmin = P(i);
   if (minimum)
-    forGradientNeighbours<Dim>(i, x, type, off, nb, re2, [&](int j, const Vec<Dim>&, double) {
+    forGradientNeighbours<Dim>(i, x, per, type, off, nb, re2, [&](int j, const Vec<Dim>&, double) {
       pmin = math::min(pmin, P(j));
     });
   return pmin;
@@ -134,6 +150,7 @@ template <int Dim>
 void pressureGradient(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
                       double l0, bool minimum, Vectors<Dim> grad) {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto P = p.pressure;
   auto type = p.type;
   auto off = nl.offsets;
@@ -147,9 +164,10 @@ void pressureGradient(const Particles<Dim>& p, const NeighbourList& nl, const La
           grad(i, d) = 0.0;
         if (type(i) != Fluid)
           return;
-        const double pref = detail::referencePressure<Dim>(i, x, P, type, off, nb, re2, minimum);
+        const double pref =
+            detail::referencePressure<Dim>(i, x, per, P, type, off, nb, re2, minimum);
         Vec<Dim> sum = Vec<Dim>::zero();
-        detail::forGradientNeighbours<Dim>(i, x, type, off, nb, re2,
+        detail::forGradientNeighbours<Dim>(i, x, per, type, off, nb, re2,
                                            [&](int j, const Vec<Dim>& r, double r2) {
                                              sum += r * ((P(j) - pref) * w(math::sqrt(r2)) / r2);
                                            });
@@ -162,6 +180,7 @@ template <int Dim>
 void velocityDivergence(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
                         double l0, Scalars div) {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto u = p.velocity;
   auto type = p.type;
   auto off = nl.offsets;
@@ -176,7 +195,7 @@ void velocityDivergence(const Particles<Dim>& p, const NeighbourList& nl, const 
           return;
         double sum = 0.0;
         detail::forGradientNeighbours<Dim>(
-            i, x, type, off, nb, re2, [&](int j, const Vec<Dim>& r, double r2) {
+            i, x, per, type, off, nb, re2, [&](int j, const Vec<Dim>& r, double r2) {
               sum += separation<Dim>(u, i, j).dot(r) * w(math::sqrt(r2)) / r2;
             });
         div(i) = coef * sum;
@@ -187,6 +206,7 @@ template <int Dim>
 int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
                   double l0, bool minimum, double min_det, Vectors<Dim> grad) {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto P = p.pressure;
   auto type = p.type;
   auto off = nl.offsets;
@@ -202,11 +222,12 @@ int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const Lattic
           grad(i, d) = 0.0;
         if (type(i) != Fluid)
           return;
-        const double pref = detail::referencePressure<Dim>(i, x, P, type, off, nb, re2, minimum);
+        const double pref =
+            detail::referencePressure<Dim>(i, x, per, P, type, off, nb, re2, minimum);
         double m[Dim][Dim] = {};
         Vec<Dim> b = Vec<Dim>::zero();
         int count = 0;
-        detail::forGradientNeighbours<Dim>(i, x, type, off, nb, re2,
+        detail::forGradientNeighbours<Dim>(i, x, per, type, off, nb, re2,
                                            [&](int j, const Vec<Dim>& r, double r2) {
                                              const double dist = math::sqrt(r2);
                                              const double wij = w(dist) * inv_n0;
@@ -243,7 +264,8 @@ int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const Lattic
                                  Scalars);                                                         \
   template int markFreeSurface<D>(Particles<D>&, double, const NeighbourList&, double, int);       \
   template void addViscousAcceleration<D>(const Particles<D>&, const NeighbourList&,               \
-                                          const LatticeConstants&, double, double, Vectors<D>);    \
+                                          const LatticeConstants&, double, double, Vectors<D>,     \
+                                          const Scalars&);                                         \
   template void pressureGradient<D>(const Particles<D>&, const NeighbourList&,                     \
                                     const LatticeConstants&, double, bool, Vectors<D>);            \
   template void velocityDivergence<D>(const Particles<D>&, const NeighbourList&,                   \

@@ -21,6 +21,7 @@ int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const Nei
   auto type = p.type;
   auto surface = p.free_surface;
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto off = nl.offsets;
   auto nb = nl.indices;
   auto connected = _connected;
@@ -43,7 +44,7 @@ int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const Nei
           for (int m = off(i); m < off(i + 1); ++m) {
             const int j = nb(m);
             if (type(j) != Dummy && *static_cast<volatile int*>(&connected(j)) &&
-                separation<Dim>(x, i, j).norm2() < re2) {
+                separation<Dim>(x, i, j, per).norm2() < re2) {
               Kokkos::atomic_exchange(&connected(i), 1);
               ++acc;
               return;
@@ -76,6 +77,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
   auto type = p.type;
   auto surface = p.free_surface;
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto off = nl.offsets;
   auto nb = nl.indices;
   auto row_map = _row_map;
@@ -91,7 +93,8 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
         if (detail::isUnknown(type(i), surface(i)))
           for (int k = off(i); k < off(i + 1); ++k) {
             const int j = nb(k);
-            if (detail::isUnknown(type(j), surface(j)) && separation<Dim>(x, i, j).norm2() < re2)
+            if (detail::isUnknown(type(j), surface(j)) &&
+                separation<Dim>(x, i, j, per).norm2() < re2)
               ++len;
           }
         row_map(i) = len;
@@ -133,7 +136,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
           const int j = nb(m);
           if (type(j) == Dummy)
             continue;
-          const double r2 = separation<Dim>(x, i, j).norm2();
+          const double r2 = separation<Dim>(x, i, j, per).norm2();
           if (r2 >= re2)
             continue;
           const double a = coef * w(math::sqrt(r2));
@@ -144,8 +147,9 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
             values(k) = -a;
           }
         }
-        // Textbook remedy for a singular block: strengthen the diagonal of unlinked particles.
-        if (!connected(i))
+        // Textbook remedy for a singular block: strengthen the diagonal of unlinked particles
+        // (a compressibility already makes the block regular: a closed periodic channel).
+        if (!connected(i) && !(compress > 0.0))
           diag *= 2.0;
         values(row_map(i)) = diag + compress;
         rhs(i) = source(i);

@@ -35,6 +35,7 @@ CraterProbe<Dim>::CraterProbe(const CraterProbeSettings& s, double level, double
 template <int Dim>
 CraterSample CraterProbe<Dim>::sample(const Particles<Dim>& p, const NeighbourList& nl) const {
   auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
   auto type = p.type;
   auto surface = p.free_surface;
   auto off = nl.offsets;
@@ -61,7 +62,7 @@ CraterSample CraterProbe<Dim>::sample(const Particles<Dim>& p, const NeighbourLi
         bool near_wall = false;
         for (int k = off(i); k < off(i + 1); ++k) {
           const int j = nb(k);
-          const Vec<Dim> r = separation<Dim>(x, i, j);
+          const Vec<Dim> r = separation<Dim>(x, i, j, per);
           const double dist = math::sqrt(r.norm2());
           const double wij = w(dist);
           near_wall = near_wall || (type(j) != Fluid && wij > 0.0);

@@ -31,6 +31,14 @@ template <int Dim> Box<Dim> toBox(const std::array<Vec3, 2>& b) {
   return box;
 }
 
+template <int Dim> Periodic<Dim> periodicOf(const Deck& d) {
+  Periodic<Dim> per;
+  for (int k = 0; k < Dim; ++k)
+    if (d.periodic[k])
+      per.length[k] = (*d.domain)[1][k] - (*d.domain)[0][k];
+  return per;
+}
+
 PpeSettings ppeSettings(const Deck& d, const LatticeConstants& lap) {
   PpeSettings s;
   s.laplacian = lap;
@@ -77,7 +85,8 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _nd(latticeConstants(Dim, deck.re_number_density, deck.l0)),
       _grad(latticeConstants(Dim, deck.re_gradient, deck.l0)),
       _lap(latticeConstants(Dim, deck.re_laplacian, deck.l0)),
-      _search(detail::toBox<Dim>(sceneDomain(deck, seed)), deck.largestRadius() * deck.l0),
+      _search(detail::toBox<Dim>(sceneDomain(deck, seed)), deck.largestRadius() * deck.l0,
+              detail::periodicOf<Dim>(deck)),
       _forces(makeForceEffects<Dim>(deck, _lap)), _source(makePressureSource(deck, _nd, _grad)),
       _source_values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"),
                      _p.count),
@@ -85,10 +94,12 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _solver(makeCgSolver({deck.preconditioner, deck.polynomial_degree}, deck.tolerance,
                            deck.max_iterations)),
       _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
+  _p.periodic = detail::periodicOf<Dim>(deck);
   if (deck.collision)
     _collision.emplace(*deck.collision, deck.l0);
   if (!deck.tanks.empty())
-    _wall_guard.emplace(deck.tanks, deck.l0, deck.collision ? deck.collision->restitution : 0.0);
+    _wall_guard.emplace(deck.tanks, deck.l0, deck.collision ? deck.collision->restitution : 0.0,
+                        deck.periodic);
   for (const auto& f : _forces)
     if (auto* st = dynamic_cast<const SurfaceTension<Dim>*>(f.get()))
       _surface_tension = st;
@@ -142,7 +153,27 @@ template <int Dim> int Simulation<Dim>::removeEscaped() {
   return n - kept;
 }
 
+// Particles that crossed a periodic face re-enter through the opposite one.
+template <int Dim> void Simulation<Dim>::wrapPeriodic() {
+  auto x = _p.position;
+  const Periodic<Dim> per = _p.periodic;
+  const Box<Dim> dom = _search.domain();
+  Kokkos::parallel_for(
+      "mpsk::Step::wrapPeriodic", Policy(0, _p.count), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) {
+          const double L = per.length[d];
+          if (!(L > 0.0))
+            continue;
+          double s = x(i, d) - dom.lo[d];
+          s -= L * math::floor(s / L);
+          x(i, d) = dom.lo[d] + (s < L ? s : 0.0); // s == L after rounding: the lower face
+        }
+      });
+}
+
 template <int Dim> void Simulation<Dim>::buildNeighbours() {
+  if (_p.periodic.any())
+    wrapPeriodic();
   int outside = _search.build(_p.position, _p.count);
   if (outside >= 0 && _deck.remove_escaped && removeEscaped() > 0)
     outside = _search.build(_p.position, _p.count);
@@ -267,12 +298,12 @@ template <int Dim> std::string Simulation<Dim>::describeNeighbourhood(int i) con
   const auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
   const auto nb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.indices);
   static const char* const kind[] = {"fluid", "wall", "dummy"};
+  auto distance2 = [&](int j) { return separation<Dim>(hx, i, j, _p.periodic).norm2(); };
   auto line = [&](std::ostringstream& s, int j) {
-    double r2 = 0.0, u2 = 0.0;
-    for (int d = 0; d < Dim; ++d) {
-      r2 += (hx(j, d) - hx(i, d)) * (hx(j, d) - hx(i, d));
+    const double r2 = distance2(j);
+    double u2 = 0.0;
+    for (int d = 0; d < Dim; ++d)
       u2 += hu(j, d) * hu(j, d);
-    }
     s << "  " << j << " " << kind[ht(j) % 3] << " at "
       << detail::describe(hx(j, 0), hx(j, 1), Dim == 3 ? hx(j, Dim - 1) : 0.0, Dim)
       << ", r = " << std::sqrt(r2) / _deck.l0 << " l0, speed " << std::sqrt(u2) << " m/s, p "
@@ -289,9 +320,7 @@ template <int Dim> std::string Simulation<Dim>::describeNeighbourhood(int i) con
       const int j = nb(k);
       if (j >= _p.count)
         continue;
-      double r2 = 0.0;
-      for (int d = 0; d < Dim; ++d)
-        r2 += (hx(j, d) - hx(i, d)) * (hx(j, d) - hx(i, d));
+      const double r2 = distance2(j);
       near.push_back({std::isfinite(r2) ? r2 : std::numeric_limits<double>::max(), j});
     }
   std::sort(near.begin(), near.end());

@@ -3,7 +3,8 @@
 namespace mpsk {
 
 template <int Dim>
-WallGuard<Dim>::WallGuard(const std::vector<TankShape>& tanks, double l0, double restitution)
+WallGuard<Dim>::WallGuard(const std::vector<TankShape>& tanks, double l0, double restitution,
+                          const std::array<bool, 3>& periodic)
     : _tanks("mpsk::WallGuard::tanks", tanks.size()), _count(static_cast<int>(tanks.size())),
       _restitution(restitution) {
   auto h = Kokkos::create_mirror_view(_tanks);
@@ -18,6 +19,11 @@ WallGuard<Dim>::WallGuard(const std::vector<TankShape>& tanks, double l0, double
     h(t).open_top = tanks[t].open_top;
     if (tanks[t].open_top)
       h(t).outer_hi[Dim - 1] = tanks[t].max[Dim - 1];
+    for (int d = 0; d < Dim; ++d)
+      if (periodic[d]) { // no wall across a periodic axis: every position is inside along it
+        h(t).inner_lo[d] = h(t).outer_lo[d] = -1e300;
+        h(t).inner_hi[d] = h(t).outer_hi[d] = 1e300;
+      }
   }
   Kokkos::deep_copy(_tanks, h);
 }
@@ -96,6 +102,40 @@ template <int Dim> int WallGuard<Dim>::apply(Particles<Dim>& p) {
       },
       moved);
   return moved;
+}
+
+template <int Dim> void WallGuard<Dim>::faceDistance(const Particles<Dim>& p, Scalars out) const {
+  auto x = p.position;
+  auto type = p.type;
+  auto tanks = _tanks;
+  const int ntanks = _count;
+  Kokkos::parallel_for(
+      "mpsk::WallGuard::faceDistance", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      KOKKOS_LAMBDA(int i) {
+        double best = 1e300; // no tank face near: the viscous term keeps the wall at rest
+        for (int t = 0; t < ntanks; ++t) {
+          const TankBox<Dim>& b = tanks(t);
+          bool in_inner = true, in_outer = true;
+          double inside = best, outside2 = 0.0;
+          for (int d = 0; d < Dim; ++d) {
+            const bool open = b.open_top && d == Dim - 1;
+            const double xi = x(i, d);
+            in_inner = in_inner && xi >= b.inner_lo[d] && (open || xi <= b.inner_hi[d]);
+            in_outer = in_outer && xi > b.outer_lo[d] && xi < b.outer_hi[d];
+            inside = math::min(inside, xi - b.inner_lo[d]);
+            if (!open)
+              inside = math::min(inside, b.inner_hi[d] - xi);
+            const double below = b.inner_lo[d] - xi, above = open ? 0.0 : xi - b.inner_hi[d];
+            const double gap = math::max(0.0, math::max(below, above));
+            outside2 += gap * gap;
+          }
+          if (type(i) == Fluid && in_inner)
+            best = math::min(best, inside);
+          else if (type(i) != Fluid && in_outer && !in_inner)
+            best = math::min(best, math::sqrt(outside2));
+        }
+        out(i) = best;
+      });
 }
 
 template class WallGuard<2>;

@@ -51,7 +51,7 @@ endfunction()
 # measurements.
 mpsk_binary_tests(mpsk_regression_tests regression
   regression/test_hydrostatic.cpp regression/test_dam_break.cpp regression/test_droplet_impact.cpp
-  regression/test_restart.cpp regression/test_escape.cpp)
+  regression/test_restart.cpp regression/test_escape.cpp regression/test_poiseuille.cpp)
 
 # The stability suite: hard cases (fast impacts, slams, fragments, long runs) through the binary.
 mpsk_binary_tests(mpsk_stability_tests stability stability/test_stability.cpp)

@@ -79,8 +79,9 @@ struct Deck {
   double diffusion_number = 0.2; // viscous limit dt <= diffusion_number l0^2 / nu
   bool remove_escaped = false;   // fluid leaving the domain: removed and counted, or the run stops
   double max_speed = 0.0;        // runaway guard; 0 means derived from the scene
-  std::optional<std::array<Vec3, 2>> domain; // particles leaving it stop the run
-  int reorder_interval = 100;                // steps between locality sorts of the particles
+  std::optional<std::array<Vec3, 2>> domain;         // particles leaving it stop the run
+  std::array<bool, 3> periodic{false, false, false}; // axes that wrap around the domain
+  int reorder_interval = 100; // steps between locality sorts of the particles
 
   // [fluid]
   double density = 1000.0;
@@ -89,6 +90,9 @@ struct Deck {
   // [effects]
   std::optional<Vec3> gravity;
   bool viscosity_enabled = false;
+  // Velocity the viscous term gives wall and dummy particles: at rest, or the fluid particle's
+  // mirrored across the tank face (Morris et al. 1997), which makes the wall truly no-slip.
+  enum class WallVelocity { Fixed, Mirror } viscous_wall = WallVelocity::Fixed;
   std::optional<CollisionSettings> collision;
   std::optional<SurfaceTensionSettings> surface_tension;
   std::optional<AirDragSettings> air_drag;

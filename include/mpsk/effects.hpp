@@ -5,8 +5,10 @@
 #include "mpsk/lattice.hpp"
 #include "mpsk/neighbours.hpp"
 #include "mpsk/particles.hpp"
+#include "mpsk/wall_guard.hpp"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace mpsk {
@@ -36,6 +38,9 @@ template <int Dim> class Viscosity final : public ForceEffect<Dim> {
 public:
   Viscosity(const LatticeConstants& lap, double l0, double nu, double diffusion_number)
       : _lap(lap), _l0(l0), _nu(nu), _diffusion_number(diffusion_number) {}
+  // No-slip by mirrored wall velocities: the tanks give each particle's distance to the face.
+  Viscosity(const LatticeConstants& lap, double l0, double nu, double diffusion_number,
+            const std::vector<TankShape>& tanks, const std::array<bool, 3>& periodic);
   const char* name() const override { return "viscosity"; }
   void addAcceleration(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) override;
   double timeStepLimit() const override { return _diffusion_number * _l0 * _l0 / _nu; }
@@ -43,6 +48,8 @@ public:
 private:
   LatticeConstants _lap;
   double _l0, _nu, _diffusion_number;
+  std::optional<WallGuard<Dim>> _faces; // only with mirrored walls
+  Scalars _face_distance;
 };
 
 // Kondo, Koshizuka, Takimoto 2007 (JSCES): surface tension from an inter-particle potential,

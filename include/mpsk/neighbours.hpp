@@ -17,7 +17,8 @@ struct NeighbourList {
 
 template <int Dim> class NeighbourSearch {
 public:
-  NeighbourSearch(const Box<Dim>& domain, double cutoff);
+  // Periodic axes bin into whole cells of at least the cutoff (at least 3 of them) and wrap.
+  NeighbourSearch(const Box<Dim>& domain, double cutoff, const Periodic<Dim>& periodic = {});
 
   // Bins the first n positions and lists all pairs closer than the cutoff. Returns the index
   // of a particle outside the domain (nothing is built then), or -1.
@@ -33,6 +34,8 @@ public:
 private:
   Box<Dim> _domain;
   double _cutoff;
+  Periodic<Dim> _periodic;
+  Kokkos::Array<double, Dim> _inv_cell; // cells per metre along each axis
   Kokkos::Array<int, Dim> _cells_per_axis;
   int _total_cells = 0;
   Indices _cell_of;        // cell of each particle

@@ -18,10 +18,15 @@ template <int Dim>
 int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl, double re,
                     int min_neighbours);
 
-// acc_i += nu (2d / (lambda n0)) sum_j (u_j - u_i) w_ij for fluid particles.
+// acc_i += nu (2d / (lambda n0)) sum_j (u_j - u_i) w_ij for fluid particles. Wall and dummy
+// particles are at rest, or, given each particle's distance to the tank face (face_distance),
+// move with the mirror image of u_i: u_j = -min(d_j / d_i, mirror_ratio_cap) u_i (Morris 1997).
 template <int Dim>
 void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
-                            const LatticeConstants& lap, double l0, double nu, Vectors<Dim> acc);
+                            const LatticeConstants& lap, double l0, double nu, Vectors<Dim> acc,
+                            const Scalars& face_distance = {});
+// Caps the mirrored wall velocity for a fluid particle very close to the face (d_i -> 0).
+inline constexpr double mirror_ratio_cap = 8.0;
 
 // Standard MPS gradient (d/n0) sum_j (P_j - P^_i) r_ij w_ij / r^2 over fluid and wall neighbours;
 // P^_i is the neighbourhood minimum when `minimum`, else P_i. Zero on non-fluid particles.

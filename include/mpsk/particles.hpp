@@ -38,6 +38,8 @@ template <int Dim> struct Particles {
   Indices type;
   // 1 where the particle is on the free surface (Dirichlet P = 0), else 0.
   Indices free_surface;
+  // Lengths of the periodic axes, for the nearest-image separations of every pair kernel.
+  Periodic<Dim> periodic;
 
   Particles() = default;
   explicit Particles(int n);

@@ -95,6 +95,7 @@ public:
 
   // The phases of a step; public only because CUDA lambdas may not live in private members.
   void buildNeighbours();
+  void wrapPeriodic();
   // Drops fluid particles outside the domain (kept order otherwise); returns how many.
   int removeEscaped();
   double chooseTimeStep() const;

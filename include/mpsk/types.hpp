@@ -92,6 +92,31 @@ KOKKOS_INLINE_FUNCTION Vec<Dim> separation(const View& x, int i, int j) {
   return r;
 }
 
+// Periodic axes (length > 0): separations along them go to the nearest periodic image.
+template <int Dim> struct Periodic {
+  Kokkos::Array<double, Dim> length{}; // 0 on an axis that is not periodic
+
+  KOKKOS_INLINE_FUNCTION void nearestImage(Vec<Dim>& r) const {
+    for (int d = 0; d < Dim; ++d)
+      if (length[d] > 0.0)
+        r.c[d] -= length[d] * math::floor(r.c[d] / length[d] + 0.5);
+  }
+  bool any() const {
+    for (int d = 0; d < Dim; ++d)
+      if (length[d] > 0.0)
+        return true;
+    return false;
+  }
+};
+
+// r_ij = r_j - r_i, through the periodic boundaries.
+template <int Dim, class View>
+KOKKOS_INLINE_FUNCTION Vec<Dim> separation(const View& x, int i, int j, const Periodic<Dim>& per) {
+  Vec<Dim> r = separation<Dim>(x, i, j);
+  per.nearestImage(r);
+  return r;
+}
+
 // Axis-aligned box used for the domain and for shapes.
 template <int Dim> struct Box { Vec<Dim> lo, hi; };
 

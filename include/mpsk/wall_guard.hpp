@@ -18,9 +18,13 @@ template <int Dim> struct TankBox {
 
 template <int Dim> class WallGuard {
 public:
-  WallGuard(const std::vector<TankShape>& tanks, double l0, double restitution);
+  WallGuard(const std::vector<TankShape>& tanks, double l0, double restitution,
+            const std::array<bool, 3>& periodic = {});
   // Returns how many fluid particles were moved out of a wall.
   int apply(Particles<Dim>& p);
+  // Distance of every particle to the nearest tank face: from inside for fluid (to the closest
+  // closed face of its tank), from outside for wall and dummy particles (to the tank's inside).
+  void faceDistance(const Particles<Dim>& p, Scalars out) const;
 
 private:
   Kokkos::View<TankBox<Dim>*, MemSpace> _tanks;

@@ -1,17 +1,19 @@
-// Cell-binned CRS neighbour lists equal an O(N^2) search on random particles, 2D and 3D.
+// Cell-binned CRS neighbour lists equal an O(N^2) search on random particles, 2D and 3D, also
+// through periodic faces (nearest images).
 #include "mpsk/neighbours.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace {
 
 using namespace mpsk;
 
-template <int Dim> void matchesBruteForce(int n, double cutoff) {
+template <int Dim> void matchesBruteForce(int n, double cutoff, Periodic<Dim> per = {}) {
   std::mt19937 rng(1234 + Dim);
   std::uniform_real_distribution<double> uni(-0.3, 0.7);
   Vectors<Dim> x("x", n);
@@ -23,9 +25,9 @@ template <int Dim> void matchesBruteForce(int n, double cutoff) {
   Box<Dim> box;
   for (int d = 0; d < Dim; ++d) {
     box.lo[d] = -0.3;
-    box.hi[d] = 0.7 + 1e-9;
+    box.hi[d] = per.length[d] > 0.0 ? 0.7 : 0.7 + 1e-9;
   }
-  NeighbourSearch<Dim> search(box, cutoff);
+  NeighbourSearch<Dim> search(box, cutoff, per);
   ASSERT_EQ(search.build(x, n), -1);
   const auto& nl = search.list();
   auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
@@ -35,8 +37,14 @@ template <int Dim> void matchesBruteForce(int n, double cutoff) {
     std::vector<int> expected;
     for (int j = 0; j < n; ++j) {
       double r2 = 0.0;
-      for (int d = 0; d < Dim; ++d)
-        r2 += (hx(j, d) - hx(i, d)) * (hx(j, d) - hx(i, d));
+      for (int d = 0; d < Dim; ++d) {
+        double dx = hx(j, d) - hx(i, d);
+        if (per.length[d] > 0.0) // nearest image, written out independently of the library
+          dx = dx > 0.5 * per.length[d]    ? dx - per.length[d]
+               : dx < -0.5 * per.length[d] ? dx + per.length[d]
+                                           : dx;
+        r2 += dx * dx;
+      }
       if (j != i && r2 < cutoff * cutoff)
         expected.push_back(j);
     }
@@ -54,6 +62,26 @@ TEST(Neighbours, MatchBruteForce2D) {
 }
 TEST(Neighbours, MatchBruteForce3D) {
   matchesBruteForce<3>(3000, 0.12);
+}
+
+TEST(Neighbours, PeriodicAxisMatchesNearestImage2D) {
+  Periodic<2> per;
+  per.length[0] = 1.0;
+  matchesBruteForce<2>(3000, 0.05, per);
+}
+TEST(Neighbours, PeriodicAxesMatchNearestImage3D) {
+  // 1/0.12 is not a whole number of cells: the periodic cells must grow to stay >= the cutoff.
+  Periodic<3> per;
+  per.length[0] = per.length[2] = 1.0;
+  matchesBruteForce<3>(3000, 0.12, per);
+}
+TEST(Neighbours, PeriodicAxisNeedsThreeCells) {
+  Box<2> box;
+  box.lo[0] = box.lo[1] = 0.0;
+  box.hi[0] = box.hi[1] = 1.0;
+  Periodic<2> per;
+  per.length[1] = 1.0;
+  EXPECT_THROW(NeighbourSearch<2>(box, 0.4, per), std::invalid_argument);
 }
 
 TEST(Neighbours, ReportsParticleOutsideDomain) {

@@ -51,6 +51,34 @@ TEST(Operators, NumberDensityOfLatticeIsN0) {
   numberDensityIsN0<3>(3.1);
 }
 
+// A lattice periodic along every axis has no edge: every particle, also those at the faces,
+// sees the full lattice neighbourhood through the nearest images.
+template <int Dim> void periodicLatticeIsN0Everywhere(double re) {
+  const double l0 = 0.01;
+  const int side = 12; // >= 3 radii of 4 l0
+  const ParticleSeed seed = test::latticeBlock(Dim, side, l0);
+  Particles<Dim> p = Particles<Dim>::fromSeed(seed);
+  Box<Dim> box;
+  for (int d = 0; d < Dim; ++d) {
+    box.lo[d] = -0.5 * side * l0; // particles sit half a spacing inside each face
+    box.hi[d] = 0.5 * side * l0;
+    p.periodic.length[d] = side * l0;
+  }
+  NeighbourSearch<Dim> search(box, re * l0, p.periodic);
+  ASSERT_EQ(search.build(p.position, p.count), -1);
+  const auto k = latticeConstants(Dim, re, l0);
+  Scalars n("n", p.count);
+  numberDensity(p, search.list(), Weight(k.re, l0), n);
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), n);
+  for (int i = 0; i < p.count; ++i)
+    ASSERT_NEAR(h(i), k.n0, 1e-12 * k.n0) << Dim << "D re=" << re << " particle " << i;
+}
+
+TEST(Operators, PeriodicLatticeIsN0Everywhere) {
+  periodicLatticeIsN0Everywhere<2>(4.0);
+  periodicLatticeIsN0Everywhere<3>(3.1);
+}
+
 // u_d = |x|^2 for every component: the exact Laplacian is 2 Dim.
 template <int Dim> void laplacianOfQuadratic(double re) {
   Bulk<Dim> b(re);

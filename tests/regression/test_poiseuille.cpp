@@ -1,0 +1,82 @@
+// Start-up of plane Poiseuille flow (inputs/analytic/poiseuille_2d.toml): a periodic channel
+// driven from rest by a body force, against the exact series solution at every frame.
+// Mirrored wall velocities make the walls no-slip: the error is a few per cent at H/l0 = 10 and
+// falls with l0; walls at rest slip by about 0.8 l0, a first-order error shown for contrast.
+#include "regression/run_mpsk.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+using namespace mpsk;
+
+constexpr double g = 0.8, nu = 1e-3, H = 0.01;
+
+// u(y, t) = g y (H - y) / (2 nu) - sum_{n odd} 4 g H^2 / (nu pi^3 n^3) sin(n pi y/H) e^{-n^2 pi^2
+// nu t/H^2}
+double exact(double y, double t) {
+  double u = g / (2.0 * nu) * y * (H - y);
+  for (int n = 1; n < 400; n += 2)
+    u -= 4.0 * g * H * H / (nu * M_PI * M_PI * M_PI * n * n * n) * std::sin(n * M_PI * y / H) *
+         std::exp(-n * n * M_PI * M_PI * nu * t / (H * H));
+  return u;
+}
+
+struct PoiseuilleFigures {
+  double worst_error = 0.0;  // largest over frames of RMS(u - u_exact) / u_exact(H/2, t)
+  double steady_error = 0.0; // the same in the last frame (t = 2 H^2 / nu: steady)
+  double cross_flow = 0.0;   // largest |u_y| / u_exact(H/2, t)
+  std::size_t frames = 0;
+};
+
+PoiseuilleFigures measure(const std::string& name, const std::string& extra) {
+  const auto run = test::runDeck("inputs/analytic/poiseuille_2d.toml", name, extra);
+  EXPECT_EQ(run.exit_code, 0) << test::logOf(run);
+  PoiseuilleFigures f;
+  for (std::size_t k = 1; k < run.frames.size(); ++k) { // frame 0 is at rest
+    const FrameData fr = readFrameHdf5(run.frames[k].string());
+    const double centre = exact(0.5 * H, fr.time);
+    double se = 0.0;
+    int fluid = 0;
+    for (std::size_t i = 0; i < fr.count(); ++i) {
+      if (fr.type[i] != 0)
+        continue;
+      const double e = fr.velocity[2 * i] - exact(fr.position[2 * i + 1], fr.time);
+      se += e * e;
+      ++fluid;
+      f.cross_flow = std::max(f.cross_flow, std::abs(fr.velocity[2 * i + 1]) / centre);
+    }
+    const double err = std::sqrt(se / fluid) / centre;
+    f.worst_error = std::max(f.worst_error, err);
+    f.steady_error = err;
+    ++f.frames;
+  }
+  std::printf("poiseuille %s: worst error %.4f, steady %.4f, cross flow %.2e (%zu frames)\n",
+              name.c_str(), f.worst_error, f.steady_error, f.cross_flow, f.frames);
+  return f;
+}
+
+TEST(Poiseuille, MirroredWallsConvergeToTheExactStartUp) {
+  const auto coarse = measure("poiseuille_h10", "");
+  const auto fine =
+      measure("poiseuille_h20", "--set simulation.l0=0.0005 --set simulation.dt=5e-5");
+  ASSERT_EQ(coarse.frames, 20u);
+  ASSERT_EQ(fine.frames, 20u);
+  // Measured 3.7 % and 1.2 % (OpenMP): bounds with room for round-off across backends.
+  EXPECT_LT(coarse.worst_error, 0.06);
+  EXPECT_LT(fine.worst_error, 0.02);
+  EXPECT_GT(coarse.worst_error / fine.worst_error, 2.0); // better than first order in l0
+  EXPECT_LT(coarse.cross_flow, 1e-3);
+  EXPECT_LT(fine.cross_flow, 1e-3);
+}
+
+TEST(Poiseuille, WallsAtRestSlipByAFirstOrderError) {
+  // The classic MPS wall (wall particles at rest inside the viscous sum): the centreline runs
+  // about 36 % fast at H/l0 = 10, as if the channel were 1.7 l0 wider.
+  const auto f = measure("poiseuille_fixed_h10", "--set effects.viscosity=true");
+  EXPECT_GT(f.steady_error, 0.2);
+  EXPECT_LT(f.steady_error, 0.6);
+}
+
+} // namespace
