@@ -12,6 +12,8 @@ Cases and error measures:
                particles, mean over the frames of 0.5-1 s.
   dam_break    inputs/dam_break_2d.toml: RMS relative error of the surge front x/a against Martin &
                Moyce (1952) at the measured times before the front reaches the far wall.
+  poiseuille   inputs/analytic/poiseuille_2d.toml: start-up of plane Poiseuille flow, largest over
+               the frames of RMS(u - u_exact) / u_exact(centre, t) against the exact series.
   drop         inputs/droplet_impact_coarse.toml (reduced) or droplet_impact.toml (full) to 20 ms:
                maximum crater depth against the measured 4.115 mm (relative error).
 Frames are read with h5py (Debian: python3-h5py; run with /usr/bin/python3).
@@ -72,7 +74,19 @@ def knobs(case, sizes):
             yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
         for tol in [1e-4, 1e-6]:
             yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
+        yield "wall", "mirror", ['effects.viscosity={wall="mirror"}']
         yield "quiet", "l0=0.005", QUIET
+    elif case == "poiseuille":
+        # dt at the viscous diffusion limit 0.2 l0^2 / nu of each resolution.
+        yield "reference", "defaults", []
+        for l0 in ([0.0005] if sizes == "reduced" else [0.0005, 0.00025]):
+            yield "l0", f"{l0:g}", [f"simulation.l0={l0}", f"simulation.dt={0.2 * l0 * l0 / 1e-3:g}"]
+        for l0 in [0.001, 0.0005]:
+            yield "wall", f"fixed,l0={l0:g}", ["effects.viscosity=true", f"simulation.l0={l0}",
+                                               f"simulation.dt={0.2 * l0 * l0 / 1e-3:g}"]
+        yield "dt", "1e-4", ["simulation.dt=1e-4"]
+        for r in [2.1, 3.1]:
+            yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
     elif case == "drop":
         yield "reference", "defaults", []
         yield "surface_tension_radius", "2.1", ["effects.surface_tension.radius=2.1"]
@@ -90,6 +104,7 @@ QUIET = ['pressure.source="mixed"', 'operators.gradient="iribe"', "operators.sur
 DECKS = {
     "hydrostatic": ("inputs/hydrostatic_2d.toml", ["output.interval=0.05"]),
     "dam_break": ("inputs/dam_break_2d.toml", ["output.interval=0.01"]),
+    "poiseuille": ("inputs/analytic/poiseuille_2d.toml", []),
     "drop": (None, ["simulation.end_time=0.02", "output.interval=0.002"]),
 }
 
@@ -97,7 +112,7 @@ DECKS = {
 def frames(directory):
     for path in sorted(glob.glob(os.path.join(directory, "frame_*.h5"))):
         with h5py.File(path, "r") as f:
-            yield {k: np.array(f[k]) for k in ("position", "pressure", "type")} | {
+            yield {k: np.array(f[k]) for k in ("position", "velocity", "pressure", "type")} | {
                 "time": float(f.attrs["time"]), "l0": float(f.attrs["l0"])}
 
 
@@ -136,6 +151,27 @@ def dam_break_error(directory):
     return math.sqrt(sum(e * e for e in errs) / len(errs)) if errs else float("nan")
 
 
+def poiseuille_exact(y, t, g=0.8, nu=1e-3, H=0.01):
+    u = g / (2 * nu) * y * (H - y)
+    for n in range(1, 400, 2):
+        u = u - 4 * g * H * H / (nu * math.pi ** 3 * n ** 3) * np.sin(n * math.pi * y / H) * \
+            math.exp(-n * n * math.pi ** 2 * nu * t / (H * H))
+    return u
+
+
+def poiseuille_error(directory):
+    worst = float("nan")
+    for f in frames(directory):
+        if f["time"] <= 0.0:
+            continue
+        fluid = f["type"] == 0
+        y = f["position"][fluid][:, 1]
+        e = f["velocity"][fluid][:, 0] - poiseuille_exact(y, f["time"])
+        err = math.sqrt(float(np.mean(e * e))) / float(poiseuille_exact(0.005, f["time"]))
+        worst = err if math.isnan(worst) else max(worst, err)
+    return worst
+
+
 def drop_error(log):
     m = re.search(r"crater: maximum depth ([0-9.eE+-]+) mm", log)
     return abs(float(m.group(1)) - MEASURED_CRATER_MM) / MEASURED_CRATER_MM if m else float("nan")
@@ -172,6 +208,8 @@ def run(args, case, knob, value, overrides):
         row["error"] = hydrostatic_error(out)
     elif case == "dam_break":
         row["error"] = dam_break_error(out)
+    elif case == "poiseuille":
+        row["error"] = poiseuille_error(out)
     else:
         row["error"] = drop_error(log)
     if not args.keep:
@@ -189,7 +227,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mpsk", required=True, help="the mpsk binary")
     ap.add_argument("--sizes", choices=["reduced", "full"], default="reduced")
-    ap.add_argument("--cases", default="hydrostatic,dam_break,drop")
+    ap.add_argument("--cases", default="hydrostatic,dam_break,poiseuille,drop")
     ap.add_argument("--out", default=os.path.join(ROOT, "perf", "results", "accuracy"))
     ap.add_argument("--machine", default=os.uname().nodename)
     ap.add_argument("--keep", action="store_true", help="keep the frames of every run")

@@ -26,6 +26,7 @@ PHYSICS = {"sigma"}
 LABELS = {
     "hydrostatic": "hydrostatic 2D: RMS (p - rho g (H-z)) / rho g H",
     "dam_break": "dam break 2D: RMS front error vs Martin & Moyce",
+    "poiseuille": "Poiseuille start-up 2D: RMS (u - exact) / u_centre",
     "drop": "drop impact: |crater - 4.115 mm| / 4.115 mm",
 }
 

@@ -1,7 +1,7 @@
 // Start-up of plane Poiseuille flow (inputs/analytic/poiseuille_2d.toml): a periodic channel
 // driven from rest by a body force, against the exact series solution at every frame.
 // Mirrored wall velocities make the walls no-slip: the error is a few per cent at H/l0 = 10 and
-// falls with l0; walls at rest slip by about 0.8 l0, a first-order error shown for contrast.
+// falls faster than l0; walls at rest slip by about 0.8 l0, a first-order error shown for contrast.
 #include "regression/run_mpsk.hpp"
 
 #include <cmath>
@@ -63,7 +63,7 @@ TEST(Poiseuille, MirroredWallsConvergeToTheExactStartUp) {
       measure("poiseuille_h20", "--set simulation.l0=0.0005 --set simulation.dt=5e-5");
   ASSERT_EQ(coarse.frames, 20u);
   ASSERT_EQ(fine.frames, 20u);
-  // Measured 3.7 % and 1.2 % (OpenMP): bounds with room for round-off across backends.
+  // Measured 3.9 % and 1.4 % (steady: 3.7 %, 1.2 %; OpenMP): bounds leave room for backends.
   EXPECT_LT(coarse.worst_error, 0.06);
   EXPECT_LT(fine.worst_error, 0.02);
   EXPECT_GT(coarse.worst_error / fine.worst_error, 2.0); // better than first order in l0
