@@ -1,5 +1,5 @@
-// Start-up of plane Poiseuille flow (inputs/analytic/poiseuille_2d.toml): a periodic channel
-// driven from rest by a body force, against the exact series solution at every frame.
+// Start-up of plane Poiseuille flow (inputs/analytic/poiseuille_2d.toml, poiseuille_3d.toml): a
+// periodic channel driven from rest by a body force, against the exact series at every frame.
 // Mirrored wall velocities make the walls no-slip: the error is a few per cent at H/l0 = 10 and
 // falls faster than l0; walls at rest slip by about 0.8 l0, a first-order error shown for contrast.
 #include "regression/run_mpsk.hpp"
@@ -30,8 +30,9 @@ struct PoiseuilleFigures {
   std::size_t frames = 0;
 };
 
-PoiseuilleFigures measure(const std::string& name, const std::string& extra) {
-  const auto run = test::runDeck("inputs/analytic/poiseuille_2d.toml", name, extra);
+PoiseuilleFigures measure(const std::string& name, const std::string& extra, int dim = 2) {
+  const auto run =
+      test::runDeck("inputs/analytic/poiseuille_" + std::to_string(dim) + "d.toml", name, extra);
   EXPECT_EQ(run.exit_code, 0) << test::logOf(run);
   PoiseuilleFigures f;
   for (std::size_t k = 1; k < run.frames.size(); ++k) { // frame 0 is at rest
@@ -42,10 +43,11 @@ PoiseuilleFigures measure(const std::string& name, const std::string& extra) {
     for (std::size_t i = 0; i < fr.count(); ++i) {
       if (fr.type[i] != 0)
         continue;
-      const double e = fr.velocity[2 * i] - exact(fr.position[2 * i + 1], fr.time);
+      const double e = fr.velocity[dim * i] - exact(fr.position[dim * i + dim - 1], fr.time);
       se += e * e;
       ++fluid;
-      f.cross_flow = std::max(f.cross_flow, std::abs(fr.velocity[2 * i + 1]) / centre);
+      for (int d = 1; d < dim; ++d)
+        f.cross_flow = std::max(f.cross_flow, std::abs(fr.velocity[dim * i + d]) / centre);
     }
     const double err = std::sqrt(se / fluid) / centre;
     f.worst_error = std::max(f.worst_error, err);
@@ -69,6 +71,14 @@ TEST(Poiseuille, MirroredWallsConvergeToTheExactStartUp) {
   EXPECT_GT(coarse.worst_error / fine.worst_error, 2.0); // better than first order in l0
   EXPECT_LT(coarse.cross_flow, 1e-3);
   EXPECT_LT(fine.cross_flow, 1e-3);
+}
+
+TEST(Poiseuille, MirroredWallsIn3D) {
+  // Periodic along x and y, walls across z: measured 2.2 % (steady 1.9 %) at H/l0 = 10.
+  const auto f = measure("poiseuille_3d_h10", "", 3);
+  ASSERT_EQ(f.frames, 20u);
+  EXPECT_LT(f.worst_error, 0.04);
+  EXPECT_LT(f.cross_flow, 1e-3);
 }
 
 TEST(Poiseuille, WallsAtRestSlipByAFirstOrderError) {
