@@ -53,6 +53,9 @@ def knobs(case, sizes):
         yield "gradient", "iribe", ['operators.gradient="iribe"']
         for r in [2.1, 4.0]:
             yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
+        for r in [2.4, 3.1]:
+            yield "radius_number_density", f"{r:g}", [f"operators.radius_number_density={r}"]
+            yield "radius_gradient", f"{r:g}", [f"operators.radius_gradient={r}"]
         for tol in [1e-4, 1e-6, 1e-10]:
             yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
         for m in ["jacobi", "sgs"]:
@@ -72,6 +75,9 @@ def knobs(case, sizes):
         yield "gradient", "iribe", ['operators.gradient="iribe"']
         for r in [3.1]:
             yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
+        for r in [2.4, 3.1]:
+            yield "radius_number_density", f"{r:g}", [f"operators.radius_number_density={r}"]
+            yield "radius_gradient", f"{r:g}", [f"operators.radius_gradient={r}"]
         for tol in [1e-4, 1e-6]:
             yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
         yield "wall", "mirror", ['effects.viscosity={wall="mirror"}']
