@@ -7,7 +7,6 @@ exact series, at a few times, for one or more runs.
 Needs Debian's python3-matplotlib and python3-h5py; run with /usr/bin/python3.
 """
 import glob
-import math
 import os
 import sys
 
@@ -21,16 +20,11 @@ try:
 except ImportError:
     sys.exit("needs matplotlib and h5py: apt-get install python3-matplotlib python3-h5py")
 
-G, NU, H = 0.8, 1e-3, 0.01  # the deck's body force, kinematic viscosity and channel height
+H = 0.01  # the deck's channel height
 TIMES = [0.01, 0.02, 0.2]
 
-
-def exact(y, t):
-    u = G / (2 * NU) * y * (H - y)
-    for n in range(1, 400, 2):
-        u = u - 4 * G * H * H / (NU * math.pi ** 3 * n ** 3) * np.sin(n * math.pi * y / H) * \
-            math.exp(-n * n * math.pi ** 2 * NU * t / (H * H))
-    return u
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "perf"))
+from accuracy_cost import poiseuille_exact as exact  # noqa: E402  the deck's exact series
 
 
 def frame_at(directory, t):

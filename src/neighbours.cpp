@@ -83,7 +83,6 @@ template <int Dim> struct CellGrid {
 template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _periodic};
-  const Periodic<Dim> per = _periodic;
   const Box<Dim> dom = _domain;
 
   if (static_cast<int>(_cell_of.extent(0)) < n) {
@@ -181,7 +180,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
           const long base = long(i) * cap;
           int count = 0;
           grid.forEachNearby(c, cell_start, members, [&](int j) {
-            if (j != i && separation<Dim>(x, i, j, per).norm2() < cut2) {
+            if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2) {
               if (count < cap)
                 scratch(base + count) = j;
               ++count;
@@ -199,7 +198,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
           cellCoords(i, c);
           int count = 0;
           grid.forEachNearby(c, cell_start, members, [&](int j) {
-            if (j != i && separation<Dim>(x, i, j, per).norm2() < cut2)
+            if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2)
               ++count;
           });
           offsets(i) = count;
@@ -242,7 +241,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
           cellCoords(i, c);
           int k = offsets(i);
           grid.forEachNearby(c, cell_start, members, [&](int j) {
-            if (j != i && separation<Dim>(x, i, j, per).norm2() < cut2)
+            if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2)
               indices(k++) = j;
           });
         });

@@ -94,7 +94,7 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _solver(makeCgSolver({deck.preconditioner, deck.polynomial_degree}, deck.tolerance,
                            deck.max_iterations)),
       _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
-  _p.periodic = detail::periodicOf<Dim>(deck);
+  _p.periodic = _search.periodic();
   if (deck.collision)
     _collision.emplace(*deck.collision, deck.l0);
   if (!deck.tanks.empty())

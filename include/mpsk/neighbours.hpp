@@ -30,6 +30,7 @@ public:
   double cutoff() const { return _cutoff; }
   int cells() const { return _total_cells; }
   const Box<Dim>& domain() const { return _domain; }
+  const Periodic<Dim>& periodic() const { return _periodic; }
 
 private:
   Box<Dim> _domain;

@@ -3,7 +3,6 @@
 // with "stop" the run ends with exit code 5 and a message naming the particle.
 #include "regression/run_mpsk.hpp"
 
-
 namespace {
 
 using namespace mpsk;
