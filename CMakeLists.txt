@@ -23,6 +23,7 @@ add_library(mpsk_core STATIC
   src/cost_model.cpp
   src/deck_parser.cpp
   src/effects.cpp
+  src/surface_curvature.cpp
   src/geometry.cpp
   src/lattice.cpp
   src/neighbours.cpp

@@ -372,10 +372,19 @@ void readEffects(Section s, Deck& d) {
   if (s.node("surface_tension")) {
     Section st = s.sub("surface_tension");
     SurfaceTensionSettings sts;
+    const bool curvature =
+        st.choice("model", "kondo2007", {"kondo2007", "curvature"}) == "curvature";
+    sts.model = curvature ? SurfaceTensionSettings::Model::Curvature
+                          : SurfaceTensionSettings::Model::Kondo2007;
     sts.sigma = st.real("sigma", std::nullopt, 0.0, 10.0, true,
                         "the surface tension coefficient in N/m, > 0");
-    sts.radius = st.real("radius", d.dim == 3 ? 3.1 : 3.1, 1.5, 5.0, false,
-                         "the potential's radius in units of l0 in [1.5, 5]");
+    // The colour kernel needs a wider reach than the potential for a steady normal.
+    sts.radius = st.real("radius", curvature ? 4.0 : 3.1, 1.5, 5.0, false,
+                         "the surface-tension radius in units of l0 in [1.5, 5]");
+    if (curvature && st.node("contact_angle"))
+      st.fail("contact_angle", st.node("contact_angle"),
+              "no contact_angle with model = \"curvature\" (its walls wet neutrally, 90 degrees; "
+              "use model = \"kondo2007\" for wetting)");
     sts.contact_angle = st.optionalReal("contact_angle", 0.0, 180.0, false,
                                         "the wall contact angle in degrees in [0, 180]");
     st.finish();

@@ -1,6 +1,7 @@
 #include "mpsk/effects.hpp"
 
 #include "mpsk/operators.hpp"
+#include "mpsk/surface_curvature.hpp"
 #include "mpsk/weight.hpp"
 
 #include <cmath>
@@ -234,7 +235,11 @@ std::vector<std::unique_ptr<ForceEffect<Dim>>> makeForceEffects(const Deck& deck
   else if (deck.viscosity_enabled)
     effects.push_back(std::make_unique<Viscosity<Dim>>(lap, deck.l0, deck.viscosity / deck.density,
                                                        deck.diffusion_number));
-  if (deck.surface_tension)
+  if (deck.surface_tension &&
+      deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
+    effects.push_back(
+        std::make_unique<SurfaceCurvature<Dim>>(*deck.surface_tension, deck.l0, deck.density));
+  else if (deck.surface_tension)
     effects.push_back(
         std::make_unique<SurfaceTension<Dim>>(*deck.surface_tension, deck.l0, deck.density));
   if (deck.air_drag)

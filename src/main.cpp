@@ -182,10 +182,15 @@ int check(const Deck& deck) {
                                      ? "viscosity(mirrored no-slip walls)"
                                      : "viscosity");
   effect(deck.collision.has_value(), "collision");
-  effect(deck.surface_tension.has_value(),
-         deck.surface_tension
-             ? "surface_tension(sigma " + std::to_string(deck.surface_tension->sigma) + " N/m)"
-             : std::string("surface_tension"));
+  effect(
+      deck.surface_tension.has_value(),
+      deck.surface_tension
+          ? "surface_tension(" +
+                std::string(deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature
+                                ? "curvature"
+                                : "kondo2007") +
+                ", sigma " + std::to_string(deck.surface_tension->sigma) + " N/m)"
+          : std::string("surface_tension"));
   effect(deck.air_drag.has_value(), "air_drag");
   effect(deck.gradient == GradientModel::Iribe, "iribe_gradient");
   effect(deck.source_model == SourceModel::Kondo2011, "kondo2011_source");

@@ -101,7 +101,7 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
     _wall_guard.emplace(deck.tanks, deck.l0, deck.collision ? deck.collision->restitution : 0.0,
                         deck.periodic);
   for (const auto& f : _forces)
-    if (auto* st = dynamic_cast<const SurfaceTension<Dim>*>(f.get()))
+    if (auto* st = dynamic_cast<const SurfaceTensionModel<Dim>*>(f.get()))
       _surface_tension = st;
   if (deck.crater)
     _crater.emplace(*deck.crater, craterSurfaceLevel(deck), deck.re_number_density, deck.l0);
@@ -813,6 +813,9 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
     bytes += nnz * 12 * slack + n * 16; // permuted copy of the matrix, colours
   if (deck.collision)
     bytes += n * 8 * d;
+  if (deck.surface_tension &&
+      deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
+    bytes += n * 8 * (d + 3); // colour, its gradient norm and normal, curvature
   if (deck.source_model == SourceModel::Kondo2011 || deck.source_model == SourceModel::Mixed)
     bytes += n * 2 * 8; // n^k and n^{k-1}, or n^k and div u*
   double cells = 1.0;

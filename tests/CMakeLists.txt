@@ -10,6 +10,7 @@ add_executable(mpsk_unit_tests
   unit/test_deck.cpp
   unit/test_output.cpp
   unit/test_surface_tension.cpp
+  unit/test_surface_curvature.cpp
   unit/test_probes.cpp
   unit/test_effects_cost.cpp
   unit/test_models.cpp
@@ -51,7 +52,8 @@ endfunction()
 # measurements.
 mpsk_binary_tests(mpsk_regression_tests regression
   regression/test_hydrostatic.cpp regression/test_dam_break.cpp regression/test_droplet_impact.cpp
-  regression/test_restart.cpp regression/test_escape.cpp regression/test_poiseuille.cpp)
+  regression/test_restart.cpp regression/test_escape.cpp regression/test_poiseuille.cpp
+  regression/test_static_drop.cpp)
 
 # The stability suite: hard cases (fast impacts, slams, fragments, long runs) through the binary.
 mpsk_binary_tests(mpsk_stability_tests stability stability/test_stability.cpp)

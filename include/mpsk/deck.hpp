@@ -37,11 +37,14 @@ struct CollisionSettings {
   double restitution = 0.2; // coefficient e
 };
 
-// Kondo, Koshizuka, Takimoto 2007 inter-particle potential.
+// Kondo, Koshizuka, Takimoto 2007 inter-particle potential, or the free surface's pressure
+// condition P = sigma kappa (curvature of the colour field; walls wet neutrally).
 struct SurfaceTensionSettings {
+  enum class Model { Kondo2007, Curvature };
+  Model model = Model::Kondo2007;
   double sigma = 0.0;                  // N/m
-  double radius = 3.1;                 // in l0
-  std::optional<double> contact_angle; // degrees; absent: no fluid-wall potential
+  double radius = 3.1;                 // in l0: the potential's reach, or the colour kernel's
+  std::optional<double> contact_angle; // degrees (kondo2007 only); absent: no wall potential
 };
 
 // Drag of still air on free-surface particles (MPS_SPEC.md section 6; docs/models.md).

@@ -52,18 +52,24 @@ private:
   Scalars _face_distance;
 };
 
+// Either surface-tension model: a force with a surface energy for the probes.
+template <int Dim> class SurfaceTensionModel : public ForceEffect<Dim> {
+public:
+  const char* name() const override { return "surface_tension"; }
+  virtual double surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const = 0;
+};
+
 // Kondo, Koshizuka, Takimoto 2007 (JSCES): surface tension from an inter-particle potential,
 // F_i = sum_j -C (r - l0)(r - re) e_ij over fluid neighbours (C_wall = (1 + cos theta)/2 C for
 // wall neighbours), acceleration F_i / (rho l0^d).
-template <int Dim> class SurfaceTension final : public ForceEffect<Dim> {
+template <int Dim> class SurfaceTension final : public SurfaceTensionModel<Dim> {
 public:
   SurfaceTension(const SurfaceTensionSettings& s, double l0, double density);
-  const char* name() const override { return "surface_tension"; }
   void addAcceleration(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) override;
   // Capillary limit dt <= sqrt(rho l0^3 / (2 pi sigma)) (Brackbill et al. 1992).
   double timeStepLimit() const override;
   // Energy of the missing pairs: (C/2) sum_i (bulk sum - sum_j p(r_ij)) over fluid particles.
-  double surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const;
+  double surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const override;
   double coefficient() const { return _c; }
 
 private:

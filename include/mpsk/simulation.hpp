@@ -88,7 +88,7 @@ public:
   FrameData frame();
   // Kinetic and potential energy of the fluid (potential only with gravity).
   std::pair<double, double> energies() const;
-  // Surface energy of the surface-tension potential (only with surface tension).
+  // Surface energy of the surface-tension model (only with surface tension).
   std::optional<double> surfaceEnergy() const;
   const PressureSource& pressureSource() const { return *_source; }
   const std::optional<CraterProbe<Dim>>& craterProbe() const { return _crater; }
@@ -117,7 +117,7 @@ private:
   std::optional<WallGuard<Dim>> _wall_guard;
   std::unique_ptr<PressureSource> _source;
   Scalars _source_values;
-  const SurfaceTension<Dim>* _surface_tension = nullptr; // owned by _forces
+  const SurfaceTensionModel<Dim>* _surface_tension = nullptr; // owned by _forces
   std::optional<CraterProbe<Dim>> _crater;
   PressurePoissonSystem<Dim> _ppe;
   std::unique_ptr<PressureSolver> _solver;

@@ -61,6 +61,12 @@ template <int Dim> struct Vec {
       c[d] += o.c[d];
     return *this;
   }
+  KOKKOS_INLINE_FUNCTION Vec operator-(const Vec& o) const {
+    Vec v;
+    for (int d = 0; d < Dim; ++d)
+      v.c[d] = c[d] - o.c[d];
+    return v;
+  }
   KOKKOS_INLINE_FUNCTION Vec operator*(double s) const {
     Vec v;
     for (int d = 0; d < Dim; ++d)

@@ -1,0 +1,195 @@
+#include "mpsk/surface_curvature.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace mpsk {
+
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+// The surface band: particles whose colour is below this fraction of the bulk value.
+constexpr double band = 0.9;
+
+namespace {
+
+// Calls f(offset) for every lattice site within reach of the origin (offsets in units of l0).
+template <class F> void forLatticeSites(int dim, int reach, F&& f) {
+  for (int a = -reach; a <= reach; ++a)
+    for (int b = -reach; b <= reach; ++b)
+      for (int c = dim == 3 ? -reach : 0; c <= (dim == 3 ? reach : 0); ++c)
+        f(std::array<int, 3>{a, b, c});
+}
+
+} // namespace
+
+double WendlandKernel::latticeSum(int dim, double l0) const {
+  const int reach = static_cast<int>(std::ceil(h / l0));
+  double sum = 0.0;
+  forLatticeSites(dim, reach, [&](const std::array<int, 3>& s) {
+    sum += value(l0 * std::sqrt(double(s[0] * s[0] + s[1] * s[1] + s[2] * s[2])));
+  });
+  return sum;
+}
+
+double WendlandKernel::planeGradientSum(int dim, double l0, double band) const {
+  const int reach = static_cast<int>(std::ceil(h / l0));
+  const int up = dim - 1; // the plane's normal axis
+  double sum = 0.0;
+  const double bulk = latticeSum(dim, l0);
+  for (int k = 0; k <= reach; ++k) { // site at depth k below the top layer
+    double g[3] = {0.0, 0.0, 0.0}, c = value(0.0);
+    forLatticeSites(dim, reach, [&](const std::array<int, 3>& s) {
+      if (-k + s[up] > 0) // only sites at or below the top layer
+        return;
+      const double r2 = double(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+      if (r2 == 0.0)
+        return;
+      const double r = l0 * std::sqrt(r2);
+      c += value(r);
+      for (int d = 0; d < dim; ++d) // e points from the neighbour to the site
+        g[d] += derivative(r) * (-s[d] * l0) / r;
+    });
+    if (c < band * bulk) // the surface band, where the model acts
+      sum += std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  }
+  return sum;
+}
+
+template <int Dim>
+SurfaceCurvature<Dim>::SurfaceCurvature(const SurfaceTensionSettings& s, double l0, double density)
+    : _w{s.radius * l0}, _sigma(s.sigma), _l0(l0), _density(density), _bulk(_w.latticeSum(Dim, l0)),
+      _plane_gradient(_w.planeGradientSum(Dim, l0, band)) {}
+
+template <int Dim> double SurfaceCurvature<Dim>::timeStepLimit() const {
+  return std::sqrt(_density * _l0 * _l0 * _l0 / (2.0 * M_PI * _sigma));
+}
+
+template <int Dim>
+void SurfaceCurvature<Dim>::colour(const Particles<Dim>& p, const NeighbourList& nl) const {
+  if (static_cast<int>(_colour.extent(0)) < p.count) {
+    const auto none = Kokkos::WithoutInitializing;
+    _colour = Scalars(Kokkos::view_alloc(none, "mpsk::SurfaceCurvature::colour"), p.count);
+    _gradient_norm = Scalars(Kokkos::view_alloc(none, "mpsk::SurfaceCurvature::gradient"), p.count);
+    _kappa = Scalars(Kokkos::view_alloc(none, "mpsk::SurfaceCurvature::kappa"), p.count);
+    _normal = Vectors<Dim>(Kokkos::view_alloc(none, "mpsk::SurfaceCurvature::normal"), p.count);
+  }
+  auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
+  auto type = p.type;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  auto c = _colour;
+  auto gn = _gradient_norm;
+  auto normal = _normal;
+  const WendlandKernel w = _w;
+  const double h2 = w.h * w.h;
+  Kokkos::parallel_for(
+      "mpsk::SurfaceCurvature::colour", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) != Fluid)
+          return;
+        double ci = w.value(0.0);
+        Vec<Dim> g = Vec<Dim>::zero();
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const Vec<Dim> r = separation<Dim>(x, i, nb(k), per); // from i to j
+          const double r2 = r.norm2();
+          if (r2 >= h2 || r2 == 0.0)
+            continue;
+          const double dist = math::sqrt(r2);
+          ci += w.value(dist);
+          g += r * (-w.derivative(dist) / dist); // grad at i of W(|x - x_j|)
+        }
+        const double norm = math::sqrt(g.norm2());
+        c(i) = ci;
+        gn(i) = norm;
+        for (int d = 0; d < Dim; ++d)
+          normal(i, d) = norm > 0.0 ? -g[d] / norm : 0.0;
+      });
+}
+
+template <int Dim>
+void SurfaceCurvature<Dim>::curvature(const Particles<Dim>& p, const NeighbourList& nl) const {
+  colour(p, nl);
+  auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
+  auto type = p.type;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  auto c = _colour;
+  auto gn = _gradient_norm;
+  auto normal = _normal;
+  auto kappa = _kappa;
+  const WendlandKernel w = _w;
+  const double h2 = w.h * w.h;
+  const double near = band * _bulk, half = 0.5 * _bulk;
+  const double limit = (Dim - 1) / _l0; // a drop of radius l0
+  Kokkos::parallel_for(
+      "mpsk::SurfaceCurvature::curvature", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        kappa(i) = 0.0;
+        if (type(i) != Fluid || gn(i) == 0.0 || c(i) >= near)
+          return;
+        const Vec<Dim> ni = load<Dim>(normal, i);
+        // Tangential divergence: the normal's change along the surface, over neighbours whose
+        // normal is meaningful (the surface band, colour below 90 % of the bulk).
+        double num = 0.0, den = 0.0;
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const int j = nb(k);
+          if (type(j) != Fluid || c(j) >= near || gn(j) == 0.0)
+            continue;
+          const Vec<Dim> r = separation<Dim>(x, i, j, per);
+          const double r2 = r.norm2();
+          if (r2 >= h2 || r2 == 0.0)
+            continue;
+          const Vec<Dim> rt = r - ni * ni.dot(r);
+          const double wij = w.value(math::sqrt(r2)) / r2;
+          num += wij * (load<Dim>(normal, j) - ni).dot(rt);
+          den += wij * rt.norm2();
+        }
+        if (den == 0.0)
+          return;
+        double k = (Dim - 1) * num / den;
+        // The particle sits delta inside the surface (the colour's half level): a sphere's
+        // curvature there is (d-1)/(R - delta), at the surface (d-1)/R.
+        const double delta = math::max(0.0, (c(i) - half) / gn(i));
+        k = k / (1.0 + delta * k / (Dim - 1));
+        kappa(i) = math::min(limit, math::max(-limit, k));
+      });
+}
+
+template <int Dim>
+void SurfaceCurvature<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
+                                            Vectors<Dim> acc) {
+  curvature(p, nl);
+  auto kappa = _kappa;
+  auto gn = _gradient_norm;
+  auto normal = _normal;
+  // sum over a column of sigma kappa |grad c| / G l0^(d-1) = sigma kappa per unit area.
+  const double k = _sigma / (_plane_gradient * _density * _l0);
+  Kokkos::parallel_for(
+      "mpsk::SurfaceCurvature::force", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        const double a = -k * kappa(i) * gn(i);
+        if (a != 0.0)
+          for (int d = 0; d < Dim; ++d)
+            acc(i, d) += a * normal(i, d);
+      });
+}
+
+template <int Dim>
+double SurfaceCurvature<Dim>::surfaceEnergy(const Particles<Dim>& p,
+                                            const NeighbourList& nl) const {
+  colour(p, nl);
+  auto type = p.type;
+  auto gn = _gradient_norm;
+  auto c = _colour;
+  const double near = band * _bulk;
+  double sum = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::SurfaceCurvature::energy", Policy(0, p.count),
+      KOKKOS_LAMBDA(int i, double& acc) { acc += type(i) == Fluid && c(i) < near ? gn(i) : 0.0; },
+      sum);
+  return _sigma * std::pow(_l0, Dim - 1) * sum / _plane_gradient;
+}
+
+template class SurfaceCurvature<2>;
+template class SurfaceCurvature<3>;
+
+} // namespace mpsk
