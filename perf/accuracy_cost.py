@@ -14,6 +14,10 @@ Cases and error measures:
                Moyce (1952) at the measured times before the front reaches the far wall.
   poiseuille   inputs/analytic/poiseuille_2d.toml: start-up of plane Poiseuille flow, largest over
                the frames of RMS(u - u_exact) / u_exact(centre, t) against the exact series.
+  laplace      inputs/analytic/static_drop_2d.toml: |P - sigma/R| / (sigma/R), P the mean pressure
+               inside R/2 over the frames after 0.1 s (curvature surface-tension model).
+  oscillation  inputs/analytic/oscillating_drop_2d.toml: |T - T_Rayleigh,damped| / T of mode 2, T
+               from the zero crossings of <x^2> - <y^2>.
   drop         inputs/droplet_impact_coarse.toml (reduced) or droplet_impact.toml (full) to 20 ms:
                maximum crater depth against the measured 4.115 mm (relative error).
 Frames are read with h5py (Debian: python3-h5py; run with /usr/bin/python3).
@@ -93,6 +97,19 @@ def knobs(case, sizes):
         yield "dt", "1e-4", ["simulation.dt=1e-4"]
         for r in [2.1, 3.1]:
             yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
+    elif case == "laplace":
+        yield "reference", "defaults", []
+        yield "l0", "0.001", ["simulation.l0=0.001"]
+        yield "surface_tension_radius", "3.1", ["effects.surface_tension.radius=3.1"]
+        yield "dt", "2.5e-4", ["simulation.dt=2.5e-4"]
+        yield "model", "kondo2007", ['effects.surface_tension.model="kondo2007"',
+                                     "effects.surface_tension.radius=3.1"]
+    elif case == "oscillation":
+        yield "reference", "defaults", []
+        yield "l0", "0.001", ["simulation.l0=0.001"]
+        yield "surface_tension_radius", "3.1", ["effects.surface_tension.radius=3.1"]
+        yield "model", "kondo2007", ['effects.surface_tension.model="kondo2007"',
+                                     "effects.surface_tension.radius=3.1"]
     elif case == "drop":
         yield "reference", "defaults", []
         yield "surface_tension_radius", "2.1", ["effects.surface_tension.radius=2.1"]
@@ -111,6 +128,8 @@ DECKS = {
     "hydrostatic": ("inputs/hydrostatic_2d.toml", ["output.interval=0.05"]),
     "dam_break": ("inputs/dam_break_2d.toml", ["output.interval=0.01"]),
     "poiseuille": ("inputs/analytic/poiseuille_2d.toml", []),
+    "laplace": ("inputs/analytic/static_drop_2d.toml", []),
+    "oscillation": ("inputs/analytic/oscillating_drop_2d.toml", []),
     "drop": (None, ["simulation.end_time=0.02", "output.interval=0.002"]),
 }
 
@@ -178,6 +197,42 @@ def poiseuille_error(directory):
     return worst
 
 
+SIGMA, RADIUS = 0.0728, 0.01  # both drop decks
+
+
+def centred(f):
+    fluid = f["type"] == 0
+    x = f["position"][fluid]
+    return fluid, x - x.mean(axis=0)
+
+
+def laplace_error(directory):
+    p = []
+    for f in frames(directory):
+        if f["time"] >= 0.1:
+            fluid, x = centred(f)
+            p.append(float(np.mean(f["pressure"][fluid][np.hypot(x[:, 0], x[:, 1]) < 0.5 * RADIUS])))
+    return abs(np.mean(p) / (SIGMA / RADIUS) - 1.0) if p else float("nan")
+
+
+def oscillation_error(directory, viscosity=0.1, density=1000.0):
+    t, d = [], []
+    for f in frames(directory):
+        _, x = centred(f)
+        t.append(f["time"])
+        d.append(float(np.mean(x[:, 0] ** 2 - x[:, 1] ** 2)))
+    t, d = np.array(t), np.array(d)
+    d = d - d[t > 0.3].mean()
+    zeros = [t[k] + (t[k + 1] - t[k]) * d[k] / (d[k] - d[k + 1])
+             for k in range(1, len(d) - 1) if d[k] * d[k + 1] < 0]
+    if len(zeros) < 3:
+        return float("nan")
+    period = 2 * (zeros[-1] - zeros[0]) / (len(zeros) - 1)
+    omega2 = 6 * SIGMA / (density * RADIUS ** 3)
+    gamma = 4 * viscosity / density / RADIUS ** 2
+    return abs(period * math.sqrt(omega2 - gamma ** 2) / (2 * math.pi) - 1.0)
+
+
 def drop_error(log):
     m = re.search(r"crater: maximum depth ([0-9.eE+-]+) mm", log)
     return abs(float(m.group(1)) - MEASURED_CRATER_MM) / MEASURED_CRATER_MM if m else float("nan")
@@ -216,6 +271,10 @@ def run(args, case, knob, value, overrides):
         row["error"] = dam_break_error(out)
     elif case == "poiseuille":
         row["error"] = poiseuille_error(out)
+    elif case == "laplace":
+        row["error"] = laplace_error(out)
+    elif case == "oscillation":
+        row["error"] = oscillation_error(out)
     else:
         row["error"] = drop_error(log)
     if not args.keep:
@@ -233,7 +292,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mpsk", required=True, help="the mpsk binary")
     ap.add_argument("--sizes", choices=["reduced", "full"], default="reduced")
-    ap.add_argument("--cases", default="hydrostatic,dam_break,poiseuille,drop")
+    ap.add_argument("--cases", default="hydrostatic,dam_break,poiseuille,laplace,oscillation,drop")
     ap.add_argument("--out", default=os.path.join(ROOT, "perf", "results", "accuracy"))
     ap.add_argument("--machine", default=os.uname().nodename)
     ap.add_argument("--keep", action="store_true", help="keep the frames of every run")

@@ -1,16 +1,16 @@
 #include "mpsk/surface_curvature.hpp"
 
+#include <array>
 #include <cmath>
-#include <vector>
 
 namespace mpsk {
 
 using Policy = Kokkos::RangePolicy<ExecSpace>;
 
-// The surface band: particles whose colour is below this fraction of the bulk value.
-constexpr double band = 0.9;
-
 namespace {
+
+// The surface band: particles whose colour is below this fraction of the bulk value.
+constexpr double surface_band = 0.9;
 
 // Calls f(offset) for every lattice site within reach of the origin (offsets in units of l0).
 template <class F> void forLatticeSites(int dim, int reach, F&& f) {
@@ -58,7 +58,7 @@ double WendlandKernel::planeGradientSum(int dim, double l0, double band) const {
 template <int Dim>
 SurfaceCurvature<Dim>::SurfaceCurvature(const SurfaceTensionSettings& s, double l0, double density)
     : _w{s.radius * l0}, _sigma(s.sigma), _l0(l0), _density(density), _bulk(_w.latticeSum(Dim, l0)),
-      _plane_gradient(_w.planeGradientSum(Dim, l0, band)) {}
+      _plane_gradient(_w.planeGradientSum(Dim, l0, surface_band)) {}
 
 template <int Dim> double SurfaceCurvature<Dim>::timeStepLimit() const {
   return std::sqrt(_density * _l0 * _l0 * _l0 / (2.0 * M_PI * _sigma));
@@ -85,8 +85,13 @@ void SurfaceCurvature<Dim>::colour(const Particles<Dim>& p, const NeighbourList&
   const double h2 = w.h * w.h;
   Kokkos::parallel_for(
       "mpsk::SurfaceCurvature::colour", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
-        if (type(i) != Fluid)
+        if (type(i) != Fluid) { // walls carry no surface: zeros, so no force reads garbage
+          c(i) = 0.0;
+          gn(i) = 0.0;
+          for (int d = 0; d < Dim; ++d)
+            normal(i, d) = 0.0;
           return;
+        }
         double ci = w.value(0.0);
         Vec<Dim> g = Vec<Dim>::zero();
         for (int k = off(i); k < off(i + 1); ++k) {
@@ -120,7 +125,7 @@ void SurfaceCurvature<Dim>::curvature(const Particles<Dim>& p, const NeighbourLi
   auto kappa = _kappa;
   const WendlandKernel w = _w;
   const double h2 = w.h * w.h;
-  const double near = band * _bulk, half = 0.5 * _bulk;
+  const double near = surface_band * _bulk, half = 0.5 * _bulk;
   const double limit = (Dim - 1) / _l0; // a drop of radius l0
   Kokkos::parallel_for(
       "mpsk::SurfaceCurvature::curvature", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
@@ -180,7 +185,7 @@ double SurfaceCurvature<Dim>::surfaceEnergy(const Particles<Dim>& p,
   auto type = p.type;
   auto gn = _gradient_norm;
   auto c = _colour;
-  const double near = band * _bulk;
+  const double near = surface_band * _bulk;
   double sum = 0.0;
   Kokkos::parallel_reduce(
       "mpsk::SurfaceCurvature::energy", Policy(0, p.count),

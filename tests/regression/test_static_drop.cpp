@@ -1,10 +1,12 @@
 // Static drop (inputs/analytic/static_drop_2d.toml, static_drop_3d.toml): a lattice disc or
 // sphere held by surface tension alone relaxes into a drop whose inner pressure is the Laplace
-// pressure sigma/R (2D) or 2 sigma/R (3D), with the curvature (CSF) surface-tension model.
+// pressure sigma/R (2D) or 2 sigma/R (3D), with the curvature (CSF) surface-tension model; and
+// the oscillating drop (oscillating_drop_2d.toml): mode 2 at Rayleigh's frequency.
 #include "regression/run_mpsk.hpp"
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -104,6 +106,66 @@ TEST(StaticDrop, LaplacePressure3DWithin25Percent) {
   EXPECT_GT(f.pressure, 2.0 * sigma / R); // the sign of the error, as measured
   EXPECT_LT(f.rms_speed, 0.03);
   EXPECT_LT(f.max_radius, 1.1 * R);
+}
+
+// Mode 2 of a disc, R/l0 = 20: the period from the zero crossings of <x^2> - <y^2> (about its
+// mean after the first period) against Rayleigh's, omega^2 = 6 sigma / (rho R^3), less the
+// viscous damping rate gamma = 2 n (n - 1) nu / R^2 (omega_d^2 = omega^2 - gamma^2).
+TEST(OscillatingDrop, Mode2PeriodIsRayleighs2D) {
+  const double R = 0.01, rho = 1000.0, nu = 0.1 / rho; // the deck's
+  const auto run = test::runDeck("inputs/analytic/oscillating_drop_2d.toml", "oscillating_drop_2d");
+  ASSERT_EQ(run.exit_code, 0) << test::logOf(run);
+  std::vector<double> t, D;
+  std::size_t first_fluid = 0, last_fluid = 0;
+  for (const auto& path : run.frames) {
+    const FrameData fr = readFrameHdf5(path.string());
+    double cx = 0.0, cy = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < fr.count(); ++i)
+      if (fr.type[i] == 0) {
+        cx += fr.position[2 * i];
+        cy += fr.position[2 * i + 1];
+        ++n;
+      }
+    cx /= n;
+    cy /= n;
+    double d = 0.0;
+    for (std::size_t i = 0; i < fr.count(); ++i)
+      if (fr.type[i] == 0) {
+        const double x = fr.position[2 * i] - cx, y = fr.position[2 * i + 1] - cy;
+        d += x * x - y * y;
+      }
+    t.push_back(fr.time);
+    D.push_back(d / n);
+    if (first_fluid == 0)
+      first_fluid = n;
+    last_fluid = n;
+  }
+  ASSERT_GT(t.size(), 100u);
+  double mean = 0.0;
+  int late = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] > 0.3) {
+      mean += D[k];
+      ++late;
+    }
+  mean /= late;
+  std::vector<double> zeros;
+  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+    const double a = D[k] - mean, b = D[k + 1] - mean;
+    if (a * b < 0.0)
+      zeros.push_back(t[k] + (t[k + 1] - t[k]) * a / (a - b));
+  }
+  ASSERT_GE(zeros.size(), 5u) << "too few oscillations";
+  const double period = 2.0 * (zeros.back() - zeros.front()) / (zeros.size() - 1);
+  const double omega2 = 6.0 * sigma / (rho * R * R * R), gamma = 4.0 * nu / (R * R);
+  const double expected = 2.0 * M_PI / std::sqrt(omega2 - gamma * gamma);
+  std::printf("oscillating drop: period %.4f s over %zu half-periods (Rayleigh, damped %.4f s, "
+              "error %+.1f %%), %zu of %zu particles left\n",
+              period, zeros.size() - 1, expected, 100.0 * (period / expected - 1.0), last_fluid,
+              first_fluid);
+  EXPECT_NEAR(period, expected, 0.10 * expected);
+  EXPECT_GE(last_fluid, 0.99 * first_fluid); // a few particles shed at the tips, no more
 }
 
 } // namespace

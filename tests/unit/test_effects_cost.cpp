@@ -106,6 +106,7 @@ TEST(EffectsCost, MinimalDeckLaunchesAndAllocatesNoEffect) {
   ASSERT_TRUE(anyContains(seen, "mpsk::PPE::fillRows")) << "callbacks did not fire";
   for (const char* effect : effect_labels)
     EXPECT_FALSE(anyContains(seen, effect)) << effect << " ran or allocated in a minimal deck";
+  EXPECT_FALSE(anyContains(seen, "SurfaceCurvature"));
 }
 
 TEST(EffectsCost, FullDeckLaunchesEveryEffect) {
@@ -115,6 +116,20 @@ TEST(EffectsCost, FullDeckLaunchesEveryEffect) {
   EXPECT_FALSE(anyContains(seen, "mpsk::Operators::pressureGradient"))
       << "the standard gradient ran although the deck asks for Iribe's";
   EXPECT_FALSE(anyContains(seen, "mpsk::StandardSource")) << "both sources ran";
+}
+
+// The two surface-tension models exclude each other: each deck pays for the one it names.
+TEST(EffectsCost, EachSurfaceTensionModelRunsAlone) {
+  std::string curvature = minimal;
+  curvature += "[effects]\nsurface_tension = { model = \"curvature\", sigma = 0.07 }\n";
+  const auto with_curvature = record(curvature);
+  EXPECT_TRUE(anyContains(with_curvature, "mpsk::SurfaceCurvature::force"));
+  EXPECT_FALSE(anyContains(with_curvature, "mpsk::SurfaceTension::"));
+  std::string kondo = minimal;
+  kondo += "[effects]\nsurface_tension = { sigma = 0.07 }\n";
+  const auto with_kondo = record(kondo);
+  EXPECT_TRUE(anyContains(with_kondo, "mpsk::SurfaceTension::force"));
+  EXPECT_FALSE(anyContains(with_kondo, "mpsk::SurfaceCurvature"));
 }
 
 } // namespace
