@@ -27,6 +27,8 @@ LABELS = {
     "hydrostatic": "hydrostatic 2D: RMS (p - rho g (H-z)) / rho g H",
     "dam_break": "dam break 2D: RMS front error vs Martin & Moyce",
     "poiseuille": "Poiseuille start-up 2D: RMS (u - exact) / u_centre",
+    "laplace": "static drop 2D: |P - sigma/R| / (sigma/R)",
+    "oscillation": "oscillating drop 2D: |T - T_Rayleigh| / T",
     "drop": "drop impact: |crater - 4.115 mm| / 4.115 mm",
 }
 
@@ -62,8 +64,12 @@ def main():
         table(all_rows, sys.argv[3])
     rows = [r for r in all_rows if r["exit_code"] == "0" and r["error"] not in ("", "nan")]
     cases = [c for c in LABELS if any(r["case"] == c for r in rows)]
-    fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.2), squeeze=False)
-    for ax, case in zip(axes[0], cases):
+    cols = min(3, len(cases))
+    grid = (len(cases) + cols - 1) // cols
+    fig, axes = plt.subplots(grid, cols, figsize=(5.2 * cols, 4.2 * grid), squeeze=False)
+    for ax in axes.flat[len(cases):]:
+        ax.axis("off")
+    for ax, case in zip(axes.flat, cases):
         runs = [r for r in rows if r["case"] == case]
         for knob in dict.fromkeys(r["knob"] for r in runs):
             pts = [(float(r["run_seconds"] or r["wall_seconds"]), float(r["error"]), r["value"])
