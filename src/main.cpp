@@ -59,8 +59,7 @@ std::vector<std::string> timeStepWarnings(const Deck& deck, double speed) {
     }
   }
   if (deck.surface_tension) {
-    const double limit =
-        std::sqrt(deck.density * std::pow(deck.l0, 3) / (2.0 * M_PI * deck.surface_tension->sigma));
+    const double limit = capillaryTimeStep(deck.density, deck.l0, deck.surface_tension->sigma);
     if (deck.dt > limit) {
       std::snprintf(line, sizeof line, "fixed dt = %g s exceeds the capillary limit %g s", deck.dt,
                     limit);
@@ -148,8 +147,7 @@ int check(const Deck& deck) {
                 deck.diffusion_number);
   if (deck.surface_tension)
     std::printf("capillary   dt limit %g s (sqrt(rho l0^3 / (2 pi sigma)))\n",
-                std::sqrt(deck.density * std::pow(deck.l0, 3) /
-                          (2.0 * M_PI * deck.surface_tension->sigma)));
+                capillaryTimeStep(deck.density, deck.l0, deck.surface_tension->sigma));
   std::string periodic;
   for (int k = 0; k < deck.dim; ++k)
     if (deck.periodic[k])

@@ -61,7 +61,7 @@ SurfaceCurvature<Dim>::SurfaceCurvature(const SurfaceTensionSettings& s, double 
       _plane_gradient(_w.planeGradientSum(Dim, l0, surface_band)) {}
 
 template <int Dim> double SurfaceCurvature<Dim>::timeStepLimit() const {
-  return std::sqrt(_density * _l0 * _l0 * _l0 / (2.0 * M_PI * _sigma));
+  return capillaryTimeStep(_density, _l0, _sigma);
 }
 
 template <int Dim>

@@ -52,6 +52,9 @@ private:
   Scalars _face_distance;
 };
 
+// Capillary limit dt <= sqrt(rho l0^3 / (2 pi sigma)) (Brackbill et al. 1992), for either model.
+double capillaryTimeStep(double density, double l0, double sigma);
+
 // Either surface-tension model: a force with a surface energy for the probes.
 template <int Dim> class SurfaceTensionModel : public ForceEffect<Dim> {
 public:
@@ -66,8 +69,7 @@ template <int Dim> class SurfaceTension final : public SurfaceTensionModel<Dim> 
 public:
   SurfaceTension(const SurfaceTensionSettings& s, double l0, double density);
   void addAcceleration(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) override;
-  // Capillary limit dt <= sqrt(rho l0^3 / (2 pi sigma)) (Brackbill et al. 1992).
-  double timeStepLimit() const override;
+  double timeStepLimit() const override; // the capillary limit
   // Energy of the missing pairs: (C/2) sum_i (bulk sum - sum_j p(r_ij)) over fluid particles.
   double surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const override;
   double coefficient() const { return _c; }

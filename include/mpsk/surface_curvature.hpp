@@ -46,11 +46,9 @@ template <int Dim> class SurfaceCurvature final : public SurfaceTensionModel<Dim
 public:
   SurfaceCurvature(const SurfaceTensionSettings& s, double l0, double density);
   void addAcceleration(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) override;
-  // Capillary limit dt <= sqrt(rho l0^3 / (2 pi sigma)) (Brackbill et al. 1992).
-  double timeStepLimit() const override;
+  double timeStepLimit() const override; // the capillary limit
   // sigma times the free-surface area, the area from the colour gradient of the band.
   double surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const override;
-  double bulkColour() const { return _bulk; }
   // Total curvature ((d - 1)/R on a sphere) from the last call, per particle (0 off the band).
   const Scalars& curvatureValues() const { return _kappa; }
 

@@ -21,6 +21,21 @@ struct DropFigures {
   double max_radius = 0.0; // largest distance of a fluid particle from the centre of mass
 };
 
+// Centre of mass of the fluid particles of a frame (dim components used) and their number.
+std::size_t fluidCentre(const FrameData& fr, int dim, double centre[3]) {
+  std::size_t n = 0;
+  centre[0] = centre[1] = centre[2] = 0.0;
+  for (std::size_t i = 0; i < fr.count(); ++i)
+    if (fr.type[i] == 0) {
+      for (int d = 0; d < dim; ++d)
+        centre[d] += fr.position[dim * i + d];
+      ++n;
+    }
+  for (int d = 0; d < dim; ++d)
+    centre[d] /= n;
+  return n;
+}
+
 DropFigures measure(const std::string& deck, const std::string& name, int dim, double radius,
                     const std::string& extra = "") {
   const auto run = test::runDeck(deck, name, extra);
@@ -32,16 +47,8 @@ DropFigures measure(const std::string& deck, const std::string& name, int dim, d
     const FrameData fr = readFrameHdf5(path.string());
     if (fr.time < 0.1) // the lattice relaxes first
       continue;
-    double centre[3] = {0.0, 0.0, 0.0};
-    int fluid = 0;
-    for (std::size_t i = 0; i < fr.count(); ++i)
-      if (fr.type[i] == 0) {
-        for (int d = 0; d < dim; ++d)
-          centre[d] += fr.position[dim * i + d];
-        ++fluid;
-      }
-    for (int d = 0; d < dim; ++d)
-      centre[d] /= fluid;
+    double centre[3];
+    const std::size_t fluid = fluidCentre(fr, dim, centre);
     double p = 0.0, u2 = 0.0;
     int inner = 0;
     for (std::size_t i = 0; i < fr.count(); ++i) {
@@ -119,20 +126,12 @@ TEST(OscillatingDrop, Mode2PeriodIsRayleighs2D) {
   std::size_t first_fluid = 0, last_fluid = 0;
   for (const auto& path : run.frames) {
     const FrameData fr = readFrameHdf5(path.string());
-    double cx = 0.0, cy = 0.0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < fr.count(); ++i)
-      if (fr.type[i] == 0) {
-        cx += fr.position[2 * i];
-        cy += fr.position[2 * i + 1];
-        ++n;
-      }
-    cx /= n;
-    cy /= n;
+    double centre[3];
+    const std::size_t n = fluidCentre(fr, 2, centre);
     double d = 0.0;
     for (std::size_t i = 0; i < fr.count(); ++i)
       if (fr.type[i] == 0) {
-        const double x = fr.position[2 * i] - cx, y = fr.position[2 * i + 1] - cy;
+        const double x = fr.position[2 * i] - centre[0], y = fr.position[2 * i + 1] - centre[1];
         d += x * x - y * y;
       }
     t.push_back(fr.time);
