@@ -21,7 +21,7 @@ ldd "$B/mpsk" | grep -i "not found"
 case $what in
 tests)
   echo "== unit"
-  timeout "${UNIT_SECONDS:-150}" "$B/mpsk_unit_tests" > "$OUT/unit.log" 2>&1
+  MPSK_SOURCE_DIR=$PWD timeout "${UNIT_SECONDS:-150}" "$B/mpsk_unit_tests" > "$OUT/unit.log" 2>&1
   echo "unit exit $?"
   grep -E "^\[  FAILED|PASSED|tests ran" "$OUT/unit.log"
   echo "== regression"

@@ -381,6 +381,12 @@ void readEffects(Section s, Deck& d) {
     // The colour kernel needs a wider reach than the potential for a steady normal.
     sts.radius = st.real("radius", curvature ? 4.0 : 3.1, 1.5, 5.0, false,
                          "the surface-tension radius in units of l0 in [1.5, 5]");
+    // How the curvature model applies sigma kappa: as the gradient of a pressure jump taken
+    // with the solver's own gradient (balanced, the default), or spread over the band (csf).
+    if (curvature)
+      sts.balanced = st.choice("force", "balanced", {"balanced", "csf"}) == "balanced";
+    else if (st.node("force"))
+      st.fail("force", st.node("force"), "no force with model = \"kondo2007\" (a pair potential)");
     if (curvature && st.node("contact_angle"))
       st.fail("contact_angle", st.node("contact_angle"),
               "no contact_angle with model = \"curvature\" (its walls wet neutrally, 90 degrees; "

@@ -241,8 +241,10 @@ std::vector<std::unique_ptr<ForceEffect<Dim>>> makeForceEffects(const Deck& deck
                                                        deck.diffusion_number));
   if (deck.surface_tension &&
       deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
-    effects.push_back(
-        std::make_unique<SurfaceCurvature<Dim>>(*deck.surface_tension, deck.l0, deck.density));
+    effects.push_back(std::make_unique<SurfaceCurvature<Dim>>(
+        *deck.surface_tension, deck.l0, deck.density,
+        GradientChoice{latticeConstants(Dim, deck.re_gradient, deck.l0), deck.gradient_minimum,
+                       deck.gradient == GradientModel::Iribe, deck.iribe_min_det}));
   else if (deck.surface_tension)
     effects.push_back(
         std::make_unique<SurfaceTension<Dim>>(*deck.surface_tension, deck.l0, deck.density));

@@ -1,5 +1,7 @@
 #include "mpsk/surface_curvature.hpp"
 
+#include "mpsk/gradient_kernels.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -56,8 +58,10 @@ double WendlandKernel::planeGradientSum(int dim, double l0, double band) const {
 }
 
 template <int Dim>
-SurfaceCurvature<Dim>::SurfaceCurvature(const SurfaceTensionSettings& s, double l0, double density)
-    : _w{s.radius * l0}, _sigma(s.sigma), _l0(l0), _density(density), _bulk(_w.latticeSum(Dim, l0)),
+SurfaceCurvature<Dim>::SurfaceCurvature(const SurfaceTensionSettings& s, double l0, double density,
+                                        const GradientChoice& gradient)
+    : _w{s.radius * l0}, _balanced(s.balanced), _gradient(gradient), _sigma(s.sigma), _l0(l0),
+      _density(density), _bulk(_w.latticeSum(Dim, l0)),
       _plane_gradient(_w.planeGradientSum(Dim, l0, surface_band)) {}
 
 template <int Dim> double SurfaceCurvature<Dim>::timeStepLimit() const {
@@ -164,13 +168,77 @@ template <int Dim>
 void SurfaceCurvature<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                                             Vectors<Dim> acc) {
   curvature(p, nl);
+  if (_balanced)
+    addBalancedForce(p, nl, acc);
+  else
+    addBandForce(p, acc);
+}
+
+template <int Dim>
+void SurfaceCurvature<Dim>::addBalancedForce(const Particles<Dim>& p, const NeighbourList& nl,
+                                             Vectors<Dim> acc) const {
+  const detail::GradientStencil<Dim> s(p, nl, _gradient.constants, _l0);
+  auto kappa = _kappa;
+  auto gn = _gradient_norm;
+  auto surface = p.free_surface;
+  const WendlandKernel w = _w;
+  const double h2 = w.h * w.h;
+  const double sigma = _sigma, inv_rho = 1.0 / _density, min_det = _gradient.min_det;
+  const bool minimum = _gradient.minimum, iribe = _gradient.iribe;
+  Kokkos::parallel_for(
+      "mpsk::SurfaceCurvature::balancedForce", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        if (s.type(i) != Fluid)
+          return;
+        // The jump sigma kappa across i's stretch of surface: the band's curvature averaged
+        // over the colour kernel (weights W |grad c|), none without a surface neighbour.
+        int count = surface(i) ? 1 : 0;
+        if (!count)
+          s.forNeighbours(i, [&](int j, const Vec<Dim>&, double) {
+            count += surface(j) && s.type(j) == Fluid ? 1 : 0;
+          });
+        double ksum = 0.0, wsum = 0.0;
+        if (count) {
+          const double wi = w.value(0.0) * gn(i);
+          ksum = wi * kappa(i);
+          wsum = kappa(i) != 0.0 ? wi : 0.0;
+          for (int k = s.off(i); k < s.off(i + 1); ++k) {
+            const int j = s.nb(k);
+            if (s.type(j) != Fluid || kappa(j) == 0.0)
+              continue;
+            const double r2 = separation<Dim>(s.x, i, j, s.per).norm2();
+            if (r2 >= h2)
+              continue;
+            const double wj = w.value(math::sqrt(r2)) * gn(j);
+            ksum += wj * kappa(j);
+            wsum += wj;
+          }
+          count = wsum > 0.0 ? 1 : 0;
+          ksum = wsum > 0.0 ? ksum / wsum : 0.0;
+        }
+        if (count == 0)
+          return;
+        const double jump = sigma * ksum / count;
+        // phi: the jump below the surface, zero on it (walls like fluid: they wet neutrally).
+        const auto phi = [&](int j) { return surface(j) ? 0.0 : jump; };
+        Vec<Dim> g = Vec<Dim>::zero();
+        if (iribe)
+          s.iribe(i, minimum, min_det, phi, g);
+        else
+          g = s.standard(i, minimum, phi);
+        for (int d = 0; d < Dim; ++d)
+          acc(i, d) += inv_rho * g[d];
+      });
+}
+
+template <int Dim>
+void SurfaceCurvature<Dim>::addBandForce(const Particles<Dim>& p, Vectors<Dim> acc) const {
   auto kappa = _kappa;
   auto gn = _gradient_norm;
   auto normal = _normal;
   // sum over a column of sigma kappa |grad c| / G l0^(d-1) = sigma kappa per unit area.
   const double k = _sigma / (_plane_gradient * _density * _l0);
   Kokkos::parallel_for(
-      "mpsk::SurfaceCurvature::force", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+      "mpsk::SurfaceCurvature::bandForce", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
         const double a = -k * kappa(i) * gn(i);
         if (a != 0.0)
           for (int d = 0; d < Dim; ++d)

@@ -45,6 +45,7 @@ struct SurfaceTensionSettings {
   double sigma = 0.0;                  // N/m
   double radius = 3.1;                 // in l0: the potential's reach, or the colour kernel's
   std::optional<double> contact_angle; // degrees (kondo2007 only); absent: no wall potential
+  bool balanced = true; // curvature only: force = grad of the jump (true) or CSF over the band
 };
 
 // Drag of still air on free-surface particles (MPS_SPEC.md section 6; docs/models.md).

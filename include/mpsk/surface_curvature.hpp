@@ -4,6 +4,7 @@
 // the surface band, the alternative to Kondo's pair potential (docs/models.md).
 #include "mpsk/deck.hpp"
 #include "mpsk/effects.hpp"
+#include "mpsk/lattice.hpp"
 #include "mpsk/neighbours.hpp"
 #include "mpsk/particles.hpp"
 
@@ -37,14 +38,27 @@ struct WendlandKernel {
   double planeGradientSum(int dim, double l0, double band) const;
 };
 
+// The pressure gradient the solver takes (radius, reference, corrected or not): the balanced
+// force is the gradient of the capillary pressure jump with the same formula.
+struct GradientChoice {
+  LatticeConstants constants;
+  bool minimum = true;
+  bool iribe = false;
+  double min_det = 0.1;
+};
+
 // The colour c_i = sum_j W(r_ij) over fluid, wall and dummy particles (walls wet neutrally),
 // the outward normal n = -grad c / |grad c|, the curvature kappa = div n taken along the
 // surface over the band (c < 0.9 of the bulk) and moved from the particle to the surface (the
-// colour's half level); the force per band particle sigma kappa n |grad c_i| l0^(d-1) / G, G
-// the lattice column sum of |grad c|, so a column of particles carries sigma kappa per area.
+// colour's half level). Force, balanced (default): (1/rho) grad phi with the solver's pressure
+// gradient, phi = sigma kappa on the non-surface particles next to the free surface and 0 on
+// it, so a pressure P = phi inside cancels it exactly (Francois et al. 2006's balanced force).
+// Force, csf: sigma kappa n |grad c_i| l0^(d-1) / G per band particle, G the lattice column
+// sum of |grad c|, so a column of particles carries sigma kappa per area.
 template <int Dim> class SurfaceCurvature final : public SurfaceTensionModel<Dim> {
 public:
-  SurfaceCurvature(const SurfaceTensionSettings& s, double l0, double density);
+  SurfaceCurvature(const SurfaceTensionSettings& s, double l0, double density,
+                   const GradientChoice& gradient);
   void addAcceleration(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) override;
   double timeStepLimit() const override; // the capillary limit
   // sigma times the free-surface area, the area from the colour gradient of the band.
@@ -55,9 +69,13 @@ public:
   // Public for CUDA lambdas: colour and normal of every fluid particle, then kappa on the band.
   void colour(const Particles<Dim>& p, const NeighbourList& nl) const;
   void curvature(const Particles<Dim>& p, const NeighbourList& nl) const;
+  void addBalancedForce(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) const;
+  void addBandForce(const Particles<Dim>& p, Vectors<Dim> acc) const;
 
 private:
   WendlandKernel _w;
+  bool _balanced;
+  GradientChoice _gradient;
   double _sigma, _l0, _density, _bulk, _plane_gradient;
   mutable Scalars _colour, _gradient_norm, _kappa;
   mutable Vectors<Dim> _normal;

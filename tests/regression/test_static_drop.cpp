@@ -1,7 +1,7 @@
 // Static drop (inputs/analytic/static_drop_2d.toml, static_drop_3d.toml): a lattice disc or
 // sphere held by surface tension alone relaxes into a drop whose inner pressure is the Laplace
-// pressure sigma/R (2D) or 2 sigma/R (3D), with the curvature (CSF) surface-tension model; and
-// the oscillating drop (oscillating_drop_2d.toml): mode 2 at Rayleigh's frequency.
+// pressure sigma/R (2D) or 2 sigma/R (3D), with the curvature surface-tension model; and
+// the oscillating drops (oscillating_drop_2d.toml, _3d.toml): mode 2 at Rayleigh's frequency.
 #include "regression/run_mpsk.hpp"
 
 #include <cmath>
@@ -103,44 +103,59 @@ TEST(StaticDrop, LaplacePressure2DCoarse) {
   EXPECT_LT(f.max_radius, 1.1 * R);
 }
 
-// 3D, R/l0 = 8: the curvature itself is right to 1.4 % on a sphere of shells (unit test), but
-// the relaxed lattice sphere holds 22 % more than 2 sigma/R (18.6 % at R/l0 = 12): a bound that
-// guards the measured value, not the 10 % the model still owes in 3D (docs/models.md).
-TEST(StaticDrop, LaplacePressure3DWithin25Percent) {
+// 3D, R/l0 = 8: the Laplace pressure 2 sigma/R within 10 % (the balanced force; CSF spread over
+// the band held 22 % more, docs/models.md).
+TEST(StaticDrop, LaplacePressure3D) {
   const double R = 0.008;
   const auto f = measure("inputs/analytic/static_drop_3d.toml", "static_drop_3d", 3, R);
-  EXPECT_NEAR(f.pressure, 2.0 * sigma / R, 0.25 * 2.0 * sigma / R);
-  EXPECT_GT(f.pressure, 2.0 * sigma / R); // the sign of the error, as measured
+  EXPECT_NEAR(f.pressure, 2.0 * sigma / R, 0.10 * 2.0 * sigma / R);
   EXPECT_LT(f.rms_speed, 0.03);
   EXPECT_LT(f.max_radius, 1.1 * R);
 }
 
-// Mode 2 of a disc, R/l0 = 20: the period from the zero crossings of <x^2> - <y^2> (about its
-// mean after the first period) against Rayleigh's, omega^2 = 6 sigma / (rho R^3), less the
-// viscous damping rate gamma = 2 n (n - 1) nu / R^2 (omega_d^2 = omega^2 - gamma^2).
-TEST(OscillatingDrop, Mode2PeriodIsRayleighs2D) {
-  const double R = 0.01, rho = 1000.0, nu = 0.1 / rho; // the deck's
-  const auto run = test::runDeck("inputs/analytic/oscillating_drop_2d.toml", "oscillating_drop_2d");
-  ASSERT_EQ(run.exit_code, 0) << test::logOf(run);
+// The balanced force against CSF on the same disc: the spurious currents of a drop at rest.
+TEST(StaticDrop, BalancedForceStillerThanCsf2D) {
+  const double R = 0.01;
+  const auto balanced = measure("inputs/analytic/static_drop_2d.toml", "static_drop_2d_b", 2, R);
+  const auto csf = measure("inputs/analytic/static_drop_2d.toml", "static_drop_2d_csf", 2, R,
+                           "--set 'effects.surface_tension.force=\"csf\"'");
+  std::printf("RMS speed after 0.1 s: balanced %.2e m/s, csf %.2e m/s\n", balanced.rms_speed,
+              csf.rms_speed);
+  EXPECT_LT(balanced.rms_speed, 0.5 * csf.rms_speed);
+  EXPECT_LT(balanced.scatter, csf.scatter);
+}
+
+struct Oscillation {
+  double period = 0.0;
+  std::size_t half_periods = 0, first_fluid = 0, last_fluid = 0;
+};
+
+// The mode-2 period from the zero crossings of the deformation <x^2> - <y^2> (2D) or
+// <x^2> - (<y^2> + <z^2>)/2 (3D, axisymmetric about x), taken about its mean after 0.3 s.
+Oscillation modeTwoPeriod(const std::string& deck, const std::string& name, int dim) {
+  Oscillation o;
+  const auto run = test::runDeck(deck, name);
+  EXPECT_EQ(run.exit_code, 0) << test::logOf(run);
   std::vector<double> t, D;
-  std::size_t first_fluid = 0, last_fluid = 0;
   for (const auto& path : run.frames) {
     const FrameData fr = readFrameHdf5(path.string());
     double centre[3];
-    const std::size_t n = fluidCentre(fr, 2, centre);
+    const std::size_t n = fluidCentre(fr, dim, centre);
     double d = 0.0;
     for (std::size_t i = 0; i < fr.count(); ++i)
       if (fr.type[i] == 0) {
-        const double x = fr.position[2 * i] - centre[0], y = fr.position[2 * i + 1] - centre[1];
-        d += x * x - y * y;
+        double r[3] = {0.0, 0.0, 0.0};
+        for (int k = 0; k < dim; ++k)
+          r[k] = fr.position[dim * i + k] - centre[k];
+        d += r[0] * r[0] - (dim == 2 ? r[1] * r[1] : 0.5 * (r[1] * r[1] + r[2] * r[2]));
       }
     t.push_back(fr.time);
     D.push_back(d / n);
-    if (first_fluid == 0)
-      first_fluid = n;
-    last_fluid = n;
+    if (o.first_fluid == 0)
+      o.first_fluid = n;
+    o.last_fluid = n;
   }
-  ASSERT_GT(t.size(), 100u);
+  EXPECT_GT(t.size(), 100u);
   double mean = 0.0;
   int late = 0;
   for (std::size_t k = 0; k < t.size(); ++k)
@@ -148,23 +163,51 @@ TEST(OscillatingDrop, Mode2PeriodIsRayleighs2D) {
       mean += D[k];
       ++late;
     }
-  mean /= late;
+  mean /= std::max(late, 1);
   std::vector<double> zeros;
   for (std::size_t k = 1; k + 1 < t.size(); ++k) {
     const double a = D[k] - mean, b = D[k + 1] - mean;
     if (a * b < 0.0)
       zeros.push_back(t[k] + (t[k + 1] - t[k]) * a / (a - b));
   }
-  ASSERT_GE(zeros.size(), 5u) << "too few oscillations";
-  const double period = 2.0 * (zeros.back() - zeros.front()) / (zeros.size() - 1);
+  EXPECT_GE(zeros.size(), 5u) << "too few oscillations";
+  if (zeros.size() < 2)
+    return o;
+  o.half_periods = zeros.size() - 1;
+  o.period = 2.0 * (zeros.back() - zeros.front()) / o.half_periods;
+  return o;
+}
+
+// Mode 2 of a disc, R/l0 = 20, against Rayleigh's omega^2 = 6 sigma / (rho R^3), less the viscous
+// damping rate gamma = 2 n (n - 1) nu / R^2 (omega_d^2 = omega^2 - gamma^2).
+TEST(OscillatingDrop, Mode2PeriodIsRayleighs2D) {
+  const double R = 0.01, rho = 1000.0, nu = 0.1 / rho; // the deck's
+  const auto o =
+      modeTwoPeriod("inputs/analytic/oscillating_drop_2d.toml", "oscillating_drop_2d", 2);
   const double omega2 = 6.0 * sigma / (rho * R * R * R), gamma = 4.0 * nu / (R * R);
   const double expected = 2.0 * M_PI / std::sqrt(omega2 - gamma * gamma);
-  std::printf("oscillating drop: period %.4f s over %zu half-periods (Rayleigh, damped %.4f s, "
+  std::printf("oscillating drop 2D: period %.4f s over %zu half-periods (Rayleigh, damped %.4f s, "
               "error %+.1f %%), %zu of %zu particles left\n",
-              period, zeros.size() - 1, expected, 100.0 * (period / expected - 1.0), last_fluid,
-              first_fluid);
-  EXPECT_NEAR(period, expected, 0.10 * expected);
-  EXPECT_GE(last_fluid, 0.99 * first_fluid); // a few particles shed at the tips, no more
+              o.period, o.half_periods, expected, 100.0 * (o.period / expected - 1.0), o.last_fluid,
+              o.first_fluid);
+  EXPECT_NEAR(o.period, expected, 0.10 * expected);
+  EXPECT_GE(o.last_fluid, 0.99 * o.first_fluid); // a few particles shed at the tips, no more
+}
+
+// Mode 2 of a sphere, R/l0 = 10: Rayleigh's omega^2 = n (n - 1)(n + 2) sigma / (rho R^3), with
+// Lamb's damping rate (n - 1)(2n + 1) nu / R^2.
+TEST(OscillatingDrop, Mode2PeriodIsRayleighs3D) {
+  const double R = 0.008, rho = 1000.0, nu = 0.05 / rho; // the deck's
+  const auto o =
+      modeTwoPeriod("inputs/analytic/oscillating_drop_3d.toml", "oscillating_drop_3d", 3);
+  const double omega2 = 8.0 * sigma / (rho * R * R * R), gamma = 5.0 * nu / (R * R);
+  const double expected = 2.0 * M_PI / std::sqrt(omega2 - gamma * gamma);
+  std::printf("oscillating drop 3D: period %.4f s over %zu half-periods (Rayleigh, damped %.4f s, "
+              "error %+.1f %%), %zu of %zu particles left\n",
+              o.period, o.half_periods, expected, 100.0 * (o.period / expected - 1.0), o.last_fluid,
+              o.first_fluid);
+  EXPECT_NEAR(o.period, expected, 0.10 * expected);
+  EXPECT_GE(o.last_fluid, 0.99 * o.first_fluid);
 }
 
 } // namespace

@@ -123,8 +123,14 @@ TEST(EffectsCost, EachSurfaceTensionModelRunsAlone) {
   std::string curvature = minimal;
   curvature += "[effects]\nsurface_tension = { model = \"curvature\", sigma = 0.07 }\n";
   const auto with_curvature = record(curvature);
-  EXPECT_TRUE(anyContains(with_curvature, "mpsk::SurfaceCurvature::force"));
+  EXPECT_TRUE(anyContains(with_curvature, "mpsk::SurfaceCurvature::balancedForce"));
+  EXPECT_FALSE(anyContains(with_curvature, "mpsk::SurfaceCurvature::bandForce"));
   EXPECT_FALSE(anyContains(with_curvature, "mpsk::SurfaceTension::"));
+  std::string csf = minimal;
+  csf += "[effects]\nsurface_tension = { model = \"curvature\", sigma = 0.07, force = \"csf\" }\n";
+  const auto with_csf = record(csf);
+  EXPECT_TRUE(anyContains(with_csf, "mpsk::SurfaceCurvature::bandForce"));
+  EXPECT_FALSE(anyContains(with_csf, "mpsk::SurfaceCurvature::balancedForce"));
   std::string kondo = minimal;
   kondo += "[effects]\nsurface_tension = { sigma = 0.07 }\n";
   const auto with_kondo = record(kondo);
