@@ -14,10 +14,12 @@ Cases and error measures:
                Moyce (1952) at the measured times before the front reaches the far wall.
   poiseuille   inputs/analytic/poiseuille_2d.toml: start-up of plane Poiseuille flow, largest over
                the frames of RMS(u - u_exact) / u_exact(centre, t) against the exact series.
-  laplace      inputs/analytic/static_drop_2d.toml: |P - sigma/R| / (sigma/R), P the mean pressure
-               inside R/2 over the frames after 0.1 s (curvature surface-tension model).
-  oscillation  inputs/analytic/oscillating_drop_2d.toml: |T - T_Rayleigh,damped| / T of mode 2, T
-               from the zero crossings of <x^2> - <y^2>.
+  laplace      inputs/analytic/static_drop_2d.toml (laplace3d: static_drop_3d.toml):
+               |P - (d-1) sigma/R| / ((d-1) sigma/R), P the mean pressure inside R/2 over the frames
+               after 0.1 s (curvature surface-tension model).
+  oscillation  inputs/analytic/oscillating_drop_2d.toml (oscillation3d: _3d.toml): |T -
+               T_Rayleigh,damped| / T of mode 2, T from the zero crossings of <x^2> - <y^2>
+               (3D: <x^2> - (<y^2> + <z^2>)/2).
   drop         inputs/droplet_impact_coarse.toml (reduced) or droplet_impact.toml (full) to 20 ms:
                maximum crater depth against the measured 4.115 mm (relative error).
 Frames are read with h5py (Debian: python3-h5py; run with /usr/bin/python3).
@@ -102,14 +104,24 @@ def knobs(case, sizes):
         yield "l0", "0.001", ["simulation.l0=0.001"]
         yield "surface_tension_radius", "3.1", ["effects.surface_tension.radius=3.1"]
         yield "dt", "2.5e-4", ["simulation.dt=2.5e-4"]
+        yield "force", "csf", ['effects.surface_tension.force="csf"']
         yield "model", "kondo2007", ['effects.surface_tension.model="kondo2007"',
                                      "effects.surface_tension.radius=3.1"]
+    elif case == "laplace3d":
+        yield "reference", "defaults", []
+        yield "l0", "0.000667", ["simulation.l0=0.000667"]
+        yield "force", "csf", ['effects.surface_tension.force="csf"']
     elif case == "oscillation":
         yield "reference", "defaults", []
         yield "l0", "0.001", ["simulation.l0=0.001"]
         yield "surface_tension_radius", "3.1", ["effects.surface_tension.radius=3.1"]
+        yield "force", "csf", ['effects.surface_tension.force="csf"']
         yield "model", "kondo2007", ['effects.surface_tension.model="kondo2007"',
                                      "effects.surface_tension.radius=3.1"]
+    elif case == "oscillation3d":
+        yield "reference", "defaults", []
+        yield "l0", "0.001", ["simulation.l0=0.001", "simulation.dt=1e-3"]
+        yield "force", "csf", ['effects.surface_tension.force="csf"']
     elif case == "drop":
         yield "reference", "defaults", []
         yield "surface_tension_radius", "2.1", ["effects.surface_tension.radius=2.1"]
@@ -130,6 +142,8 @@ DECKS = {
     "poiseuille": ("inputs/analytic/poiseuille_2d.toml", []),
     "laplace": ("inputs/analytic/static_drop_2d.toml", []),
     "oscillation": ("inputs/analytic/oscillating_drop_2d.toml", []),
+    "laplace3d": ("inputs/analytic/static_drop_3d.toml", []),
+    "oscillation3d": ("inputs/analytic/oscillating_drop_3d.toml", []),
     "drop": (None, ["simulation.end_time=0.02", "output.interval=0.002"]),
 }
 
@@ -197,7 +211,10 @@ def poiseuille_error(directory):
     return worst
 
 
-SIGMA, RADIUS = 0.0728, 0.01  # both drop decks
+SIGMA = 0.0728  # every drop deck
+# case: (dim, drop radius, viscosity) of its deck
+DROPS = {"laplace": (2, 0.01, 0.05), "laplace3d": (3, 0.008, 0.05), "oscillation": (2, 0.01, 0.1),
+         "oscillation3d": (3, 0.008, 0.05)}
 
 
 def centred(f):
@@ -206,21 +223,22 @@ def centred(f):
     return fluid, x - x.mean(axis=0)
 
 
-def laplace_error(directory):
+def laplace_error(directory, dim, radius):
     p = []
     for f in frames(directory):
         if f["time"] >= 0.1:
             fluid, x = centred(f)
-            p.append(float(np.mean(f["pressure"][fluid][np.hypot(x[:, 0], x[:, 1]) < 0.5 * RADIUS])))
-    return abs(np.mean(p) / (SIGMA / RADIUS) - 1.0) if p else float("nan")
+            p.append(float(np.mean(f["pressure"][fluid][np.linalg.norm(x, axis=1) < 0.5 * radius])))
+    return abs(np.mean(p) / ((dim - 1) * SIGMA / radius) - 1.0) if p else float("nan")
 
 
-def oscillation_error(directory, viscosity=0.1, density=1000.0):
+def oscillation_error(directory, dim, radius, viscosity, density=1000.0):
     t, d = [], []
     for f in frames(directory):
         _, x = centred(f)
         t.append(f["time"])
-        d.append(float(np.mean(x[:, 0] ** 2 - x[:, 1] ** 2)))
+        side = x[:, 1] ** 2 if dim == 2 else 0.5 * (x[:, 1] ** 2 + x[:, 2] ** 2)
+        d.append(float(np.mean(x[:, 0] ** 2 - side)))
     t, d = np.array(t), np.array(d)
     d = d - d[t > 0.3].mean()
     zeros = [t[k] + (t[k + 1] - t[k]) * d[k] / (d[k] - d[k + 1])
@@ -228,8 +246,9 @@ def oscillation_error(directory, viscosity=0.1, density=1000.0):
     if len(zeros) < 3:
         return float("nan")
     period = 2 * (zeros[-1] - zeros[0]) / (len(zeros) - 1)
-    omega2 = 6 * SIGMA / (density * RADIUS ** 3)
-    gamma = 4 * viscosity / density / RADIUS ** 2
+    # Mode 2: Rayleigh's omega^2 (2D n(n^2-1), 3D n(n-1)(n+2)) less the viscous damping rate.
+    omega2 = (6 if dim == 2 else 8) * SIGMA / (density * radius ** 3)
+    gamma = (4 if dim == 2 else 5) * viscosity / density / radius ** 2
     return abs(period * math.sqrt(omega2 - gamma ** 2) / (2 * math.pi) - 1.0)
 
 
@@ -271,10 +290,10 @@ def run(args, case, knob, value, overrides):
         row["error"] = dam_break_error(out)
     elif case == "poiseuille":
         row["error"] = poiseuille_error(out)
-    elif case == "laplace":
-        row["error"] = laplace_error(out)
-    elif case == "oscillation":
-        row["error"] = oscillation_error(out)
+    elif case.startswith("laplace"):
+        row["error"] = laplace_error(out, *DROPS[case][:2])
+    elif case.startswith("oscillation"):
+        row["error"] = oscillation_error(out, *DROPS[case])
     else:
         row["error"] = drop_error(log)
     if not args.keep:
@@ -292,7 +311,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mpsk", required=True, help="the mpsk binary")
     ap.add_argument("--sizes", choices=["reduced", "full"], default="reduced")
-    ap.add_argument("--cases", default="hydrostatic,dam_break,poiseuille,laplace,oscillation,drop")
+    ap.add_argument("--cases", default="hydrostatic,dam_break,poiseuille,laplace,laplace3d,oscillation,"
+                    "oscillation3d,drop")
     ap.add_argument("--out", default=os.path.join(ROOT, "perf", "results", "accuracy"))
     ap.add_argument("--machine", default=os.uname().nodename)
     ap.add_argument("--keep", action="store_true", help="keep the frames of every run")

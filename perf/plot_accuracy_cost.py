@@ -28,7 +28,9 @@ LABELS = {
     "dam_break": "dam break 2D: RMS front error vs Martin & Moyce",
     "poiseuille": "Poiseuille start-up 2D: RMS (u - exact) / u_centre",
     "laplace": "static drop 2D: |P - sigma/R| / (sigma/R)",
+    "laplace3d": "static drop 3D: |P - 2 sigma/R| / (2 sigma/R)",
     "oscillation": "oscillating drop 2D: |T - T_Rayleigh| / T",
+    "oscillation3d": "oscillating drop 3D: |T - T_Rayleigh| / T",
     "drop": "drop impact: |crater - 4.115 mm| / 4.115 mm",
 }
 
@@ -64,7 +66,7 @@ def main():
         table(all_rows, sys.argv[3])
     rows = [r for r in all_rows if r["exit_code"] == "0" and r["error"] not in ("", "nan")]
     cases = [c for c in LABELS if any(r["case"] == c for r in rows)]
-    cols = min(3, len(cases))
+    cols = min(4, len(cases))
     grid = (len(cases) + cols - 1) // cols
     fig, axes = plt.subplots(grid, cols, figsize=(5.2 * cols, 4.2 * grid), squeeze=False)
     for ax in axes.flat[len(cases):]:
