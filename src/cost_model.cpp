@@ -20,6 +20,11 @@ constexpr double jacobi_iterations = 2.1;
 constexpr double openmp_threads = 2.0;
 constexpr double thread_speedup = 1.48; // 1 -> 2 threads, 2.3e4-particle tank
 
+// CUDA, H100: the study scene (inputs/droplet_impact.toml) to 22 ms, 2026-12-15.
+constexpr double cuda_study_step = 1.0 / 5.8; // s per step
+constexpr double cuda_study_particles = 898485.0;
+constexpr double cuda_study_iterations = 82.7;
+
 struct Preconditioner {
   double iterations, cost;
 };
@@ -58,6 +63,17 @@ CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double
       << openmp_explicit * 1e6 << " us per particle-step outside CG, "
       << openmp_iteration * pc.cost * 1e9 << " ns per particle per CG iteration ("
       << deck.preconditioner << "); expect a factor 2 either way";
+    e.basis = s.str();
+  } else if (backend == "Cuda") {
+    // One measured run so far (H100, 2026-12-15): the study scene, 898,485 particles, 440 steps
+    // at 5.8 steps/s with CG 82.7 iterations mean (polynomial): the whole step, not yet per phase.
+    const double t = cuda_study_step / cuda_study_particles;
+    e.seconds = e.particle_steps * t;
+    std::ostringstream s;
+    s << "one measured H100 run (perf/README.md): the study scene at " << t * 1e6
+      << " us per particle-step with " << cuda_study_iterations
+      << " CG iterations per step; scenes with other iteration counts differ, no per-phase "
+         "figures yet";
     e.basis = s.str();
   } else {
     e.basis = "no measured figures for the " + backend +

@@ -51,9 +51,18 @@ TEST(CostModel, StepsParticleStepsAndIterations) {
 }
 
 TEST(CostModel, NoWallTimeWithoutMeasuredFigures) {
-  const CostEstimate cuda = estimateRunCost(tank(), SceneCounts{400, 300, 100}, 1.0, "Cuda", 1);
-  EXPECT_FALSE(cuda.seconds);
-  EXPECT_NE(cuda.basis.find("no measured figures"), std::string::npos);
+  const CostEstimate hip = estimateRunCost(tank(), SceneCounts{400, 300, 100}, 1.0, "HIP", 1);
+  EXPECT_FALSE(hip.seconds);
+  EXPECT_NE(hip.basis.find("no measured figures"), std::string::npos);
+}
+
+// CUDA: the one measured H100 run, the study scene at 5.8 steps per second.
+TEST(CostModel, CudaFromTheMeasuredStudyRun) {
+  const SceneCounts c{547360, 134882, 216243};
+  const CostEstimate cuda = estimateRunCost(tank(), c, 1.0, "Cuda", 1);
+  ASSERT_TRUE(cuda.seconds);
+  EXPECT_NEAR(*cuda.seconds / cuda.steps, 1.0 / 5.8, 1e-9);
+  EXPECT_NE(cuda.basis.find("H100"), std::string::npos);
 }
 
 } // namespace
