@@ -129,8 +129,9 @@ def knobs(case, sizes):
         yield "gradient", "standard", ['operators.gradient="standard"']
         yield "source", "standard", ['pressure.source="standard"']
         if sizes == "full":
-            for l0 in [0.0004, 0.0003]:
-                yield "l0", f"{l0:g}", [f"simulation.l0={l0}"]
+            # Whole multiples of the 25 mm tank and the 7 mm pool (0.4 and 0.3 mm are not).
+            for l0 in ["0.0005", "0.00033333333333333", "0.00025"]:
+                yield "l0", l0[:8], [f"simulation.l0={l0}"]
 
 
 QUIET = ['pressure.source="mixed"', 'operators.gradient="iribe"', "operators.surface_beta=0.95",

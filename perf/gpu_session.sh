@@ -5,7 +5,7 @@
 #                               comparison, the run summary of hydrostatic_3d
 #   perf/gpu_session.sh bench   perf/run_benchmarks.py --backend cuda (OPTIONS after the word)
 #   perf/gpu_session.sh study   the drop-impact scene at full resolution (Table 1), to 40 ms
-#   perf/gpu_session.sh all     tests, study and a short bench in one call (< 600 s)
+#   perf/gpu_session.sh all     study, tests and a short bench in one call (< 600 s)
 # Results land in $OUT.
 set -u
 OUT=${OUT:-/tmp/mpsk-gpu}
@@ -43,12 +43,16 @@ study)
   echo "exit $?"
   tail -4 /tmp/df/timeseries.csv
   for f in crater.csv timeseries.csv; do cp /tmp/df/$f "$OUT/full_$f"; done
+  # The frame at the deepest crater, for the slice picture (docs/plot_slice.py).
+  deepest=$(python3 -c "import csv; r=max(csv.DictReader(open('/tmp/df/crater.csv')), key=lambda r: float(r['crater_depth']) if r['crater_depth'] != 'nan' else -1); print(round(float(r['time']) / 0.002))")
+  cp "/tmp/df/frame_$(printf %06d "$deepest").h5" "$OUT/" 2>/dev/null && echo "deepest frame $deepest"
   ;;
 all)
   start=$SECONDS
-  bash "$0" tests
-  STUDY_SECONDS=${STUDY_SECONDS:-120} bash "$0" study
-  left=$((${ALL_SECONDS:-420} - (SECONDS - start)))
+  # The study first (the crater and the step time at full resolution are what is owed most).
+  STUDY_SECONDS=${STUDY_SECONDS:-200} bash "$0" study
+  UNIT_SECONDS=${UNIT_SECONDS:-60} REGRESSION_SECONDS=${REGRESSION_SECONDS:-120} bash "$0" tests
+  left=$((${ALL_SECONDS:-540} - (SECONDS - start)))
   echo "== bench ($left s left)"
   timeout $left python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" \
     --out "$OUT" --steps 5 "$@"

@@ -178,36 +178,36 @@ Oscillation modeTwoPeriod(const std::string& deck, const std::string& name, int 
   return o;
 }
 
-// Mode 2 of a disc, R/l0 = 20, against Rayleigh's omega^2 = 6 sigma / (rho R^3), less the viscous
-// damping rate gamma = 2 n (n - 1) nu / R^2 (omega_d^2 = omega^2 - gamma^2).
-TEST(OscillatingDrop, Mode2PeriodIsRayleighs2D) {
-  const double R = 0.01, rho = 1000.0, nu = 0.1 / rho; // the deck's
-  const auto o =
-      modeTwoPeriod("inputs/analytic/oscillating_drop_2d.toml", "oscillating_drop_2d", 2);
-  const double omega2 = 6.0 * sigma / (rho * R * R * R), gamma = 4.0 * nu / (R * R);
+// The run's mode-2 period within 10 % of Rayleigh's omega^2 = c sigma / (rho R^3), less the
+// viscous damping rate gamma (omega_d^2 = omega^2 - gamma^2); a few particles shed at the tips.
+void expectRayleighPeriod(const std::string& deck, const std::string& name, int dim, double R,
+                          double mu, double c, double gamma) {
+  const double rho = 1000.0; // the decks'
+  const auto o = modeTwoPeriod(deck, name, dim);
+  const double omega2 = c * sigma / (rho * R * R * R);
   const double expected = 2.0 * M_PI / std::sqrt(omega2 - gamma * gamma);
-  std::printf("oscillating drop 2D: period %.4f s over %zu half-periods (Rayleigh, damped %.4f s, "
-              "error %+.1f %%), %zu of %zu particles left\n",
-              o.period, o.half_periods, expected, 100.0 * (o.period / expected - 1.0), o.last_fluid,
-              o.first_fluid);
-  EXPECT_NEAR(o.period, expected, 0.10 * expected);
-  EXPECT_GE(o.last_fluid, 0.99 * o.first_fluid); // a few particles shed at the tips, no more
-}
-
-// Mode 2 of a sphere, R/l0 = 10: Rayleigh's omega^2 = n (n - 1)(n + 2) sigma / (rho R^3), with
-// Lamb's damping rate (n - 1)(2n + 1) nu / R^2.
-TEST(OscillatingDrop, Mode2PeriodIsRayleighs3D) {
-  const double R = 0.008, rho = 1000.0, nu = 0.05 / rho; // the deck's
-  const auto o =
-      modeTwoPeriod("inputs/analytic/oscillating_drop_3d.toml", "oscillating_drop_3d", 3);
-  const double omega2 = 8.0 * sigma / (rho * R * R * R), gamma = 5.0 * nu / (R * R);
-  const double expected = 2.0 * M_PI / std::sqrt(omega2 - gamma * gamma);
-  std::printf("oscillating drop 3D: period %.4f s over %zu half-periods (Rayleigh, damped %.4f s, "
-              "error %+.1f %%), %zu of %zu particles left\n",
-              o.period, o.half_periods, expected, 100.0 * (o.period / expected - 1.0), o.last_fluid,
-              o.first_fluid);
+  std::printf("oscillating drop %dD: period %.4f s over %zu half-periods (Rayleigh, damped %.4f "
+              "s, mu %.2f Pa s, error %+.1f %%), %zu of %zu particles left\n",
+              dim, o.period, o.half_periods, expected, mu, 100.0 * (o.period / expected - 1.0),
+              o.last_fluid, o.first_fluid);
   EXPECT_NEAR(o.period, expected, 0.10 * expected);
   EXPECT_GE(o.last_fluid, 0.99 * o.first_fluid);
+}
+
+// A disc, R/l0 = 20, mu = 0.1 Pa s: omega^2 = n (n^2 - 1) sigma/(rho R^3), gamma = 2 n (n - 1)
+// nu/R^2.
+TEST(OscillatingDrop, Mode2PeriodIsRayleighs2D) {
+  const double R = 0.01, mu = 0.1;
+  expectRayleighPeriod("inputs/analytic/oscillating_drop_2d.toml", "oscillating_drop_2d", 2, R, mu,
+                       6.0, 4.0 * mu / 1000.0 / (R * R));
+}
+
+// A sphere, R/l0 = 10, mu = 0.05 Pa s: omega^2 = n (n - 1)(n + 2) sigma/(rho R^3), with Lamb's
+// damping rate (n - 1)(2n + 1) nu/R^2.
+TEST(OscillatingDrop, Mode2PeriodIsRayleighs3D) {
+  const double R = 0.008, mu = 0.05;
+  expectRayleighPeriod("inputs/analytic/oscillating_drop_3d.toml", "oscillating_drop_3d", 3, R, mu,
+                       8.0, 5.0 * mu / 1000.0 / (R * R));
 }
 
 } // namespace
