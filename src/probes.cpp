@@ -59,17 +59,20 @@ CraterSample CraterProbe<Dim>::sample(const Particles<Dim>& p, const NeighbourLi
         if (h2 > r2max)
           return;
         Vec<Dim> normal = Vec<Dim>::zero();
-        bool near_wall = false;
+        bool near_wall = false, covered = false;
         for (int k = off(i); k < off(i + 1); ++k) {
           const int j = nb(k);
           const Vec<Dim> r = separation<Dim>(x, i, j, per);
           const double dist = math::sqrt(r.norm2());
           const double wij = w(dist);
           near_wall = near_wall || (type(j) != Fluid && wij > 0.0);
+          // Fluid within re and 30 degrees of the vertical above: i borders a void in the liquid
+          // (a loose cluster of drop particles), not the air of the crater.
+          covered = covered || (type(j) == Fluid && wij > 0.0 && r[Dim - 1] > 0.87 * dist);
           normal += r * (-wij / dist);
         }
         // Fluid squeezed against the tank floor reads as surface (low n), but is no crater floor.
-        if (near_wall)
+        if (near_wall || covered)
           return;
         const double nn = math::sqrt(normal.norm2());
         if (!(nn > 0.0) || normal[Dim - 1] < 0.5 * nn)

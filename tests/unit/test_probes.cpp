@@ -11,9 +11,9 @@ namespace {
 
 using namespace mpsk;
 
-// A 2D pool 40 l0 wide and 20 l0 deep with a parabolic dent under x = 0, depth 6 l0 at the axis.
-TEST(CraterProbe, MeasuresKnownDepth) {
-  const double l0 = 0.001, depth = 6 * l0, half_width = 8 * l0;
+// A 2D pool 40 l0 wide and 20 l0 deep with a parabolic dent under x = 0, depth 6 l0 at the axis;
+// with `vacancy`, the particle 3 l0 under the floor on the axis is missing (a void in the liquid).
+ParticleSeed dentedPool(double l0, double depth, double half_width, bool vacancy) {
   ParticleSeed s;
   s.dim = 2;
   for (int i = -20; i < 20; ++i)
@@ -24,16 +24,34 @@ TEST(CraterProbe, MeasuresKnownDepth) {
           std::abs(x) < half_width ? top - depth * (1 - x * x / (half_width * half_width)) : top;
       if (z > floor + 1e-12)
         continue;
+      if (vacancy && i == 0 && std::abs(z - (top - depth - 3 * l0)) < 0.6 * l0)
+        continue;
       s.position.insert(s.position.end(), {x, z});
       s.velocity.insert(s.velocity.end(), {0.0, 0.0});
       s.type.push_back(Fluid);
     }
-  Particles<2> p = Particles<2>::fromSeed(s);
-  NeighbourSearch<2> search(test::boundingBox<2>(s, 4 * l0), 3.1 * l0);
-  ASSERT_EQ(search.build(p.position, p.count), -1);
-  const auto nd = latticeConstants(2, 2.1, l0);
-  numberDensity(p, search.list(), Weight(nd.re, l0), p.number_density);
-  markFreeSurface(p, 0.97 * nd.n0, search.list(), nd.re, 0);
+  return s;
+}
+
+struct ProbedPool {
+  ParticleSeed seed;
+  Particles<2> p;
+  NeighbourSearch<2> search;
+  ProbedPool(ParticleSeed s, double l0)
+      : seed(std::move(s)), p(Particles<2>::fromSeed(seed)),
+        search(test::boundingBox<2>(seed, 4 * l0), 3.1 * l0) {
+    EXPECT_EQ(search.build(p.position, p.count), -1);
+    const auto nd = latticeConstants(2, 2.1, l0);
+    numberDensity(p, search.list(), Weight(nd.re, l0), p.number_density);
+    markFreeSurface(p, 0.97 * nd.n0, search.list(), nd.re, 0);
+  }
+};
+
+TEST(CraterProbe, MeasuresKnownDepth) {
+  const double l0 = 0.001, depth = 6 * l0;
+  ProbedPool pool(dentedPool(l0, depth, 8 * l0, false), l0);
+  auto& p = pool.p;
+  auto& search = pool.search;
   CraterProbeSettings cs;
   cs.axis = {0.0, 0.0, 0.0};
   cs.radius = 2 * l0;
@@ -48,6 +66,19 @@ TEST(CraterProbe, MeasuresKnownDepth) {
   const CraterSample flat = CraterProbe<2>(cs, 19.5 * l0, 2.1, l0).sample(p, search.list());
   ASSERT_TRUE(flat.found);
   EXPECT_NEAR(flat.depth, 0.0, 1e-12);
+}
+
+// A void under the floor (its lower rim is flagged free surface and faces up) is not the
+// crater floor: the liquid above it covers it.
+TEST(CraterProbe, IgnoresAVoidUnderTheFloor) {
+  const double l0 = 0.001, depth = 6 * l0;
+  ProbedPool pool(dentedPool(l0, depth, 8 * l0, true), l0);
+  CraterProbeSettings cs;
+  cs.axis = {0.0, 0.0, 0.0};
+  cs.radius = 2 * l0;
+  const CraterSample c = CraterProbe<2>(cs, 19.5 * l0, 2.1, l0).sample(pool.p, pool.search.list());
+  ASSERT_TRUE(c.found);
+  EXPECT_NEAR(c.depth, depth, 0.5 * l0 + 1e-12) << "measured " << c.depth / l0 << " l0";
 }
 
 } // namespace
