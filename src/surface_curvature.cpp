@@ -189,35 +189,32 @@ void SurfaceCurvature<Dim>::addBalancedForce(const Particles<Dim>& p, const Neig
       "mpsk::SurfaceCurvature::balancedForce", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
         if (s.type(i) != Fluid)
           return;
-        // The jump sigma kappa across i's stretch of surface: the band's curvature averaged
-        // over the colour kernel (weights W |grad c|), none without a surface neighbour.
-        int count = surface(i) ? 1 : 0;
-        if (!count)
+        // Only particles on or next to the free surface see the jump.
+        bool near_surface = surface(i) != 0;
+        if (!near_surface)
           s.forNeighbours(i, [&](int j, const Vec<Dim>&, double) {
-            count += surface(j) && s.type(j) == Fluid ? 1 : 0;
+            near_surface = near_surface || (surface(j) && s.type(j) == Fluid);
           });
-        double ksum = 0.0, wsum = 0.0;
-        if (count) {
-          const double wi = w.value(0.0) * gn(i);
-          ksum = wi * kappa(i);
-          wsum = kappa(i) != 0.0 ? wi : 0.0;
-          for (int k = s.off(i); k < s.off(i + 1); ++k) {
-            const int j = s.nb(k);
-            if (s.type(j) != Fluid || kappa(j) == 0.0)
-              continue;
-            const double r2 = separation<Dim>(s.x, i, j, s.per).norm2();
-            if (r2 >= h2)
-              continue;
-            const double wj = w.value(math::sqrt(r2)) * gn(j);
-            ksum += wj * kappa(j);
-            wsum += wj;
-          }
-          count = wsum > 0.0 ? 1 : 0;
-          ksum = wsum > 0.0 ? ksum / wsum : 0.0;
-        }
-        if (count == 0)
+        if (!near_surface)
           return;
-        const double jump = sigma * ksum / count;
+        // The jump sigma kappa across i's stretch of surface, kappa averaged over the band
+        // within the colour kernel (weights W |grad c|): a particle's own kappa is too noisy.
+        const double wi = w.value(0.0) * gn(i);
+        double ksum = wi * kappa(i), wsum = kappa(i) != 0.0 ? wi : 0.0;
+        for (int k = s.off(i); k < s.off(i + 1); ++k) {
+          const int j = s.nb(k);
+          if (s.type(j) != Fluid || kappa(j) == 0.0)
+            continue;
+          const double r2 = separation<Dim>(s.x, i, j, s.per).norm2();
+          if (r2 >= h2)
+            continue;
+          const double wj = w.value(math::sqrt(r2)) * gn(j);
+          ksum += wj * kappa(j);
+          wsum += wj;
+        }
+        if (wsum == 0.0)
+          return;
+        const double jump = sigma * (ksum / wsum);
         // phi: the jump below the surface, zero on it (walls like fluid: they wet neutrally).
         const auto phi = [&](int j) { return surface(j) ? 0.0 : jump; };
         Vec<Dim> g = Vec<Dim>::zero();
