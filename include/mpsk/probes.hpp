@@ -1,7 +1,9 @@
 #pragma once
 // Crater depth under an impact axis: the initial free-surface height minus the lowest upward-facing
 // free-surface fluid particle within `radius` of the axis that has no wall particle within the
-// number-density radius.
+// number-density radius and is open to the air: no fluid over it in a column 2 l0 in radius from
+// 1.5 l0 above it up to the initial level (a void, a trapped bubble or a tube narrower than the
+// column is not the crater).
 #include "mpsk/deck.hpp"
 #include "mpsk/neighbours.hpp"
 #include "mpsk/particles.hpp"
@@ -26,9 +28,16 @@ public:
   CraterSample sample(const Particles<Dim>& p, const NeighbourList& nl) const;
   double level() const { return _level; }
 
+  // The two passes of sample(); public only because CUDA lambdas may not live in private members.
+  int collectCandidates(const Particles<Dim>& p, const NeighbourList& nl) const;
+  void coverCandidates(const Particles<Dim>& p, int count) const;
+
 private:
   CraterProbeSettings _s;
   double _level, _re, _l0;
+  mutable Indices _candidates; // surface particles that may be the floor, refilled every sample
+  mutable Indices _covered;    // per candidate: fluid lies over it
+  Kokkos::View<int, MemSpace> _count;
 };
 
 } // namespace mpsk

@@ -1,7 +1,8 @@
 // The coarse drop-impact deck (l0 = 0.5 mm, R/l0 = 2) through the binary, to just past the
 // crater's maximum: no NaN, no solver failure, no particle lost (exit code 0), and a maximum crater
-// depth within the band this resolution gives (measured 6.01 mm at 15.8 ms; the experiment's
-// 4.115 mm needs the full resolution, docs/validation.md).
+// depth within the band this resolution gives (measured 3.58 mm at 15.8 ms with the open-to-air
+// probe; 6.0 mm before it, the bottom of the drop's 2 l0-wide wake; the experiment's 4.115 mm,
+// docs/validation.md).
 #include "regression/run_mpsk.hpp"
 
 #include <cstdio>
@@ -37,8 +38,8 @@ TEST(DropletImpact, CoarseDeckDigsACraterWithinBand) {
               "%.1f ms (frames)\n",
               step_max_mm, 1e3 * step_at, 1e3 * max_depth, 1e3 * at);
   EXPECT_GE(step_max_mm, 1e3 * max_depth - 1e-3); // printed to 4 digits
-  EXPECT_GT(step_max_mm, 4.5);
-  EXPECT_LT(step_max_mm, 7.5);
+  EXPECT_GT(step_max_mm, 3.0);
+  EXPECT_LT(step_max_mm, 4.2);
   EXPECT_GT(step_at, 0.008); // after contact at ~5 ms
 }
 

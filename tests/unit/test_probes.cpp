@@ -11,9 +11,16 @@ namespace {
 
 using namespace mpsk;
 
-// A 2D pool 40 l0 wide and 20 l0 deep with a parabolic dent under x = 0, depth 6 l0 at the axis;
-// with `vacancy`, the particle 3 l0 under the floor on the axis is missing (a void in the liquid).
-ParticleSeed dentedPool(double l0, double depth, double half_width, bool vacancy) {
+enum class Flaw {
+  None,
+  Vacancy, // the particle 3 l0 under the floor on the axis is missing (a void in the liquid)
+  Bubble,  // a void 5 l0 wide and 4 l0 tall, 3 l0 under the floor (air trapped under a roof)
+  Tube,    // a slot 2 l0 wide from the floor 6 l0 down (an under-resolved wake)
+};
+
+// A 2D pool 40 l0 wide and 20 l0 deep with a parabolic dent under x = 0, depth 6 l0 at the axis,
+// and one flaw under the floor.
+ParticleSeed dentedPool(double l0, double depth, double half_width, Flaw flaw) {
   ParticleSeed s;
   s.dim = 2;
   for (int i = -20; i < 20; ++i)
@@ -24,7 +31,12 @@ ParticleSeed dentedPool(double l0, double depth, double half_width, bool vacancy
           std::abs(x) < half_width ? top - depth * (1 - x * x / (half_width * half_width)) : top;
       if (z > floor + 1e-12)
         continue;
-      if (vacancy && i == 0 && std::abs(z - (top - depth - 3 * l0)) < 0.6 * l0)
+      const double below = top - depth - z; // depth under the floor on the axis
+      if (flaw == Flaw::Vacancy && i == 0 && std::abs(below - 3 * l0) < 0.6 * l0)
+        continue;
+      if (flaw == Flaw::Bubble && std::abs(x) < 2.6 * l0 && below > 2.9 * l0 && below < 7.1 * l0)
+        continue;
+      if (flaw == Flaw::Tube && std::abs(x) < 1.1 * l0 && below > 0.1 * l0 && below < 6.1 * l0)
         continue;
       s.position.insert(s.position.end(), {x, z});
       s.velocity.insert(s.velocity.end(), {0.0, 0.0});
@@ -49,7 +61,7 @@ struct ProbedPool {
 
 TEST(CraterProbe, MeasuresKnownDepth) {
   const double l0 = 0.001, depth = 6 * l0;
-  ProbedPool pool(dentedPool(l0, depth, 8 * l0, false), l0);
+  ProbedPool pool(dentedPool(l0, depth, 8 * l0, Flaw::None), l0);
   auto& p = pool.p;
   auto& search = pool.search;
   CraterProbeSettings cs;
@@ -72,13 +84,49 @@ TEST(CraterProbe, MeasuresKnownDepth) {
 // crater floor: the liquid above it covers it.
 TEST(CraterProbe, IgnoresAVoidUnderTheFloor) {
   const double l0 = 0.001, depth = 6 * l0;
-  ProbedPool pool(dentedPool(l0, depth, 8 * l0, true), l0);
+  ProbedPool pool(dentedPool(l0, depth, 8 * l0, Flaw::Vacancy), l0);
   CraterProbeSettings cs;
   cs.axis = {0.0, 0.0, 0.0};
   cs.radius = 2 * l0;
   const CraterSample c = CraterProbe<2>(cs, 19.5 * l0, 2.1, l0).sample(pool.p, pool.search.list());
   ASSERT_TRUE(c.found);
   EXPECT_NEAR(c.depth, depth, 0.5 * l0 + 1e-12) << "measured " << c.depth / l0 << " l0";
+}
+
+// Air trapped under a roof of liquid wider and taller than the number-density radius, and a
+// slot too narrow to hold air, both deeper than the floor: the floor must be open to the air.
+TEST(CraterProbe, IgnoresATrappedBubbleAndANarrowTube) {
+  const double l0 = 0.001, depth = 6 * l0;
+  CraterProbeSettings cs;
+  cs.axis = {0.0, 0.0, 0.0};
+  cs.radius = 2 * l0;
+  for (Flaw flaw : {Flaw::Bubble, Flaw::Tube}) {
+    ProbedPool pool(dentedPool(l0, depth, 8 * l0, flaw), l0);
+    const CraterSample c =
+        CraterProbe<2>(cs, 19.5 * l0, 2.1, l0).sample(pool.p, pool.search.list());
+    ASSERT_TRUE(c.found);
+    EXPECT_NEAR(c.depth, depth, 0.5 * l0 + 1e-12)
+        << (flaw == Flaw::Bubble ? "bubble" : "tube") << ": measured " << c.depth / l0 << " l0";
+  }
+}
+
+// A drop falling onto the pool is above the initial level: it does not hide the pool's surface.
+TEST(CraterProbe, DropAboveThePoolDoesNotHideIt) {
+  const double l0 = 0.001;
+  ParticleSeed seed = dentedPool(l0, 0.0, 8 * l0, Flaw::None);
+  for (int i = -3; i < 3; ++i)
+    for (int j = 0; j < 6; ++j) {
+      seed.position.insert(seed.position.end(), {(i + 0.5) * l0, (30.5 + j) * l0});
+      seed.velocity.insert(seed.velocity.end(), {0.0, -1.0});
+      seed.type.push_back(Fluid);
+    }
+  ProbedPool pool(seed, l0);
+  CraterProbeSettings cs;
+  cs.axis = {0.0, 0.0, 0.0};
+  cs.radius = 2 * l0;
+  const CraterSample c = CraterProbe<2>(cs, 19.5 * l0, 2.1, l0).sample(pool.p, pool.search.list());
+  ASSERT_TRUE(c.found);
+  EXPECT_NEAR(c.depth, 0.0, 1e-12);
 }
 
 } // namespace
