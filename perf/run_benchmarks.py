@@ -95,13 +95,17 @@ def main():
     ap.add_argument("--out", default=None, help="results folder (default perf/results/BACKEND)")
     ap.add_argument("--steps", type=int, default=10)
     ap.add_argument("--warmup", type=int, default=2)
-    ap.add_argument("--copy-mib", type=float, default=256)
+    ap.add_argument("--copy-mib", type=float, default=None,
+                    help="MiB per copy array (default 256 on CPU, 2048 on a GPU: at 256 MiB the "
+                    "H200's copy read 1.65 TB/s, a third of its peak)")
     ap.add_argument("--threads", type=int, nargs="*", default=None,
                     help="OpenMP thread counts to run (default: 1 and all)")
     ap.add_argument("--preconditioners", nargs="*", default=["jacobi", "sgs", "polynomial"])
     ap.add_argument("--full", action="store_true", help="also the full drop-impact scene on CPU")
     ap.add_argument("--only", default=None, help="run only labels containing this text")
     args = ap.parse_args()
+    if args.copy_mib is None:
+        args.copy_mib = 2048 if args.backend == "cuda" else 256
     out = args.out or os.path.join(ROOT, "perf", "results", args.backend)
     os.makedirs(out, exist_ok=True)
     threads = [None]

@@ -20,20 +20,24 @@ constexpr double jacobi_iterations = 2.1;
 constexpr double openmp_threads = 2.0;
 constexpr double thread_speedup = 1.48; // 1 -> 2 threads, 2.3e4-particle tank
 
-// CUDA, H100: the study scene (inputs/droplet_impact.toml) to 22 ms, 2026-12-15.
-constexpr double cuda_study_step = 1.0 / 5.8; // s per step
-constexpr double cuda_study_particles = 898485.0;
-constexpr double cuda_study_iterations = 82.7;
+// CUDA, H200 (perf/baselines/cuda-h200.json, 2026-12-15): everything but CG 27-49 ns per
+// particle-step (31 on the study scene), one Jacobi-CG iteration 0.7 ns per particle on the study
+// scene (1.2 at 1e5 particles, launch-bound). Relative to Jacobi there: iterations x 0.54 / 0.63
+// and cost per iteration x 2.7 / 22 (polynomial degree 2, sgs).
+constexpr double cuda_explicit = 3.1e-8;
+constexpr double cuda_iteration = 7.0e-10;
 
 struct Preconditioner {
   double iterations, cost;
 };
 
-Preconditioner relativeToJacobi(const Deck& deck) {
+Preconditioner relativeToJacobi(const Deck& deck, bool gpu) {
+  const double degree = deck.polynomial_degree / 2.0;
   if (deck.preconditioner == "polynomial")
-    return {0.51 * 2.0 / deck.polynomial_degree, 2.1 * deck.polynomial_degree / 2.0};
+    return gpu ? Preconditioner{0.54 / degree, 2.7 * degree}
+               : Preconditioner{0.51 / degree, 2.1 * degree};
   if (deck.preconditioner == "sgs")
-    return {0.65, 6.8};
+    return gpu ? Preconditioner{0.63, 22.0} : Preconditioner{0.65, 6.8};
   if (deck.preconditioner == "none")
     return {1.0, 0.9};
   return {1.0, 1.0};
@@ -49,7 +53,7 @@ CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double
     dt = std::min(dt, *deck.courant * deck.l0 / speed);
   e.steps = std::max(1L, std::lround(std::ceil(deck.end_time / dt - 1e-9)));
   e.particle_steps = double(e.steps) * double(counts.total());
-  const Preconditioner pc = relativeToJacobi(deck);
+  const Preconditioner pc = relativeToJacobi(deck, backend == "Cuda");
   e.cg_iterations = jacobi_iterations * pc.iterations *
                     std::pow(double(std::max(1L, counts.fluid)), 1.0 / deck.dim);
   if (backend == "OpenMP" || backend == "Serial") {
@@ -65,15 +69,12 @@ CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double
       << deck.preconditioner << "); expect a factor 2 either way";
     e.basis = s.str();
   } else if (backend == "Cuda") {
-    // One measured run so far (H100, 2026-12-15): the study scene, 898,485 particles, 440 steps
-    // at 5.8 steps/s with CG 82.7 iterations mean (polynomial): the whole step, not yet per phase.
-    const double t = cuda_study_step / cuda_study_particles;
-    e.seconds = e.particle_steps * t;
+    e.seconds = e.particle_steps * (cuda_explicit + e.cg_iterations * cuda_iteration * pc.cost);
     std::ostringstream s;
-    s << "one measured H100 run (perf/README.md): the study scene at " << t * 1e6
-      << " us per particle-step with " << cuda_study_iterations
-      << " CG iterations per step; scenes with other iteration counts differ, no per-phase "
-         "figures yet";
+    s << "CUDA figures measured on one H200 (perf/README.md): " << cuda_explicit * 1e9
+      << " ns per particle-step outside CG, " << cuda_iteration * pc.cost * 1e9
+      << " ns per particle per CG iteration (" << deck.preconditioner
+      << "); scenes under ~1e5 particles are launch-bound and slower; expect a factor 2 either way";
     e.basis = s.str();
   } else {
     e.basis = "no measured figures for the " + backend +

@@ -1,6 +1,7 @@
 // Deck parsing with toml++; compiled host-only (toml++ does not go through nvcc).
 #include "mpsk/deck_parser.hpp"
 
+#include <Kokkos_Macros.hpp>
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -462,8 +463,14 @@ void readPressure(Section s, Deck& d) {
   d.compressibility =
       s.real("compressibility", 0.0, 0.0, 1e-3, false, "the compressibility alpha in 1/Pa, >= 0");
   d.clip_negative = s.boolean("clip_negative", true);
-  d.preconditioner =
-      s.choice("preconditioner", "polynomial", {"jacobi", "polynomial", "sgs", "none"});
+  // The measured best on the study scene (perf/README.md): on a GPU the polynomial's extra
+  // products cost more than the dot products it saves; on CPUs the reverse.
+#ifdef KOKKOS_ENABLE_CUDA
+  const char* fastest = "jacobi";
+#else
+  const char* fastest = "polynomial";
+#endif
+  d.preconditioner = s.choice("preconditioner", fastest, {"jacobi", "polynomial", "sgs", "none"});
   d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
   if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
     s.fail("polynomial_degree", s.node("polynomial_degree"),

@@ -119,7 +119,7 @@ struct Deck {
   double kondo_gamma = 0.1;
   double compressibility = 0.0; // alpha, 1/Pa
   bool clip_negative = true;
-  std::string preconditioner = "polynomial"; // jacobi, polynomial, sgs, none (measured: perf/)
+  std::string preconditioner = "polynomial"; // jacobi, polynomial, sgs, none; parser: per backend
   int polynomial_degree = 2;
   double tolerance = 1e-8;
   int max_iterations = 2000;

@@ -29,16 +29,17 @@ max = [0.2, 0.2]
 
 TEST(CostModel, StepsParticleStepsAndIterations) {
   const SceneCounts c{400, 300, 100};
-  const CostEstimate fixed = estimateRunCost(tank(), c, 1.0, "OpenMP", 2);
+  const std::string polynomial = "pressure.preconditioner=\"polynomial\"";
+  const CostEstimate fixed = estimateRunCost(tank({polynomial}), c, 1.0, "OpenMP", 2);
   EXPECT_EQ(fixed.steps, 1000);
   EXPECT_DOUBLE_EQ(fixed.particle_steps, 800.0 * 1000);
   // Courant 0.2 at 4 m/s: dt = 0.2 * 0.01 / 4 = 5e-4 s, 2000 steps.
   const CostEstimate adaptive =
-      estimateRunCost(tank({"simulation.courant=0.2"}), c, 4.0, "OpenMP", 2);
+      estimateRunCost(tank({"simulation.courant=0.2", polynomial}), c, 4.0, "OpenMP", 2);
   EXPECT_EQ(adaptive.steps, 2000);
   // Four times the fluid in 2D: twice the iterations; polynomial needs fewer than Jacobi.
   const SceneCounts fine{1600, 600, 200};
-  const CostEstimate more = estimateRunCost(tank(), fine, 1.0, "OpenMP", 2);
+  const CostEstimate more = estimateRunCost(tank({polynomial}), fine, 1.0, "OpenMP", 2);
   EXPECT_NEAR(more.cg_iterations / fixed.cg_iterations, 2.0, 1e-12);
   const CostEstimate jacobi =
       estimateRunCost(tank({"pressure.preconditioner=\"jacobi\""}), c, 1.0, "OpenMP", 2);
@@ -46,7 +47,7 @@ TEST(CostModel, StepsParticleStepsAndIterations) {
   ASSERT_TRUE(fixed.seconds);
   EXPECT_GT(*fixed.seconds, 0.0);
   // One thread is slower than two, by the measured speed-up.
-  const CostEstimate one = estimateRunCost(tank(), c, 1.0, "OpenMP", 1);
+  const CostEstimate one = estimateRunCost(tank({polynomial}), c, 1.0, "OpenMP", 1);
   EXPECT_NEAR(*one.seconds / *fixed.seconds, 1.48, 1e-9);
 }
 
@@ -56,13 +57,33 @@ TEST(CostModel, NoWallTimeWithoutMeasuredFigures) {
   EXPECT_NE(hip.basis.find("no measured figures"), std::string::npos);
 }
 
-// CUDA: the one measured H100 run, the study scene at 5.8 steps per second.
-TEST(CostModel, CudaFromTheMeasuredStudyRun) {
-  const SceneCounts c{547360, 134882, 216243};
-  const CostEstimate cuda = estimateRunCost(tank(), c, 1.0, "Cuda", 1);
+// CUDA: the H200 figures; on the study scene's counts with Jacobi the estimate must land within
+// a factor 2 of the measured 0.105 s per step (perf/README.md), and SGS must cost more.
+TEST(CostModel, CudaFromTheMeasuredFigures) {
+  const auto study = [](const std::string& preconditioner) {
+    const std::string text = R"(
+[simulation]
+dim = 3
+l0 = 0.0002
+dt = 5e-5
+end_time = 0.04
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0, 0.0]
+max = [0.025, 0.025, 0.007]
+)";
+    return parseDeck(text, "study.toml", {"pressure.preconditioner=\"" + preconditioner + "\""});
+  };
+  const SceneCounts c{538652, 134882, 224951}; // the study scene: fluid, wall, dummy
+  const CostEstimate cuda = estimateRunCost(study("jacobi"), c, 1.0, "Cuda", 1);
+  EXPECT_EQ(cuda.steps, 800);
   ASSERT_TRUE(cuda.seconds);
-  EXPECT_NEAR(*cuda.seconds / cuda.steps, 1.0 / 5.8, 1e-9);
-  EXPECT_NE(cuda.basis.find("H100"), std::string::npos);
+  const double per_step = *cuda.seconds / cuda.steps;
+  EXPECT_GT(per_step, 0.105 / 2);
+  EXPECT_LT(per_step, 0.105 * 2);
+  EXPECT_NE(cuda.basis.find("H200"), std::string::npos);
+  const CostEstimate sgs = estimateRunCost(study("sgs"), c, 1.0, "Cuda", 1);
+  EXPECT_GT(*sgs.seconds, *cuda.seconds);
 }
 
 } // namespace
