@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """A slab through a 3D frame (|y - y0| < l0), fluid coloured by speed or pressure.
 
-    docs/plot_slice.py FRAME.h5 OUT.png [--y0 0.0125] [--field speed|pressure]
+    docs/plot_slice.py FRAME.h5 OUT.png [--y0 0.0125] [--field speed|pressure] [--slab SLAB.h5]
+
+--slab also writes the slab's particles as a frame of their own (same datasets and attributes),
+small enough to carry back from the GPU machine and plot again here.
 
 Needs Debian's python3-h5py and python3-matplotlib; run with /usr/bin/python3.
 """
@@ -25,6 +28,7 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--y0", type=float, default=None, help="slice position (default: centre)")
     ap.add_argument("--field", choices=["speed", "pressure"], default="speed")
+    ap.add_argument("--slab", default=None, help="write the slab's particles to this HDF5 file")
     a = ap.parse_args()
     with h5py.File(a.frame) as f:
         x, v, p, t = f["position"][:], f["velocity"][:], f["pressure"][:], f["type"][:]
@@ -35,6 +39,13 @@ def main():
     y0 = x[np.argmin(np.abs(x[:, 1] - y0)), 1]  # snap to the nearest particle plane
     s = np.abs(x[:, 1] - y0) < l0  # two particle planes: disordered fluid leaves gaps in one
     fluid, solid = s & (t == 0), s & (t != 0)
+    if a.slab:
+        n = np.array(h5py.File(a.frame)["number_density"])
+        with h5py.File(a.slab, "w") as f:
+            for name, data in [("position", x), ("velocity", v), ("pressure", p),
+                               ("number_density", n), ("type", t)]:
+                f[name] = data[s]
+            f.attrs.update(time=time, step=h5py.File(a.frame).attrs["step"], dim=dim, l0=l0)
     value = np.linalg.norm(v, axis=1) if a.field == "speed" else p
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.scatter(1e3 * x[solid, 0], 1e3 * x[solid, 2], s=2, c="0.6")

@@ -297,6 +297,8 @@ def run(args, case, knob, value, overrides):
         row["error"] = oscillation_error(out, *DROPS[case])
     else:
         row["error"] = drop_error(log)
+        m = re.search(r"crater: maximum depth ([0-9.eE+-]+ mm at t = [0-9.eE+-]+ s)", log)
+        row["note"] = "maximum depth " + m.group(1) if m else ""  # the error column is |error|
     if not args.keep:
         for f in glob.glob(os.path.join(out, "*.h5")):
             os.remove(f)

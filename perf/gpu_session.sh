@@ -38,14 +38,21 @@ bench)
   python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" --out "$OUT" "$@"
   ;;
 study)
-  timeout "${STUDY_SECONDS:-560}" "$B/mpsk" run inputs/droplet_impact.toml -o /tmp/df --set simulation.end_time=0.04 \
-    --set output.interval=0.002 --set output.progress_interval=30 "$@"
+  # 1 ms frames (the crater's maximum lasts a few ms); a frame is ~60 MB, over the 16 MiB that
+  # comes back, so the slice pictures and a slab of the deepest frame are made here.
+  every=${STUDY_INTERVAL:-0.001}
+  timeout "${STUDY_SECONDS:-560}" "$B/mpsk" run inputs/droplet_impact.toml -o /tmp/df \
+    --set simulation.end_time=${STUDY_END:-0.04} --set output.interval=$every \
+    --set output.progress_interval=30 "$@"
   echo "exit $?"
   tail -4 /tmp/df/timeseries.csv
   for f in crater.csv timeseries.csv; do cp /tmp/df/$f "$OUT/full_$f"; done
-  # The frame at the deepest crater, for the slice picture (docs/plot_slice.py).
-  deepest=$(python3 -c "import csv; r=max(csv.DictReader(open('/tmp/df/crater.csv')), key=lambda r: float(r['crater_depth']) if r['crater_depth'] != 'nan' else -1); print(round(float(r['time']) / 0.002))")
-  cp "/tmp/df/frame_$(printf %06d "$deepest").h5" "$OUT/" 2>/dev/null && echo "deepest frame $deepest"
+  deepest=$(python3 -c "import csv; r=max(csv.DictReader(open('/tmp/df/crater.csv')), key=lambda r: float(r['crater_depth']) if r['crater_depth'] != 'nan' else -1); print(round(float(r['time']) / $every))")
+  frame=/tmp/df/frame_$(printf %06d "$deepest").h5
+  echo "deepest frame $deepest"
+  for field in speed pressure; do
+    python3 docs/plot_slice.py "$frame" "$OUT/slice_$field.png" --field $field --slab "$OUT/slab.h5"
+  done
   ;;
 all)
   start=$SECONDS
