@@ -44,9 +44,10 @@ target_include_directories(mpsk_core SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(mpsk_core PRIVATE ${HDF5_C_LIBRARIES})
 
 # toml++ does not compile through nvcc: the parser never includes Kokkos, so hand it to the host
-# compiler directly.
+# compiler directly, and tell it the backend for the defaults measured per backend.
 if(Kokkos_ENABLE_CUDA)
-  set_source_files_properties(src/deck_parser.cpp PROPERTIES COMPILE_OPTIONS --host-only)
+  set_source_files_properties(src/deck_parser.cpp PROPERTIES COMPILE_OPTIONS --host-only
+                                                             COMPILE_DEFINITIONS MPSK_GPU_DEFAULTS)
 endif()
 
 add_executable(mpsk src/main.cpp)

@@ -1,7 +1,6 @@
 // Deck parsing with toml++; compiled host-only (toml++ does not go through nvcc).
 #include "mpsk/deck_parser.hpp"
 
-#include <Kokkos_Macros.hpp>
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -465,7 +464,7 @@ void readPressure(Section s, Deck& d) {
   d.clip_negative = s.boolean("clip_negative", true);
   // The measured best on the study scene (perf/README.md): on a GPU the polynomial's extra
   // products cost more than the dot products it saves; on CPUs the reverse.
-#ifdef KOKKOS_ENABLE_CUDA
+#ifdef MPSK_GPU_DEFAULTS
   const char* fastest = "jacobi";
 #else
   const char* fastest = "polynomial";
