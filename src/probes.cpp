@@ -55,8 +55,8 @@ CraterSample CraterProbe<Dim>::sample(const Particles<Dim>& p, const NeighbourLi
       },
       Kokkos::Min<double>(z_min));
   CraterSample s;
-  s.found =
-      z_min < std::numeric_limits<double>::max(); // Kokkos::Min starts from the largest double
+  // Kokkos::Min starts from the largest double: that value means no open candidate.
+  s.found = z_min < std::numeric_limits<double>::max();
   s.z_min = z_min;
   s.depth = s.found ? _level - z_min : std::numeric_limits<double>::quiet_NaN();
   return s;
@@ -92,17 +92,20 @@ int CraterProbe<Dim>::collectCandidates(const Particles<Dim>& p, const Neighbour
         if (h2 > r2max)
           return;
         Vec<Dim> normal = Vec<Dim>::zero();
-        bool near_wall = false;
+        bool near_wall = false, covered = false;
         for (int k = off(i); k < off(i + 1); ++k) {
           const int j = nb(k);
           const Vec<Dim> r = separation<Dim>(x, i, j, per);
           const double dist = math::sqrt(r.norm2());
           const double wij = w(dist);
           near_wall = near_wall || (type(j) != Fluid && wij > 0.0);
+          // Fluid within re and 30 degrees of the vertical above: i is under the surface layer
+          // or borders a small void, not the floor (the column test below starts 1.5 l0 up).
+          covered = covered || (type(j) == Fluid && wij > 0.0 && r[Dim - 1] > 0.87 * dist);
           normal += r * (-wij / dist);
         }
         // Fluid squeezed against the tank floor reads as surface (low n), but is no crater floor.
-        if (near_wall)
+        if (near_wall || covered)
           return;
         const double nn = math::sqrt(normal.norm2());
         if (!(nn > 0.0) || normal[Dim - 1] < 0.5 * nn)

@@ -1,9 +1,9 @@
 #pragma once
 // Crater depth under an impact axis: the initial free-surface height minus the lowest upward-facing
 // free-surface fluid particle within `radius` of the axis that has no wall particle within the
-// number-density radius and is open to the air: no fluid over it in a column 2 l0 in radius from
-// 1.5 l0 above it up to the initial level (a void, a trapped bubble or a tube narrower than the
-// column is not the crater).
+// number-density radius, no fluid neighbour within 30 degrees of the vertical above it, and is open
+// to the air: no fluid over it in a column 2 l0 in radius from 1.5 l0 above it up to the initial
+// level (a void, a trapped bubble or a tube narrower than the column is not the crater).
 #include "mpsk/deck.hpp"
 #include "mpsk/neighbours.hpp"
 #include "mpsk/particles.hpp"
