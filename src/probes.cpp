@@ -57,8 +57,9 @@ CraterSample CraterProbe<Dim>::sample(const Particles<Dim>& p, const NeighbourLi
   CraterSample s;
   // Kokkos::Min starts from the largest double: that value means no open candidate.
   s.found = z_min < std::numeric_limits<double>::max();
-  s.z_min = z_min;
-  s.depth = s.found ? _level - z_min : std::numeric_limits<double>::quiet_NaN();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.z_min = s.found ? z_min : nan;
+  s.depth = s.found ? _level - z_min : nan;
   return s;
 }
 

@@ -78,6 +78,11 @@ TEST(CraterProbe, MeasuresKnownDepth) {
   const CraterSample flat = CraterProbe<2>(cs, 19.5 * l0, 2.1, l0).sample(p, search.list());
   ASSERT_TRUE(flat.found);
   EXPECT_NEAR(flat.depth, 0.0, 1e-12);
+  // No surface under an axis beside the pool: no floor, and NaN (not a huge number) in the CSV.
+  cs.axis = {40.0 * l0, 0.0, 0.0};
+  const CraterSample none = CraterProbe<2>(cs, 19.5 * l0, 2.1, l0).sample(p, search.list());
+  EXPECT_FALSE(none.found);
+  EXPECT_TRUE(std::isnan(none.depth) && std::isnan(none.z_min));
 }
 
 // A void under the floor (its lower rim is flagged free surface and faces up) is not the
