@@ -32,7 +32,8 @@ def main():
     a = ap.parse_args()
     with h5py.File(a.frame) as f:
         x, v, p, t = f["position"][:], f["velocity"][:], f["pressure"][:], f["type"][:]
-        l0, time, dim = f.attrs["l0"], f.attrs["time"], f.attrs["dim"]
+        n = f["number_density"][:]
+        l0, time, dim, step = f.attrs["l0"], f.attrs["time"], f.attrs["dim"], f.attrs["step"]
     if dim != 3:
         sys.exit("a 3D frame is expected")
     y0 = a.y0 if a.y0 is not None else 0.5 * (x[:, 1].min() + x[:, 1].max())
@@ -40,12 +41,11 @@ def main():
     s = np.abs(x[:, 1] - y0) < l0  # two particle planes: disordered fluid leaves gaps in one
     fluid, solid = s & (t == 0), s & (t != 0)
     if a.slab:
-        n = np.array(h5py.File(a.frame)["number_density"])
         with h5py.File(a.slab, "w") as f:
             for name, data in [("position", x), ("velocity", v), ("pressure", p),
                                ("number_density", n), ("type", t)]:
                 f[name] = data[s]
-            f.attrs.update(time=time, step=h5py.File(a.frame).attrs["step"], dim=dim, l0=l0)
+            f.attrs.update(time=time, step=step, dim=dim, l0=l0)
     value = np.linalg.norm(v, axis=1) if a.field == "speed" else p
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.scatter(1e3 * x[solid, 0], 1e3 * x[solid, 2], s=2, c="0.6")

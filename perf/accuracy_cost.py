@@ -254,8 +254,11 @@ def oscillation_error(directory, dim, radius, viscosity, density=1000.0):
 
 
 def drop_error(log):
-    m = re.search(r"crater: maximum depth ([0-9.eE+-]+) mm", log)
-    return abs(float(m.group(1)) - MEASURED_CRATER_MM) / MEASURED_CRATER_MM if m else float("nan")
+    """|error| of the run's maximum crater depth, and the summary line's depth and time for the note."""
+    m = re.search(r"crater: maximum depth (([0-9.eE+-]+) mm at t = [0-9.eE+-]+ s)", log)
+    if not m:
+        return float("nan"), ""
+    return abs(float(m.group(2)) - MEASURED_CRATER_MM) / MEASURED_CRATER_MM, "maximum depth " + m.group(1)
 
 
 def run(args, case, knob, value, overrides):
@@ -296,9 +299,7 @@ def run(args, case, knob, value, overrides):
     elif case.startswith("oscillation"):
         row["error"] = oscillation_error(out, *DROPS[case])
     else:
-        row["error"] = drop_error(log)
-        m = re.search(r"crater: maximum depth ([0-9.eE+-]+ mm at t = [0-9.eE+-]+ s)", log)
-        row["note"] = "maximum depth " + m.group(1) if m else ""  # the error column is |error|
+        row["error"], row["note"] = drop_error(log)  # the error column is |error|
     if not args.keep:
         for f in glob.glob(os.path.join(out, "*.h5")):
             os.remove(f)

@@ -50,9 +50,8 @@ study)
   deepest=$(python3 -c "import csv; r=max(csv.DictReader(open('/tmp/df/crater.csv')), key=lambda r: float(r['crater_depth']) if r['crater_depth'] != 'nan' else -1); print(round(float(r['time']) / $every))")
   frame=/tmp/df/frame_$(printf %06d "$deepest").h5
   echo "deepest frame $deepest"
-  for field in speed pressure; do
-    python3 docs/plot_slice.py "$frame" "$OUT/slice_$field.png" --field $field --slab "$OUT/slab.h5"
-  done
+  python3 docs/plot_slice.py "$frame" "$OUT/slice_speed.png" --field speed --slab "$OUT/slab.h5"
+  python3 docs/plot_slice.py "$OUT/slab.h5" "$OUT/slice_pressure.png" --field pressure
   ;;
 all)
   start=$SECONDS
