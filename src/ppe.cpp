@@ -11,10 +11,50 @@ namespace detail {
 KOKKOS_INLINE_FUNCTION bool isUnknown(int type, int surface) {
   return type != Dummy && !surface;
 }
+
+KOKKOS_INLINE_FUNCTION int readParent(const Indices& parent, int i) {
+  return *static_cast<volatile int*>(&parent(i)); // other threads hook and halve concurrently
+}
+
+// Root of i's tree, halving the path on the way; parents only ever move to smaller ancestors, so
+// racing halvings stay correct (the lock-free union-find of ECL-CC, Jaiganesh & Burtscher 2018).
+KOKKOS_INLINE_FUNCTION int findRoot(const Indices& parent, int i) {
+  int cur = readParent(parent, i);
+  if (cur == i)
+    return cur;
+  int prev = i, next;
+  while (cur > (next = readParent(parent, cur))) {
+    *static_cast<volatile int*>(&parent(prev)) = next;
+    prev = cur;
+    cur = next;
+  }
+  return cur;
+}
+
+// Joins the trees of i and j: the larger root is hooked under the smaller by compare-and-swap,
+// retried from the new parent when another thread hooked it first.
+KOKKOS_INLINE_FUNCTION void unite(const Indices& parent, int i, int j) {
+  int ri = findRoot(parent, i), rj = findRoot(parent, j);
+  while (ri != rj) {
+    if (ri < rj) {
+      const int old = Kokkos::atomic_compare_exchange(&parent(rj), rj, ri);
+      if (old == rj)
+        return;
+      rj = old;
+    } else {
+      const int old = Kokkos::atomic_compare_exchange(&parent(ri), ri, rj);
+      if (old == ri)
+        return;
+      ri = old;
+    }
+  }
+}
 } // namespace detail
 
 // Textbook MPS flags interior particles that no chain of neighbours links to a Dirichlet
 // particle: their block of the matrix would be singular (an enclosed splash droplet).
+// Connected components by union-find, O(neighbour pairs) on any backend; the earlier
+// propagation sweeps advanced one neighbour ring per sweep on a GPU, O(N^{4/3}) for a deep tank.
 template <int Dim>
 int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const NeighbourList& nl) {
   const int n = p.count;
@@ -24,40 +64,40 @@ int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const Nei
   const Periodic<Dim> per = p.periodic;
   auto off = nl.offsets;
   auto nb = nl.indices;
+  auto parent = _parent;
   auto connected = _connected;
   const double re2 = _s.laplacian.re * _s.laplacian.re;
   Kokkos::parallel_for(
-      "mpsk::PPE::seedConnected", Policy(0, n),
-      KOKKOS_LAMBDA(int i) { connected(i) = type(i) != Dummy && surface(i) ? 1 : 0; });
-  // In-place sweeps, alternating direction, until no flag changes: on CPUs a sweep carries the
-  // flag far along the index order, on GPUs each sweep reaches at least one more ring.
+      "mpsk::PPE::initComponents", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        parent(i) = i;
+        connected(i) = 0;
+      });
+  Kokkos::parallel_for(
+      "mpsk::PPE::uniteNeighbours", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        if (type(i) == Dummy)
+          return;
+        for (int m = off(i); m < off(i + 1); ++m) {
+          const int j = nb(m);
+          if (j > i && type(j) != Dummy && separation<Dim>(x, i, j, per).norm2() < re2)
+            detail::unite(parent, i, j);
+        }
+      });
+  // A component is linked when any of its particles is a Dirichlet one: flag its root.
+  Kokkos::parallel_for(
+      "mpsk::PPE::flagLinkedRoots", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        if (type(i) != Dummy && surface(i))
+          connected(detail::findRoot(parent, i)) = 1;
+      });
   int unresolved = 0;
-  for (int sweep = 0;; ++sweep) {
-    const bool reverse = sweep % 2 == 1;
-    int changed = 0;
-    Kokkos::parallel_reduce(
-        "mpsk::PPE::propagateConnected", Policy(0, n),
-        KOKKOS_LAMBDA(int k, int& acc) {
-          const int i = reverse ? n - 1 - k : k;
-          if (connected(i) || type(i) == Dummy)
-            return;
-          for (int m = off(i); m < off(i + 1); ++m) {
-            const int j = nb(m);
-            if (type(j) != Dummy && *static_cast<volatile int*>(&connected(j)) &&
-                separation<Dim>(x, i, j, per).norm2() < re2) {
-              Kokkos::atomic_exchange(&connected(i), 1);
-              ++acc;
-              return;
-            }
-          }
-        },
-        changed);
-    if (changed == 0)
-      break;
-  }
   Kokkos::parallel_reduce(
       "mpsk::PPE::countUnconnected", Policy(0, n),
-      KOKKOS_LAMBDA(int i, int& acc) { acc += type(i) != Dummy && !connected(i) ? 1 : 0; },
+      KOKKOS_LAMBDA(int i, int& acc) {
+        if (type(i) == Dummy)
+          return;
+        const int linked = connected(detail::findRoot(parent, i));
+        connected(i) = linked; // roots keep their flag: only non-roots are written, and read none
+        acc += linked ? 0 : 1;
+      },
       unresolved);
   return unresolved;
 }
@@ -70,6 +110,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
     _rhs = Scalars("mpsk::PPE::rhs", n);
     _row_map = Indices("mpsk::PPE::row_map", n + 1);
     _connected = Indices("mpsk::PPE::connected", n);
+    _parent = Indices("mpsk::PPE::component_parent", n);
   }
   PpeStats stats;
   stats.unconnected = markConnected(p, nl);

@@ -801,7 +801,7 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   bytes += n * (3 * d * 8);         // position, velocity, work vector
   bytes += n * (8 + 8 + 8 + 4 + 4); // pressure, number density, source, type, surface flag
   bytes += n * (4 * 4);             // cell of, cell members, neighbour offsets, PPE row map
-  bytes += n * (4 + 8);             // PPE connectivity, right-hand side
+  bytes += n * (4 + 4 + 8);         // PPE connectivity and component parents, right-hand side
   bytes += n * 8 * d;               // the largest array once more while particles are permuted
   bytes += pairs * 4 * slack;       // neighbour indices
   bytes += n * (1.25 * nb + 4) * 4 * slack; // fixed-capacity rows of the one-pass pair search

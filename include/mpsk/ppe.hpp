@@ -39,7 +39,7 @@ public:
 
 private:
   PpeSettings _s;
-  Indices _row_map, _entries, _connected;
+  Indices _row_map, _entries, _connected, _parent;
   Scalars _values, _rhs;
   CrsMatrix _matrix;
 };

@@ -11,7 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <map>
+#include <random>
 
 namespace {
 
@@ -188,6 +190,60 @@ TEST(PressureSolver, ClusterWithoutDirichletParticleIsSolved) {
   const HostCrs host(ppe.matrix());
   host.expectSymmetricPositiveDiagonal();
   EXPECT_LT(host.trueRelativeResidual(toHost(ppe.rhs(), p.count), toHost(x, p.count)), 1e-9);
+}
+
+// Two serpentine chains of single particles, indices shuffled: the connectivity pass must carry
+// the one Dirichlet end of the first chain through all of it (a chain is the longest path a
+// component can have), and find no Dirichlet particle in the second, a dummy particle bridging
+// them.
+TEST(PressureSolver, ConnectivityFollowsALongShuffledChain) {
+  const double l0 = 0.01;
+  struct Site {
+    double x, y;
+    int type, surface;
+  };
+  std::vector<Site> sites;
+  auto chain = [&](double y0, int surface_at) {
+    // Rows of 40 particles 6 l0 apart (beyond re = 4 l0), joined at alternate ends by columns.
+    int k = 0;
+    for (int row = 0; row < 10; ++row) {
+      const double y = y0 + 6.0 * l0 * row;
+      for (int c = 0; c < 40; ++c)
+        sites.push_back({(row % 2 ? 39 - c : c) * l0, y, Fluid, k++ == surface_at});
+      if (row < 9)
+        for (int c = 1; c < 6; ++c)
+          sites.push_back({(row % 2 ? 0 : 39) * l0, y + c * l0, Fluid, 0});
+    }
+  };
+  chain(0.0, 0);
+  const int first = static_cast<int>(sites.size());
+  chain(1.0, -1);
+  sites.push_back({0.0, 1.0 - 2.0 * l0, Dummy, 1}); // a Dirichlet-flagged dummy links nothing
+  std::mt19937 shuffle(7);
+  std::shuffle(sites.begin(), sites.end(), shuffle);
+  ParticleSeed seed;
+  seed.dim = 2;
+  for (const Site& s : sites) {
+    seed.position.insert(seed.position.end(), {s.x, s.y});
+    seed.velocity.insert(seed.velocity.end(), {0.0, 0.0});
+    seed.type.push_back(s.type);
+  }
+  Particles<2> p = Particles<2>::fromSeed(seed);
+  auto surface = Kokkos::create_mirror_view(p.free_surface);
+  for (int i = 0; i < p.count; ++i)
+    surface(i) = sites[i].surface;
+  Kokkos::deep_copy(p.free_surface, surface);
+  NeighbourSearch<2> search(test::boundingBox<2>(seed, l0), 4.0 * l0);
+  ASSERT_EQ(search.build(p.position, p.count), -1);
+  PpeSettings s;
+  s.laplacian = latticeConstants(2, 4.0, l0);
+  Kokkos::deep_copy(p.number_density, s.laplacian.n0);
+  s.density = 1000.0;
+  s.l0 = l0;
+  PressurePoissonSystem<2> ppe(s);
+  Scalars source("source", p.count);
+  const PpeStats stats = ppe.assemble(p, search.list(), 1e-3, source);
+  EXPECT_EQ(stats.unconnected, p.count - 1 - first); // the second chain, every particle of it
 }
 
 TEST(PressureSolver, ReportsNonConvergence) {
