@@ -3,6 +3,8 @@ project(mpsk VERSION 0.1.0 LANGUAGES C CXX) # C: FindHDF5 probes the C library
 
 option(MPSK_ENABLE_TESTS "Build the GoogleTest suite" ON)
 option(MPSK_ENABLE_BENCHMARKS "Build the benchmark driver in perf/" ON)
+option(MPSK_ENABLE_MPI "MPI (OpenMPI) and the HYPRE pressure solvers" OFF)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # Kokkos sets the C++ standard, architecture and backend flags; we add none of our own.
 find_package(Kokkos REQUIRED)
@@ -35,6 +37,7 @@ add_library(mpsk_core STATIC
   src/pressure_solver.cpp
   src/pressure_source.cpp
   src/probes.cpp
+  src/runtime.cpp
   src/simulation.cpp
   src/wall_guard.cpp)
 target_include_directories(mpsk_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -42,6 +45,15 @@ target_link_libraries(mpsk_core PUBLIC Kokkos::kokkos Kokkos::kokkoskernels)
 target_link_libraries(mpsk_core PRIVATE tomlplusplus::tomlplusplus)
 target_include_directories(mpsk_core SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(mpsk_core PRIVATE ${HDF5_C_LIBRARIES})
+
+if(MPSK_ENABLE_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  find_package(HYPRE REQUIRED)
+  target_sources(mpsk_core PRIVATE src/hypre_solver.cpp)
+  # The C API only: OpenMPI's C++ bindings would need libmpi_cxx on every link line.
+  target_compile_definitions(mpsk_core PUBLIC MPSK_ENABLE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(mpsk_core PUBLIC MPI::MPI_C HYPRE::HYPRE)
+endif()
 
 # toml++ does not compile through nvcc: the parser never includes Kokkos, so hand it to the host
 # compiler directly, and tell it the backend for the defaults measured per backend.

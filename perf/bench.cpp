@@ -6,6 +6,7 @@
 #include "mpsk/errors.hpp"
 #include "mpsk/geometry.hpp"
 #include "mpsk/memory_meter.hpp"
+#include "mpsk/runtime.hpp"
 #include "mpsk/simulation.hpp"
 
 #include <CLI/CLI.hpp>
@@ -232,7 +233,7 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
 int main(int argc, char* argv[]) {
   setenv("OMP_PROC_BIND", "spread", 0); // as mpsk itself does
   setenv("OMP_PLACES", "threads", 0);
-  Kokkos::initialize(argc, argv);
+  const Runtime runtime(argc, argv);
   int code = ExitOk;
   {
     CLI::App app{"mpsk_bench: fixed-step timing of a deck, one JSON record on stdout"};
@@ -262,6 +263,5 @@ int main(int argc, char* argv[]) {
       code = e.code();
     }
   }
-  Kokkos::finalize();
   return code;
 }

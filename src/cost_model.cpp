@@ -27,6 +27,13 @@ constexpr double thread_speedup = 1.48; // 1 -> 2 threads, 2.3e4-particle tank
 constexpr double cuda_explicit = 3.1e-8;
 constexpr double cuda_iteration = 7.0e-10;
 
+// HYPRE PCG + BoomerAMG (MPI builds; one rank, one thread, on the host whatever the backend):
+// hydrostatic 3D 1.2e5-7.0e5 particles on the 2-core machine (perf/README.md, 2026-12-16):
+// 9.8-11.5 iterations, set-up 3.4-3.5 us per particle, one iteration 0.96-1.08 us per particle;
+// 2D tanks 5-7 iterations.
+constexpr double amg_setup = 3.5e-6;
+constexpr double amg_iteration = 1.0e-6;
+
 struct Preconditioner {
   double iterations, cost;
 };
@@ -56,6 +63,20 @@ CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double
   const Preconditioner pc = relativeToJacobi(deck, backend == "Cuda");
   e.cg_iterations = jacobi_iterations * pc.iterations *
                     std::pow(double(std::max(1L, counts.fluid)), 1.0 / deck.dim);
+  if (deck.solver == "hypre-amg") {
+    e.cg_iterations = deck.dim == 3 ? 11.0 : 6.0;
+    const double others = backend == "Cuda" ? cuda_explicit : openmp_explicit;
+    e.seconds = e.particle_steps * (others + amg_setup + e.cg_iterations * amg_iteration);
+    std::ostringstream s;
+    s << "HYPRE PCG + BoomerAMG on one host thread, measured on the 2-core machine "
+         "(perf/README.md): "
+      << amg_setup * 1e6 << " us per particle-step of set-up, " << amg_iteration * 1e6
+      << " us per particle per iteration, about " << e.cg_iterations
+      << " iterations whatever the size; the rest of the step as measured for " << backend
+      << "; expect a factor 2 either way";
+    e.basis = s.str();
+    return e;
+  }
   if (backend == "OpenMP" || backend == "Serial") {
     const double t = openmp_explicit + e.cg_iterations * openmp_iteration * pc.cost;
     // Measured at 2 threads; other counts scaled by the measured 1 -> 2 thread speed-up.

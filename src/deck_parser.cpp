@@ -469,6 +469,26 @@ void readPressure(Section s, Deck& d) {
 #else
   const char* fastest = "polynomial";
 #endif
+  d.solver = s.choice("solver", "cg", {"cg", "hypre-amg"});
+#ifndef MPSK_ENABLE_MPI
+  if (d.solver == "hypre-amg")
+    s.fail("solver", s.node("solver"),
+           "\"cg\" (this mpsk was built without MPSK_ENABLE_MPI, so without HYPRE)");
+#endif
+  if (d.solver == "hypre-amg") {
+    for (const char* k : {"preconditioner", "polynomial_degree"})
+      if (s.node(k))
+        s.fail(k, s.node(k), "no CG preconditioner with solver = \"hypre-amg\" (BoomerAMG is it)");
+    d.amg_strong_threshold = s.real("amg_strong_threshold", d.dim == 3 ? 0.5 : 0.25, 0.0, 1.0, true,
+                                    "BoomerAMG's strength threshold in (0, 1)");
+    // Measured: in 3D aggressive coarsening of the finest level halves the set-up at equal
+    // iterations; in 2D it doubles the iterations.
+    d.amg_aggressive_levels = s.integer("amg_aggressive_levels", d.dim == 3 ? 1 : 0, 0, 10,
+                                        "a number of levels in [0, 10]");
+  } else
+    for (const char* k : {"amg_strong_threshold", "amg_aggressive_levels"})
+      if (s.node(k))
+        s.fail(k, s.node(k), "solver = \"hypre-amg\" (only BoomerAMG takes it)");
   d.preconditioner = s.choice("preconditioner", fastest, {"jacobi", "polynomial", "sgs", "none"});
   d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
   if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2

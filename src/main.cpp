@@ -6,6 +6,7 @@
 #include "mpsk/geometry.hpp"
 #include "mpsk/lattice.hpp"
 #include "mpsk/output.hpp"
+#include "mpsk/runtime.hpp"
 #include "mpsk/simulation.hpp"
 #include "mpsk/version.hpp"
 
@@ -29,7 +30,8 @@ std::string versionText() {
   std::ostringstream s;
   s << "mpsk " << MPSK_VERSION << " (Kokkos " << KOKKOS_VERSION / 10000 << "."
     << KOKKOS_VERSION / 100 % 100 << "." << KOKKOS_VERSION % 100 << ", backend "
-    << ExecSpace::name() << ", concurrency " << ExecSpace().concurrency() << ")";
+    << ExecSpace::name() << ", concurrency " << ExecSpace().concurrency()
+    << (builtWithMpi() ? ", MPI + HYPRE" : "") << ")";
   return s.str();
 }
 
@@ -200,10 +202,15 @@ int check(const Deck& deck) {
     relaxation << "gamma = dt / " << deck.relaxation_time << " s";
   else
     relaxation << "gamma " << deck.gamma;
-  std::printf("pressure    %s source, %s, compressibility %g 1/Pa, CG (%s), tolerance %g, "
+  std::ostringstream solver;
+  if (deck.solver == "hypre-amg")
+    solver << "HYPRE PCG + BoomerAMG (strong threshold " << deck.amg_strong_threshold << ")";
+  else
+    solver << "CG (" << deck.preconditioner << ")";
+  std::printf("pressure    %s source, %s, compressibility %g 1/Pa, %s, tolerance %g, "
               "at most %d iterations, on failure %s\n",
               sourceName(deck.source_model), relaxation.str().c_str(), deck.compressibility,
-              deck.preconditioner.c_str(), deck.tolerance, deck.max_iterations,
+              solver.str().c_str(), deck.tolerance, deck.max_iterations,
               deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
   std::printf("output      %s every %g s (%ld frames)\n", deck.output_directory.c_str(),
               deck.output_interval, std::lround(deck.end_time / deck.output_interval) + 1);
@@ -253,7 +260,15 @@ int main(int argc, char* argv[]) {
   // Thread binding the way Kokkos recommends, unless the user chose otherwise.
   setenv("OMP_PROC_BIND", "spread", 0);
   setenv("OMP_PLACES", "threads", 0);
-  Kokkos::initialize(argc, argv); // removes the --kokkos-* flags it understands
+  const Runtime runtime(argc, argv); // MPI and HYPRE (MPI builds), then Kokkos
+  if (Runtime::ranks() > 1) {
+    if (Runtime::rank() == 0)
+      std::fprintf(stderr,
+                   "mpsk: error: started on %d MPI ranks, but domain decomposition is not "
+                   "implemented yet: run one rank (HYPRE then solves the PPE on it)\n",
+                   Runtime::ranks());
+    return ExitUsage;
+  }
   int code = ExitOk;
   {
     CLI::App app{"mpsk: incompressible free-surface flow by the MPS method, on Kokkos"};
@@ -280,7 +295,6 @@ int main(int argc, char* argv[]) {
     } catch (const CLI::ParseError& e) {
       const int status = app.exit(e);
       code = status == 0 ? ExitOk : ExitUsage;
-      Kokkos::finalize();
       return code;
     }
     try {
@@ -288,7 +302,6 @@ int main(int argc, char* argv[]) {
         throw CLI::RequiredError("deck (or --restart FILE)");
     } catch (const CLI::ParseError& e) {
       const int status = app.exit(e);
-      Kokkos::finalize();
       return status == 0 ? ExitOk : ExitUsage;
     }
     try {
@@ -318,6 +331,5 @@ int main(int argc, char* argv[]) {
       code = ExitInternal;
     }
   }
-  Kokkos::finalize();
   return code;
 }

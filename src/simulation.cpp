@@ -1,5 +1,9 @@
 #include "mpsk/simulation.hpp"
 
+#ifdef MPSK_ENABLE_MPI
+#include "mpsk/hypre_solver.hpp"
+#endif
+
 #include "mpsk/errors.hpp"
 #include "mpsk/geometry.hpp"
 #include "mpsk/operators.hpp"
@@ -53,6 +57,15 @@ double referenceSpeed(const Deck& d, double initial, double height) {
   return initial + std::sqrt(2.0 * d.gravityMagnitude() * height);
 }
 
+std::unique_ptr<PressureSolver> makeSolver(const Deck& d) {
+#ifdef MPSK_ENABLE_MPI
+  if (d.solver == "hypre-amg")
+    return makeHypreAmgSolver({d.amg_strong_threshold, d.amg_aggressive_levels}, d.tolerance,
+                              d.max_iterations);
+#endif
+  return makeCgSolver({d.preconditioner, d.polynomial_degree}, d.tolerance, d.max_iterations);
+}
+
 template <int Dim> double maxFluidSpeed(const Particles<Dim>& p) {
   auto u = p.velocity;
   auto type = p.type;
@@ -90,9 +103,7 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _forces(makeForceEffects<Dim>(deck, _lap)), _source(makePressureSource(deck, _nd, _grad)),
       _source_values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"),
                      _p.count),
-      _ppe(detail::ppeSettings(deck, _lap)),
-      _solver(makeCgSolver({deck.preconditioner, deck.polynomial_degree}, deck.tolerance,
-                           deck.max_iterations)),
+      _ppe(detail::ppeSettings(deck, _lap)), _solver(detail::makeSolver(deck)),
       _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
   _p.periodic = _search.periodic();
   if (deck.collision)
@@ -806,11 +817,14 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   bytes += pairs * 4 * slack;       // neighbour indices
   bytes += n * (1.25 * nb + 4) * 4 * slack; // fixed-capacity rows of the one-pass pair search
   bytes += nnz * 12 * slack;                // PPE column indices and values
-  bytes += n * 4 * 8 * slack;               // CG vectors r, z, p, Ap
-  if (deck.preconditioner == "jacobi" || deck.preconditioner == "polynomial")
-    bytes += n * 8 * slack * (deck.preconditioner == "polynomial" ? 2 : 1);
-  if (deck.preconditioner == "sgs")
-    bytes += nnz * 12 * slack + n * 16; // permuted copy of the matrix, colours
+  if (deck.solver == "cg") {
+    bytes += n * 4 * 8 * slack; // CG vectors r, z, p, Ap
+    if (deck.preconditioner == "jacobi" || deck.preconditioner == "polynomial")
+      bytes += n * 8 * slack * (deck.preconditioner == "polynomial" ? 2 : 1);
+    if (deck.preconditioner == "sgs")
+      bytes += nnz * 12 * slack + n * 16; // permuted copy of the matrix, colours
+  } else
+    bytes += n * 8; // the true residual; HYPRE's own copy and hierarchy live in host memory
   if (deck.collision)
     bytes += n * 8 * d;
   if (deck.surface_tension &&

@@ -16,6 +16,9 @@ add_executable(mpsk_unit_tests
   unit/test_models.cpp
   unit/test_memory.cpp
   unit/test_cost_model.cpp)
+if(MPSK_ENABLE_MPI)
+  target_sources(mpsk_unit_tests PRIVATE unit/test_hypre.cpp)
+endif()
 target_link_libraries(mpsk_unit_tests PRIVATE mpsk_core GTest::gtest)
 target_include_directories(mpsk_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mpsk_unit_tests PRIVATE MPSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,6 @@
-// GoogleTest entry point: Kokkos lives for the whole test run (--kokkos-* flags pass through).
-#include <Kokkos_Core.hpp>
+// GoogleTest entry point: Kokkos (and MPI in MPI builds) live for the whole test run.
+#include "mpsk/runtime.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -12,8 +13,6 @@ int main(int argc, char* argv[]) {
   ::testing::InitGoogleTest(&argc, argv);
   if (listing)
     return RUN_ALL_TESTS();
-  Kokkos::initialize(argc, argv);
-  const int result = RUN_ALL_TESTS();
-  Kokkos::finalize();
-  return result;
+  const mpsk::Runtime runtime(argc, argv);
+  return RUN_ALL_TESTS();
 }

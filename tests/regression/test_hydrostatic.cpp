@@ -53,17 +53,20 @@ HydrostaticFigures measure(const test::RunResult& run, int dim, double H, double
   return f;
 }
 
-void checkHydrostatic(const char* deck, int dim, double rms_bound) {
-  const auto run = test::runDeck(deck, std::string("hydrostatic_") + std::to_string(dim) + "d");
+void checkHydrostatic(const char* deck, int dim, double rms_bound,
+                      const std::string& solver = "cg") {
+  const std::string name = std::string("hydrostatic_") + std::to_string(dim) + "d_" + solver;
+  const auto run = test::runDeck(deck, name, "--set 'pressure.solver=\"" + solver + "\"'");
   ASSERT_EQ(run.exit_code, 0) << test::logOf(run);
   ASSERT_GE(run.frames.size(), 11u);
   const FrameData last = readFrameHdf5(run.frames.back().string());
   EXPECT_GE(last.time, 1.0 - 1e-9);
   const double H = 0.2, l0 = last.l0;
   const auto f = measure(run, dim, H, 0.2);
-  std::printf("hydrostatic %dD: bottom p / rho g (H - z) = %.4f, RMS error %.4f rho g H, max speed "
-              "%.3f m/s (sqrt(g l0) = %.3f)\n",
-              dim, f.bottom_ratio, f.rms_error, f.max_speed, std::sqrt(9.81 * l0));
+  std::printf(
+      "hydrostatic %dD (%s): bottom p / rho g (H - z) = %.4f, RMS error %.4f rho g H, max speed "
+      "%.3f m/s (sqrt(g l0) = %.3f)\n",
+      dim, solver.c_str(), f.bottom_ratio, f.rms_error, f.max_speed, std::sqrt(9.81 * l0));
   EXPECT_NEAR(f.bottom_ratio, 1.0, 0.05);             // bottom pressure within 5 % of rho g H
   EXPECT_LT(f.rms_error, rms_bound);                  // measured 0.033 (2D), 0.106 (3D)
   EXPECT_LT(f.max_speed, 1.5 * std::sqrt(9.81 * l0)); // lattice relaxation, not flow
@@ -76,6 +79,12 @@ TEST(Hydrostatic, Column2DMatchesRhoGH) {
 TEST(Hydrostatic, Column3DMatchesRhoGH) {
   checkHydrostatic("inputs/hydrostatic_3d.toml", 3, 0.15);
 }
+#ifdef MPSK_ENABLE_MPI
+// The same tank with HYPRE's PCG + BoomerAMG: the same physics to the same bounds.
+TEST(Hydrostatic, Column2DWithHypreAmgMatchesRhoGH) {
+  checkHydrostatic("inputs/hydrostatic_2d.toml", 2, 0.08, "hypre-amg");
+}
+#endif
 
 } // namespace
 

@@ -86,4 +86,33 @@ max = [0.025, 0.025, 0.007]
   EXPECT_GT(*sgs.seconds, *cuda.seconds);
 }
 
+#ifdef MPSK_ENABLE_MPI
+// HYPRE's AMG: the same iterations at any size, and the hydrostatic 3D tank at l0 = 2.5 mm
+// (704,256 particles, 512,000 fluid) within a factor 2 of its measured 13.8 s per step.
+TEST(CostModel, HypreAmgFromTheMeasuredFigures) {
+  const std::string text = R"(
+[simulation]
+dim = 3
+l0 = 0.0025
+dt = 1e-3
+end_time = 0.01
+[pressure]
+solver = "hypre-amg"
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0, 0.0]
+max = [0.2, 0.2, 0.2]
+)";
+  const Deck d = parseDeck(text, "tank.toml");
+  const SceneCounts big{512000, 96128, 96128}, small{64000, 25728, 25728};
+  const CostEstimate e = estimateRunCost(d, big, 1.0, "OpenMP", 2);
+  EXPECT_DOUBLE_EQ(e.cg_iterations, estimateRunCost(d, small, 1.0, "OpenMP", 2).cg_iterations);
+  ASSERT_TRUE(e.seconds);
+  const double per_step = *e.seconds / e.steps;
+  EXPECT_GT(per_step, 13.8 / 2);
+  EXPECT_LT(per_step, 13.8 * 2);
+  EXPECT_NE(e.basis.find("BoomerAMG"), std::string::npos);
+}
+#endif
+
 } // namespace

@@ -112,6 +112,31 @@ TEST(Deck, ErrorsNameKeyValueAndExpectation) {
   }
 }
 
+// The HYPRE solver exists only in MPI builds; its options only with it.
+TEST(Deck, PressureSolverChoice) {
+  const auto expectError = [](const std::vector<std::string>& set, const std::string& expect) {
+    const std::string msg = deckError(base, set);
+    EXPECT_TRUE(std::regex_search(msg, std::regex(expect)))
+        << "expected /" << expect << "/ got: " << (msg.empty() ? "(no error)" : msg);
+  };
+  EXPECT_EQ(parseDeck(base, "deck.toml").solver, "cg");
+  expectError({"pressure.solver=\"gmres\""},
+              "pressure.solver = \"gmres\": expected one of \"cg\" \"hypre-amg\"");
+  expectError({"pressure.amg_strong_threshold=0.5"},
+              "pressure.amg_strong_threshold = 0.5: expected solver = \"hypre-amg\"");
+#ifdef MPSK_ENABLE_MPI
+  const Deck d = parseDeck(base, "deck.toml", {"pressure.solver=\"hypre-amg\""});
+  EXPECT_EQ(d.solver, "hypre-amg");
+  EXPECT_DOUBLE_EQ(d.amg_strong_threshold, 0.25); // 2D default; 3D takes 0.5
+  expectError({"pressure.solver=\"hypre-amg\"", "pressure.preconditioner=\"sgs\""},
+              "pressure.preconditioner = \"sgs\": expected no CG preconditioner");
+#else
+  expectError({"pressure.solver=\"hypre-amg\""},
+              "pressure.solver = \"hypre-amg\": expected \"cg\" \\(this mpsk was built without "
+              "MPSK_ENABLE_MPI");
+#endif
+}
+
 TEST(Deck, ErrorsCarryLineAndColumn) {
   const std::string text = base + "[fluid]\ndensity = -5.0\n";
   EXPECT_NE(deckError(text).find("deck.toml:12:11: fluid.density = -5.0"), std::string::npos)

@@ -1,0 +1,21 @@
+#pragma once
+// Process-wide start and stop of the libraries a run uses: MPI and HYPRE in MPI builds, then
+// Kokkos (which removes the --kokkos-* flags it understands from argv).
+namespace mpsk {
+
+class Runtime {
+public:
+  Runtime(int& argc, char**& argv);
+  ~Runtime();
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  // This process's rank and the number of ranks (0 and 1 without MPI).
+  static int rank();
+  static int ranks();
+};
+
+// True when this binary was built with MPSK_ENABLE_MPI (HYPRE solvers available).
+bool builtWithMpi();
+
+} // namespace mpsk

@@ -1,0 +1,56 @@
+#include "mpsk/runtime.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#ifdef MPSK_ENABLE_MPI
+#include <HYPRE_utilities.h>
+#include <mpi.h>
+#endif
+
+namespace mpsk {
+
+Runtime::Runtime(int& argc, char**& argv) {
+#ifdef MPSK_ENABLE_MPI
+  MPI_Init(&argc, &argv);
+  HYPRE_Init();
+#endif
+  Kokkos::initialize(argc, argv);
+}
+
+Runtime::~Runtime() {
+  Kokkos::finalize();
+#ifdef MPSK_ENABLE_MPI
+  HYPRE_Finalize();
+  MPI_Finalize();
+#endif
+}
+
+int Runtime::rank() {
+#ifdef MPSK_ENABLE_MPI
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+#else
+  return 0;
+#endif
+}
+
+int Runtime::ranks() {
+#ifdef MPSK_ENABLE_MPI
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+#else
+  return 1;
+#endif
+}
+
+bool builtWithMpi() {
+#ifdef MPSK_ENABLE_MPI
+  return true;
+#else
+  return false;
+#endif
+}
+
+} // namespace mpsk
