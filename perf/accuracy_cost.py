@@ -42,6 +42,7 @@ except ImportError:
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MEASURED_CRATER_MM = 4.115
+HYPRE = False  # set from `mpsk --version`: MPI builds offer pressure.solver = "hypre-amg"
 # Martin & Moyce 1952, square column (T = t sqrt(2g/a), Z = x_front/a); as in tests/regression.
 MARTIN_MOYCE = [(0.832, 1.217), (1.219, 1.474), (1.997, 2.292), (2.547, 2.995), (3.345, 4.134)]
 
@@ -66,6 +67,8 @@ def knobs(case, sizes):
             yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
         for m in ["jacobi", "sgs"]:
             yield "preconditioner", m, [f'pressure.preconditioner="{m}"']
+        if HYPRE:
+            yield "solver", "hypre-amg", ['pressure.solver="hypre-amg"']
         # The quiet long-run settings of tests/decks/stability/hydrostatic_long_2d.toml.
         for l0, dt in ([(0.02, 1e-3), (0.01, 1e-3), (0.01, 5e-4), (0.005, 1e-3)] if sizes == "reduced"
                        else [(0.02, 1e-3), (0.01, 1e-3), (0.01, 5e-4), (0.005, 1e-3), (0.0025, 1e-3)]):
@@ -86,6 +89,8 @@ def knobs(case, sizes):
             yield "radius_gradient", f"{r:g}", [f"operators.radius_gradient={r}"]
         for tol in [1e-4, 1e-6]:
             yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
+        if HYPRE:
+            yield "solver", "hypre-amg", ['pressure.solver="hypre-amg"']
         yield "wall", "mirror", ['effects.viscosity={wall="mirror"}']
         yield "quiet", "l0=0.005", QUIET
     elif case == "poiseuille":
@@ -320,16 +325,22 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "perf", "results", "accuracy"))
     ap.add_argument("--machine", default=os.uname().nodename)
     ap.add_argument("--keep", action="store_true", help="keep the frames of every run")
+    ap.add_argument("--knobs", help="only these knobs (comma-separated, e.g. reference,solver)")
     args = ap.parse_args()
+    wanted = set(args.knobs.split(",")) if args.knobs else None
     os.makedirs(args.out, exist_ok=True)
     version = subprocess.run([args.mpsk, "--version"], capture_output=True, text=True).stdout
     backend = re.search(r"backend (\w+)", version)
+    global HYPRE
+    HYPRE = "HYPRE" in version
     path = os.path.join(args.out, "accuracy_cost.csv")
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
         w.writeheader()
         for case in args.cases.split(","):
             for knob, value, overrides in knobs(case, args.sizes):
+                if wanted and knob not in wanted:
+                    continue
                 row = run(args, case, knob, value, overrides)
                 row.update(machine=args.machine, backend=backend.group(1) if backend else "?")
                 w.writerow(row)
