@@ -35,6 +35,11 @@ def scenes(args):
     h3d = os.path.join(ROOT, "inputs", "hydrostatic_3d.toml")
     for l0 in HYDROSTATIC_L0[args.backend]:
         yield f"hydrostatic_3d_l0={l0:g}", h3d, [f"simulation.l0={l0}"]
+    if args.amg:
+        amg = ['pressure.solver="hypre-amg"']
+        yield "droplet_coarse_hypre-amg", coarse, amg
+        for l0 in HYDROSTATIC_L0[args.backend]:
+            yield f"hydrostatic_3d_l0={l0:g}_hypre-amg", h3d, [f"simulation.l0={l0}"] + amg
 
 
 def run_one(args, label, deck, overrides, threads):
@@ -102,6 +107,9 @@ def main():
                     help="OpenMP thread counts to run (default: 1 and all)")
     ap.add_argument("--preconditioners", nargs="*", default=["jacobi", "sgs", "polynomial"])
     ap.add_argument("--full", action="store_true", help="also the full drop-impact scene on CPU")
+    ap.add_argument("--amg", action="store_true",
+                    help="also every scene with pressure.solver = \"hypre-amg\" (an MPI build's "
+                         "mpsk_bench, e.g. build/openmp-mpi/perf/mpsk_bench)")
     ap.add_argument("--only", default=None, help="run only labels containing this text")
     args = ap.parse_args()
     if args.copy_mib is None:
