@@ -4,10 +4,8 @@
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
 #include <KokkosBlas1_nrm2.hpp>
-#include <KokkosSparse_spmv.hpp>
 #include <mpi.h>
 
-#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -117,6 +115,7 @@ public:
       result.converged = true;
       return result;
     }
+    HYPRE_Int iterations = 0;
     auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bs);
     auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), xs);
     for (int i = 0; i < n; ++i)
@@ -140,22 +139,17 @@ public:
       HYPRE_PCGSetAbsoluteTol(_pcg, _tolerance * b_norm);
       HYPRE_ParCSRPCGSolve(_pcg, _parA, _parb, _parx);
       HYPRE_ClearAllErrors(); // non-convergence is judged from the true residual below
-      HYPRE_Int iterations = 0;
       HYPRE_PCGGetNumIterations(_pcg, &iterations);
-      result.iterations = iterations;
       HYPRE_IJVectorGetValues(_x, m, ids.data(), guess.data());
       for (int k = 0; k < m; ++k)
         hx(_coupled[k]) = guess[k];
     }
     Kokkos::deep_copy(xs, hx);
-    // The true residual on the device, as the CG reports it.
-    Scalars r(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::HypreSolver::r"), n);
-    Kokkos::deep_copy(r, bs);
-    KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r);
-    result.relative_residual = KokkosBlas::nrm2(r) / b_norm;
-    result.converged =
-        std::isfinite(result.relative_residual) && result.relative_residual <= 10.0 * _tolerance;
-    return result;
+    // The true residual on the device, as the CG reports it; the work vector lives across steps.
+    if (static_cast<int>(_r.extent(0)) < n)
+      _r = Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::HypreSolver::r"), n);
+    return trueResidualResult(a, bs, xs, Kokkos::subview(_r, Kokkos::make_pair(0, n)), b_norm,
+                              _tolerance, iterations);
   }
 
 private:
@@ -188,6 +182,7 @@ private:
   std::vector<double> _diagonal;
   std::vector<Moved> _moved;
   int _lower = 0;
+  Scalars _r; // the true residual
   HYPRE_IJMatrix _A = nullptr;
   HYPRE_IJVector _b = nullptr, _x = nullptr;
   HYPRE_ParCSRMatrix _parA = nullptr;

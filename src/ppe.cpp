@@ -19,10 +19,7 @@ KOKKOS_INLINE_FUNCTION int readParent(const Indices& parent, int i) {
 // Root of i's tree, halving the path on the way; parents only ever move to smaller ancestors, so
 // racing halvings stay correct (the lock-free union-find of ECL-CC, Jaiganesh & Burtscher 2018).
 KOKKOS_INLINE_FUNCTION int findRoot(const Indices& parent, int i) {
-  int cur = readParent(parent, i);
-  if (cur == i)
-    return cur;
-  int prev = i, next;
+  int cur = readParent(parent, i), prev = i, next;
   while (cur > (next = readParent(parent, cur))) {
     *static_cast<volatile int*>(&parent(prev)) = next;
     prev = cur;

@@ -9,6 +9,17 @@ namespace mpsk {
 
 namespace detail {
 
+SolveResult trueResidualResult(const CrsMatrix& a, const Scalars& b, const Scalars& x,
+                               const Scalars& r, double b_norm, double tolerance, int iterations) {
+  Kokkos::deep_copy(r, b);
+  KokkosSparse::spmv("N", -1.0, a, x, 1.0, r);
+  SolveResult result;
+  result.iterations = iterations;
+  result.relative_residual = KokkosBlas::nrm2(r) / b_norm;
+  result.converged = result.relative_residual <= 10.0 * tolerance;
+  return result;
+}
+
 class ConjugateGradient final : public PressureSolver {
 public:
   ConjugateGradient(std::unique_ptr<Preconditioner> m, double tolerance, int max_iterations)
@@ -57,13 +68,7 @@ public:
       ++it;
     }
     // The recursive residual drifts: report the true one.
-    Kokkos::deep_copy(r, bs);
-    KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r);
-    result.iterations = it;
-    result.relative_residual = KokkosBlas::nrm2(r) / b_norm;
-    // Round-off lets the true residual sit slightly above a recursive one that met the target.
-    result.converged = result.relative_residual <= 10.0 * _tolerance;
-    return result;
+    return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, it);
   }
 
 private:

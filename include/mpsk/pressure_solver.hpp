@@ -26,6 +26,14 @@ public:
   virtual int spmvPerIteration() const = 0;
 };
 
+namespace detail {
+// What every solver reports: the true residual ||b - A x|| / ||b|| (computed in the work vector r,
+// n entries), converged when it is within 10x the tolerance (round-off lets the true residual sit
+// slightly above a recursive one that met the target; NaN never converges).
+SolveResult trueResidualResult(const CrsMatrix& a, const Scalars& b, const Scalars& x,
+                               const Scalars& r, double b_norm, double tolerance, int iterations);
+} // namespace detail
+
 std::unique_ptr<PressureSolver> makeCgSolver(const PreconditionerSettings& preconditioner,
                                              double tolerance, int max_iterations);
 
