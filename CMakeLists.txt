@@ -49,7 +49,7 @@ target_link_libraries(mpsk_core PRIVATE ${HDF5_C_LIBRARIES})
 if(MPSK_ENABLE_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   find_package(HYPRE REQUIRED)
-  target_sources(mpsk_core PRIVATE src/hypre_solver.cpp)
+  target_sources(mpsk_core PRIVATE src/halo.cpp src/hypre_solver.cpp)
   # The C API only: OpenMPI's C++ bindings would need libmpi_cxx on every link line.
   target_compile_definitions(mpsk_core PUBLIC MPSK_ENABLE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
   target_link_libraries(mpsk_core PUBLIC MPI::MPI_C HYPRE::HYPRE)

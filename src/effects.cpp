@@ -112,7 +112,7 @@ double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const Neighbo
   const double re2 = pot.re * pot.re, bulk = _bulk;
   double missing = 0.0;
   Kokkos::parallel_reduce(
-      "mpsk::SurfaceTension::energy", Policy(0, p.count),
+      "mpsk::SurfaceTension::energy", Policy(0, p.owned),
       KOKKOS_LAMBDA(int i, double& acc) {
         if (type(i) != Fluid)
           return;

@@ -1,11 +1,16 @@
 #include "mpsk/hypre_solver.hpp"
 
+#include "mpsk/halo.hpp"
+
 #include <HYPRE.h>
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
+#include <KokkosBlas1_dot.hpp>
 #include <KokkosBlas1_nrm2.hpp>
+#include <KokkosSparse_spmv.hpp>
 #include <mpi.h>
 
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -21,10 +26,12 @@ public:
 
   std::string name() const override { return "hypre-pcg+boomeramg"; }
   int spmvPerIteration() const override { return 1; } // the V-cycle is not counted
+  bool distributed() const override { return true; }
 
   void compute(const CrsMatrix& a) override {
     release();
     const int n = a.numRows();
+    _owned = _halo ? _halo->owned() : n; // rows beyond are other ranks' (ghosts)
     auto rows = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.graph.row_map);
     auto cols = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.graph.entries);
     auto vals = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.values);
@@ -32,7 +39,7 @@ public:
     _index.assign(n, -1);
     _diagonal.assign(n, 0.0);
     _coupled.clear();
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < _owned; ++i) {
       const int begin = rows(i), end = rows(i + 1);
       if (end - begin == 1 && cols(begin) == i)
         _diagonal[i] = vals(begin);
@@ -42,10 +49,17 @@ public:
       }
     }
     const int m = static_cast<int>(_coupled.size());
-    _lower = 0; // this rank's first row; one rank owns the whole system for now
+    _lower = 0; // this rank's first row of the global system
     MPI_Exscan(&m, &_lower, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-    if (m == 0)
+    MPI_Allreduce(&m, &_global_rows, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+    if (_global_rows == 0)
       return;
+    // Global row of every local particle (-1: decoupled); ghosts learn theirs from the owner.
+    std::vector<double> global(n, -1.0);
+    for (int k = 0; k < m; ++k)
+      global[_coupled[k]] = _lower + k;
+    if (_halo)
+      _halo->refreshHost(global);
     // Reduced rows; entries in decoupled columns move to the right-hand side at solve time.
     std::vector<HYPRE_Int> sizes(m), row_ids(m), col_ids;
     std::vector<HYPRE_Real> values;
@@ -58,11 +72,11 @@ public:
       int count = 0;
       for (int e = rows(i); e < rows(i + 1); ++e) {
         const int j = cols(e);
-        if (_index[j] < 0) {
+        if (global[j] < 0.0) {
           _moved.push_back({k, j, vals(e)});
           continue;
         }
-        col_ids.push_back(_lower + _index[j]);
+        col_ids.push_back(static_cast<HYPRE_Int>(global[j]));
         values.push_back(vals(e));
         ++count;
       }
@@ -109,7 +123,7 @@ public:
     auto bs = Kokkos::subview(b, Kokkos::make_pair(0, n));
     auto xs = Kokkos::subview(x, Kokkos::make_pair(0, n));
     SolveResult result;
-    const double b_norm = KokkosBlas::nrm2(bs);
+    const double b_norm = norm(bs);
     if (b_norm == 0.0) {
       Kokkos::deep_copy(xs, 0.0);
       result.converged = true;
@@ -118,11 +132,12 @@ public:
     HYPRE_Int iterations = 0;
     auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bs);
     auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), xs);
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < _owned; ++i)
       if (_index[i] < 0)
         hx(i) = hb(i) / _diagonal[i];
+    refreshGhosts(hx); // decoupled ghost columns move to the right-hand side with their values
     const int m = static_cast<int>(_coupled.size());
-    if (m > 0) {
+    if (_global_rows > 0) {
       std::vector<HYPRE_Int> ids(m);
       std::iota(ids.begin(), ids.end(), _lower);
       std::vector<HYPRE_Real> rhs(m), guess(m);
@@ -143,13 +158,22 @@ public:
       HYPRE_IJVectorGetValues(_x, m, ids.data(), guess.data());
       for (int k = 0; k < m; ++k)
         hx(_coupled[k]) = guess[k];
+      refreshGhosts(hx);
     }
     Kokkos::deep_copy(xs, hx);
     // The true residual on the device, as the CG reports it; the work vector lives across steps.
     if (static_cast<int>(_r.extent(0)) < n)
       _r = Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::HypreSolver::r"), n);
-    return trueResidualResult(a, bs, xs, Kokkos::subview(_r, Kokkos::make_pair(0, n)), b_norm,
-                              _tolerance, iterations);
+    auto r = Kokkos::subview(_r, Kokkos::make_pair(0, n));
+    if (!_halo)
+      return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, iterations);
+    // Over the owned rows of every rank (ghost rows repeat other ranks' rows, unfinished).
+    Kokkos::deep_copy(r, bs);
+    KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r);
+    result.iterations = iterations;
+    result.relative_residual = norm(r) / b_norm;
+    result.converged = result.relative_residual <= 10.0 * _tolerance;
+    return result;
   }
 
 private:
@@ -158,6 +182,23 @@ private:
     int column;   // decoupled original column
     double value; // its entry
   };
+
+  // The 2-norm over the owned entries of every rank.
+  double norm(const Scalars& v) const {
+    if (!_halo)
+      return KokkosBlas::nrm2(v);
+    auto mine = Kokkos::subview(v, Kokkos::make_pair(0, _owned));
+    return std::sqrt(_halo->sum(KokkosBlas::dot(mine, mine)));
+  }
+
+  template <class H> void refreshGhosts(H& hx) const {
+    if (!_halo)
+      return;
+    std::vector<double> v(hx.data(), hx.data() + hx.extent(0));
+    _halo->refreshHost(v);
+    for (std::size_t i = _owned; i < v.size(); ++i)
+      hx(i) = v[i];
+  }
 
   void release() {
     if (_pcg)
@@ -181,7 +222,7 @@ private:
   std::vector<int> _index, _coupled; // original -> reduced row (-1: decoupled), and back
   std::vector<double> _diagonal;
   std::vector<Moved> _moved;
-  int _lower = 0;
+  int _lower = 0, _owned = 0, _global_rows = 0;
   Scalars _r; // the true residual
   HYPRE_IJMatrix _A = nullptr;
   HYPRE_IJVector _b = nullptr, _x = nullptr;

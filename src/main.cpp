@@ -254,6 +254,11 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart)
   return ExitOk;
 }
 
+// "rank R: " on a decomposed run, so that a failure says where it happened.
+std::string rankPrefix() {
+  return Runtime::ranks() > 1 ? "rank " + std::to_string(Runtime::rank()) + ": " : "";
+}
+
 } // namespace
 
 int main(int argc, char* argv[]) {
@@ -261,14 +266,9 @@ int main(int argc, char* argv[]) {
   setenv("OMP_PROC_BIND", "spread", 0);
   setenv("OMP_PLACES", "threads", 0);
   const Runtime runtime(argc, argv); // MPI and HYPRE (MPI builds), then Kokkos
-  if (Runtime::ranks() > 1) {
-    if (Runtime::rank() == 0)
-      std::fprintf(stderr,
-                   "mpsk: error: started on %d MPI ranks, but domain decomposition is not "
-                   "implemented yet: run one rank (HYPRE then solves the PPE on it)\n",
-                   Runtime::ranks());
-    return ExitUsage;
-  }
+  // On several ranks rank 0 speaks for the run; the others report only their own errors.
+  if (Runtime::rank() != 0 && !std::freopen("/dev/null", "w", stdout))
+    return ExitInternal;
   int code = ExitOk;
   {
     CLI::App app{"mpsk: incompressible free-surface flow by the MPS method, on Kokkos"};
@@ -318,14 +318,18 @@ int main(int argc, char* argv[]) {
         code = run_cmd->parsed() ? run(deck, out_dir, nullptr) : check(deck);
       }
     } catch (const DeckError& e) {
-      std::fprintf(stderr, "mpsk: error: %s\n", e.what());
+      if (Runtime::rank() == 0) // every rank read the same deck
+        std::fprintf(stderr, "mpsk: error: %s\n", e.what());
       code = ExitDeck;
     } catch (const RunError& e) {
-      std::fprintf(stderr, "mpsk: error: %s\n", e.what());
+      std::fprintf(stderr, "mpsk: error: %s%s\n", rankPrefix().c_str(), e.what());
       code = e.code();
+      if (code != ExitInterrupted) // the other ranks wait for this one in their next exchange
+        Runtime::abort(code);
     } catch (const OutputError& e) {
       std::fprintf(stderr, "mpsk: error: output: %s\n", e.what());
       code = ExitOutput;
+      Runtime::abort(code);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mpsk: internal error: %s\n", e.what());
       code = ExitInternal;

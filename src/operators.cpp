@@ -32,6 +32,7 @@ int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl
   auto off = nl.offsets;
   auto nb = nl.indices;
   const double re2 = re * re;
+  const int owned = p.owned;
   int count = 0;
   Kokkos::parallel_reduce(
       "mpsk::Operators::markFreeSurface", Policy(0, p.count),
@@ -44,7 +45,7 @@ int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl
           s = within < min_neighbours ? 1 : 0;
         }
         surface(i) = s;
-        acc += s;
+        acc += i < owned ? s : 0;
       },
       count);
   return count;
@@ -128,6 +129,7 @@ int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const Lattic
                   double l0, bool minimum, double min_det, Vectors<Dim> grad) {
   const detail::GradientStencil<Dim> s(p, nl, g, l0);
   auto P = p.pressure;
+  const int owned = p.owned;
   int fallbacks = 0;
   Kokkos::parallel_reduce(
       "mpsk::Operators::iribeGradient", Policy(0, p.count),
@@ -135,7 +137,7 @@ int iribeGradient(const Particles<Dim>& p, const NeighbourList& nl, const Lattic
         Vec<Dim> v = Vec<Dim>::zero();
         if (s.type(i) == Fluid && !s.iribe(
                                       i, minimum, min_det, [&](int j) { return P(j); }, v))
-          ++acc;
+          acc += i < owned ? 1 : 0;
         for (int d = 0; d < Dim; ++d)
           grad(i, d) = v[d];
       },

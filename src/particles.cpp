@@ -6,8 +6,8 @@ namespace mpsk {
 
 template <int Dim>
 Particles<Dim>::Particles(int n)
-    : count(n), position("mpsk::Particles::position", n), velocity("mpsk::Particles::velocity", n),
-      pressure("mpsk::Particles::pressure", n),
+    : count(n), owned(n), position("mpsk::Particles::position", n),
+      velocity("mpsk::Particles::velocity", n), pressure("mpsk::Particles::pressure", n),
       number_density("mpsk::Particles::number_density", n), type("mpsk::Particles::type", n),
       free_surface("mpsk::Particles::free_surface", n) {}
 
@@ -119,13 +119,25 @@ template <int Dim> void Particles<Dim>::permute(const Indices& perm) {
   number_density = permuted(number_density, perm);
   type = permuted(type, perm);
   free_surface = permuted(free_surface, perm);
+  if (id.data())
+    id = permuted(id, perm);
+}
+
+template <int Dim> void Particles<Dim>::reserve(int n) {
+  growKeeping(position, n, count);
+  growKeeping(velocity, n, count);
+  growKeeping(pressure, n, count);
+  growKeeping(number_density, n, count);
+  growKeeping(type, n, count);
+  growKeeping(free_surface, n, count);
+  growKeeping(id, n, count);
 }
 
 template <int Dim> int Particles<Dim>::countOfType(ParticleType t) const {
   int n = 0;
   auto ty = type;
   Kokkos::parallel_reduce(
-      "mpsk::Particles::countOfType", Kokkos::RangePolicy<ExecSpace>(0, count),
+      "mpsk::Particles::countOfType", Kokkos::RangePolicy<ExecSpace>(0, owned),
       KOKKOS_LAMBDA(int i, int& acc) { acc += ty(i) == t ? 1 : 0; }, n);
   return n;
 }

@@ -53,7 +53,8 @@ KOKKOS_INLINE_FUNCTION void unite(const Indices& parent, int i, int j) {
 // Connected components by union-find, O(neighbour pairs) on any backend; the earlier
 // propagation sweeps advanced one neighbour ring per sweep on a GPU, O(N^{4/3}) for a deep tank.
 template <int Dim>
-int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const NeighbourList& nl) {
+int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const NeighbourList& nl,
+                                              const GhostExchange* halo) {
   const int n = p.count;
   auto type = p.type;
   auto surface = p.free_surface;
@@ -85,23 +86,68 @@ int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const Nei
         if (type(i) != Dummy && surface(i))
           connected(detail::findRoot(parent, i)) = 1;
       });
+  spreadRootFlags(p);
+  // Across ranks: a component that a ghost links to a Dirichlet particle elsewhere is linked too;
+  // repeated until no rank learns more (once per slab a component spans).
+  if (halo) {
+    if (static_cast<int>(_ghost_flags.extent(0)) < n)
+      _ghost_flags = Indices(
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::PPE::ghost_flags"), n + n / 8);
+    while (true) {
+      Kokkos::deep_copy(Kokkos::subview(_ghost_flags, Kokkos::make_pair(0, n)),
+                        Kokkos::subview(connected, Kokkos::make_pair(0, n)));
+      halo->refresh(_ghost_flags);
+      if (halo->sum(long(seedFromGhosts(p, _ghost_flags))) == 0)
+        break;
+      spreadRootFlags(p);
+    }
+  }
+  const int owned = p.owned;
   int unresolved = 0;
   Kokkos::parallel_reduce(
-      "mpsk::PPE::countUnconnected", Policy(0, n),
-      KOKKOS_LAMBDA(int i, int& acc) {
-        if (type(i) == Dummy)
-          return;
-        const int linked = connected(detail::findRoot(parent, i));
-        connected(i) = linked; // roots keep their flag: only non-roots are written, and read none
-        acc += linked ? 0 : 1;
-      },
+      "mpsk::PPE::countUnconnected", Policy(0, owned),
+      KOKKOS_LAMBDA(int i, int& acc) { acc += type(i) != Dummy && !connected(i) ? 1 : 0; },
       unresolved);
   return unresolved;
 }
 
+template <int Dim> void PressurePoissonSystem<Dim>::spreadRootFlags(const Particles<Dim>& p) {
+  auto type = p.type;
+  auto parent = _parent;
+  auto connected = _connected;
+  Kokkos::parallel_for(
+      "mpsk::PPE::spreadRootFlags", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) == Dummy)
+          return;
+        // Roots keep their flag: only non-roots are written, and read none.
+        connected(i) = connected(detail::findRoot(parent, i));
+      });
+}
+
+template <int Dim>
+int PressurePoissonSystem<Dim>::seedFromGhosts(const Particles<Dim>& p,
+                                               const Indices& ghost_flags) {
+  auto type = p.type;
+  auto parent = _parent;
+  auto connected = _connected;
+  int seeded = 0;
+  Kokkos::parallel_reduce(
+      "mpsk::PPE::seedFromGhosts", Policy(p.owned, p.count),
+      KOKKOS_LAMBDA(int i, int& acc) {
+        if (type(i) == Dummy || !ghost_flags(i) || connected(i))
+          return;
+        const int root = detail::findRoot(parent, i);
+        if (Kokkos::atomic_exchange(&connected(root), 1) == 0)
+          ++acc;
+      },
+      seeded);
+  return seeded;
+}
+
 template <int Dim>
 PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const NeighbourList& nl,
-                                              double dt, const Scalars& source) {
+                                              double dt, const Scalars& source,
+                                              const GhostExchange* halo) {
   const int n = p.count;
   if (static_cast<int>(_rhs.extent(0)) < n) {
     _rhs = Scalars("mpsk::PPE::rhs", n);
@@ -110,7 +156,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
     _parent = Indices("mpsk::PPE::component_parent", n);
   }
   PpeStats stats;
-  stats.unconnected = markConnected(p, nl);
+  stats.unconnected = markConnected(p, nl, halo);
 
   auto type = p.type;
   auto surface = p.free_surface;
@@ -157,6 +203,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
   auto values = _values;
   const double coef = 2.0 * Dim / (_s.density * _s.laplacian.lambda * _s.laplacian.n0);
   const double compress = _s.compressibility / (dt * dt);
+  const int owned = p.owned;
   int dirichlet = 0;
   Kokkos::parallel_reduce(
       "mpsk::PPE::fillRows", Policy(0, n),
@@ -166,7 +213,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
         if (!detail::isUnknown(type(i), surface(i))) {
           values(k) = 1.0;
           rhs(i) = 0.0;
-          acc += type(i) != Dummy;
+          acc += type(i) != Dummy && i < owned;
           return;
         }
         double diag = 0.0;
@@ -198,7 +245,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
   auto v = Kokkos::subview(values, Kokkos::make_pair(0, nnz));
   auto rm = Kokkos::subview(row_map, Kokkos::make_pair(0, n + 1));
   _matrix = CrsMatrix("mpsk::PPE::matrix", n, n, nnz, v, rm, e);
-  stats.rows = n;
+  stats.rows = owned;
   stats.nonzeros = nnz;
   stats.dirichlet = dirichlet;
   return stats;

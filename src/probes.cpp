@@ -83,7 +83,7 @@ int CraterProbe<Dim>::collectCandidates(const Particles<Dim>& p, const Neighbour
   // Upward-facing surface only: a misflagged bulk particle or the underside of a falling drop
   // is not the crater floor.
   Kokkos::parallel_for(
-      "mpsk::CraterProbe::candidates", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      "mpsk::CraterProbe::candidates", Kokkos::RangePolicy<ExecSpace>(0, p.owned),
       KOKKOS_LAMBDA(int i) {
         if (type(i) != Fluid || !surface(i))
           return;

@@ -45,6 +45,15 @@ int Runtime::ranks() {
 #endif
 }
 
+void Runtime::abort(int code) {
+#ifdef MPSK_ENABLE_MPI
+  if (ranks() > 1)
+    MPI_Abort(MPI_COMM_WORLD, code);
+#else
+  (void)code;
+#endif
+}
+
 bool builtWithMpi() {
 #ifdef MPSK_ENABLE_MPI
   return true;

@@ -4,9 +4,11 @@
 #include "mpsk/hypre_solver.hpp"
 #endif
 
+#include "mpsk/deck_parser.hpp"
 #include "mpsk/errors.hpp"
 #include "mpsk/geometry.hpp"
 #include "mpsk/operators.hpp"
+#include "mpsk/runtime.hpp"
 #include "mpsk/weight.hpp"
 
 #include <algorithm>
@@ -71,13 +73,13 @@ template <int Dim> double maxFluidSpeed(const Particles<Dim>& p) {
   auto type = p.type;
   double max_u2 = 0.0;
   Kokkos::parallel_reduce(
-      "mpsk::Step::maxSpeed", Policy(0, p.count),
+      "mpsk::Step::maxSpeed", Policy(0, p.owned),
       KOKKOS_LAMBDA(int i, double& m) {
         if (type(i) == Fluid)
           m = math::max(m, load<Dim>(u, i).norm2());
       },
       Kokkos::Max<double>(max_u2));
-  return std::sqrt(max_u2);
+  return std::sqrt(std::max(max_u2, 0.0)); // no fluid (a rank's slab of wall): the lowest double
 }
 
 std::string describe(double x, double y, double z, int dim) {
@@ -93,8 +95,9 @@ std::string describe(double x, double y, double z, int dim) {
 } // namespace detail
 
 template <int Dim>
-Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
-    : _deck(deck), _p(Particles<Dim>::fromSeed(seed)),
+Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::unique_ptr<Halo> halo,
+                            const std::vector<int>& ids)
+    : _halo(std::move(halo)), _deck(deck), _p(Particles<Dim>::fromSeed(seed)),
       _nd(latticeConstants(Dim, deck.re_number_density, deck.l0)),
       _grad(latticeConstants(Dim, deck.re_gradient, deck.l0)),
       _lap(latticeConstants(Dim, deck.re_laplacian, deck.l0)),
@@ -116,17 +119,104 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed)
       _surface_tension = st;
   if (deck.crater)
     _crater.emplace(*deck.crater, craterSurfaceLevel(deck), deck.re_number_density, deck.l0);
+#ifdef MPSK_ENABLE_MPI
+  if (_halo) {
+    _p.id = Indices("mpsk::Particles::id", _p.capacity());
+    deviceCopy(std::vector<double>(ids.begin(), ids.end()), _p.id);
+    _solver->setGhostExchange(_halo.get());
+    _halo->buildGhosts(_p, _source->carried());
+    ensureCapacity();
+  }
+#else
+  (void)ids;
+#endif
   // Free-surface flags of the initial state, for effects that act on the surface (air drag).
   buildNeighbours();
   numberDensity(_p, _search.list(), Weight(_nd.re, deck.l0), _p.number_density);
+  refreshGhosts(_p.number_density);
   markSurface();
-  _max_speed = detail::maxFluidSpeed(_p);
+  refreshGhosts(_p.free_surface);
+  _max_speed = globalMax(detail::maxFluidSpeed(_p));
   const auto& dom = _search.domain();
   _speed_limit = deck.max_speed > 0.0
                      ? deck.max_speed
                      : std::max(10.0 * detail::referenceSpeed(deck, _max_speed,
                                                               dom.hi[Dim - 1] - dom.lo[Dim - 1]),
                                 2.0 * deck.l0 / deck.dt);
+}
+
+template <int Dim> Simulation<Dim>::~Simulation() = default;
+
+template <int Dim> template <class V> void Simulation<Dim>::refreshGhosts(const V& v) const {
+#ifdef MPSK_ENABLE_MPI
+  if (_halo)
+    _halo->refresh(v);
+#else
+  (void)v;
+#endif
+}
+
+template <int Dim> long Simulation<Dim>::globalSum(long v) const {
+#ifdef MPSK_ENABLE_MPI
+  if (_halo)
+    return _halo->sum(v);
+#endif
+  return v;
+}
+
+template <int Dim> double Simulation<Dim>::globalSum(double v) const {
+#ifdef MPSK_ENABLE_MPI
+  if (_halo)
+    return _halo->sum(v);
+#endif
+  return v;
+}
+
+template <int Dim> double Simulation<Dim>::globalMax(double v) const {
+#ifdef MPSK_ENABLE_MPI
+  if (_halo)
+    return -_halo->min(-v);
+#endif
+  return v;
+}
+
+template <int Dim> double Simulation<Dim>::globalMin(double v) const {
+#ifdef MPSK_ENABLE_MPI
+  if (_halo)
+    return _halo->min(v);
+#endif
+  return v;
+}
+
+// Scratch arrays of the step follow the particle arrays' capacity (ghosts included).
+template <int Dim> void Simulation<Dim>::ensureCapacity() {
+  const int cap = _p.capacity();
+  if (static_cast<int>(_work.extent(0)) < cap)
+    _work = Vectors<Dim>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), cap);
+  if (static_cast<int>(_source_values.extent(0)) < cap)
+    _source_values =
+        Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"), cap);
+  for (Scalars* c : _source->carried())
+    growKeeping(*c, cap, _p.count);
+}
+
+template <int Dim> void Simulation<Dim>::exchangeParticles() {
+#ifdef MPSK_ENABLE_MPI
+  _p.count = _p.owned;
+  if (_p.periodic.any())
+    wrapPeriodic();
+  _halo->migrate(_p, _source->carried());
+  if (_deck.remove_escaped)
+    removeEscaped();
+  if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0 &&
+      _search.build(_p.position, _p.count) < 0) {
+    const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
+    _p.permute(perm);
+    _source->permute(perm);
+  }
+  _halo->buildGhosts(_p, _source->carried());
+  ensureCapacity();
+#endif
 }
 
 template <int Dim> int Simulation<Dim>::removeEscaped() {
@@ -158,7 +248,7 @@ template <int Dim> int Simulation<Dim>::removeEscaped() {
       });
   _p.permute(perm);
   _source->permute(perm);
-  _p.count = kept;
+  _p.count = _p.owned = kept; // before the ghosts are appended on a decomposed run
   _removed += n - kept;
   _removed_this_step += n - kept;
   return n - kept;
@@ -237,17 +327,31 @@ template <int Dim> void Simulation<Dim>::explicitStep(double dt) {
           x(i, d) += dt * u(i, d);
         }
       });
-  if (_collision)
+  // Ghosts' own neighbourhoods are cut at the halo: their owners' values replace them.
+  refreshGhosts(_p.position);
+  refreshGhosts(_p.velocity);
+  if (_collision) {
     _collision->apply(_p, _search.list(), dt);
+    refreshGhosts(_p.position);
+    refreshGhosts(_p.velocity);
+  }
 }
 
 template <int Dim> void Simulation<Dim>::assemblePressure(double dt, StepReport& r) {
   const auto& nl = _search.list();
   _source->predicted(_p, nl);
   numberDensity(_p, nl, Weight(_nd.re, _deck.l0), _p.number_density);
-  r.surface = markSurface();
+  refreshGhosts(_p.number_density);
+  r.surface = int(globalSum(long(markSurface())));
+  refreshGhosts(_p.free_surface);
   _source->compute(_p.number_density, _p.type, _p.count, dt, _source_values);
-  r.ppe = _ppe.assemble(_p, nl, dt, _source_values);
+  r.ppe = _ppe.assemble(_p, nl, dt, _source_values, _halo.get());
+  if (_halo) {
+    r.ppe.rows = int(globalSum(long(r.ppe.rows)));
+    r.ppe.nonzeros = int(globalSum(long(r.ppe.nonzeros)));
+    r.ppe.dirichlet = int(globalSum(long(r.ppe.dirichlet)));
+    r.ppe.unconnected = int(globalSum(long(r.ppe.unconnected)));
+  }
   _solver->compute(_ppe.matrix());
 }
 
@@ -274,8 +378,8 @@ template <int Dim> void Simulation<Dim>::correctVelocity(double dt, StepReport& 
         "mpsk::Step::clipPressure", Policy(0, _p.count),
         KOKKOS_LAMBDA(int i) { P(i) = P(i) > 0.0 ? P(i) : 0.0; });
   if (_deck.gradient == GradientModel::Iribe)
-    r.gradient_fallbacks =
-        iribeGradient(_p, nl, _grad, _deck.l0, _deck.gradient_minimum, _deck.iribe_min_det, _work);
+    r.gradient_fallbacks = int(globalSum(long(iribeGradient(
+        _p, nl, _grad, _deck.l0, _deck.gradient_minimum, _deck.iribe_min_det, _work))));
   else
     pressureGradient(_p, nl, _grad, _deck.l0, _deck.gradient_minimum, _work);
   auto x = _p.position;
@@ -356,7 +460,7 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
   auto u = _p.velocity;
   auto P = _p.pressure;
   auto type = _p.type;
-  const int n = _p.count;
+  const int n = _p.owned; // a ghost is checked by its owner
   int bad = n;
   Kokkos::parallel_reduce(
       "mpsk::Step::findNonFinite", Policy(0, n),
@@ -369,17 +473,20 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
       },
       Kokkos::Min<int>(bad));
   int fastest = 0;
-  _max_speed = detail::maxFluidSpeed(_p);
-  const double max_u2 = _max_speed * _max_speed * (1.0 - 1e-12); // sqrt then square rounds
+  // This rank's fastest particle is the one to report; the time step follows every rank's.
+  const double local_max_speed = detail::maxFluidSpeed(_p);
+  _max_speed = globalMax(local_max_speed);
+  const double max_u2 = local_max_speed * local_max_speed * (1.0 - 1e-12); // sqrt then square
   r.max_speed = _max_speed;
   Kokkos::parallel_reduce(
-      "mpsk::Step::maxPressure", Policy(0, n),
+      "mpsk::Step::maxPressure", Policy(0, _p.owned),
       KOKKOS_LAMBDA(int i, double& m) {
         if (type(i) != Dummy)
           m = math::max(m, P(i));
       },
       Kokkos::Max<double>(r.max_pressure));
-  if (bad >= n && _max_speed <= _speed_limit)
+  r.max_pressure = globalMax(r.max_pressure);
+  if (bad >= n && local_max_speed <= _speed_limit)
     return;
   if (bad >= n) {
     Kokkos::parallel_reduce(
@@ -406,7 +513,9 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   _removed_this_step = 0;
   {
     auto t = _times.scope(Phase::Neighbours);
-    if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0) {
+    if (_halo)
+      exchangeParticles();
+    else if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0) {
       buildNeighbours();
       const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
       _p.permute(perm);
@@ -433,9 +542,12 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   auto t = _times.scope(Phase::Update);
   correctVelocity(dt, r);
   if (_wall_guard)
-    r.wall_corrections = _wall_guard->apply(_p);
+    r.wall_corrections = int(globalSum(long(_wall_guard->apply(_p))));
+  // Probes, frames and the next step's forces read neighbours' positions and velocities.
+  refreshGhosts(_p.position);
+  refreshGhosts(_p.velocity);
   if (_crater)
-    r.crater = _crater->sample(_p, _search.list());
+    r.crater = sampleCrater();
   _time += dt;
   ++_step;
   r.time = _time;
@@ -455,7 +567,7 @@ template <int Dim> std::pair<double, double> Simulation<Dim>::energies() const {
       g[d] = (*_deck.gravity)[d];
   double ke = 0.0, pe = 0.0;
   Kokkos::parallel_reduce(
-      "mpsk::Probes::kineticEnergy", Policy(0, _p.count),
+      "mpsk::Probes::kineticEnergy", Policy(0, _p.owned),
       KOKKOS_LAMBDA(int i, double& k) {
         if (type(i) == Fluid)
           k += 0.5 * mass * load<Dim>(u, i).norm2();
@@ -463,19 +575,33 @@ template <int Dim> std::pair<double, double> Simulation<Dim>::energies() const {
       ke);
   if (_deck.gravity)
     Kokkos::parallel_reduce(
-        "mpsk::Probes::potentialEnergy", Policy(0, _p.count),
+        "mpsk::Probes::potentialEnergy", Policy(0, _p.owned),
         KOKKOS_LAMBDA(int i, double& v) {
           if (type(i) == Fluid)
             v -= mass * g.dot(load<Dim>(x, i));
         },
         pe);
-  return {ke, pe};
+  return {globalSum(ke), globalSum(pe)};
 }
 
 template <int Dim> std::optional<double> Simulation<Dim>::surfaceEnergy() const {
   if (!_surface_tension)
     return std::nullopt;
-  return _surface_tension->surfaceEnergy(_p, _search.list());
+  return globalSum(_surface_tension->surfaceEnergy(_p, _search.list()));
+}
+
+template <int Dim> CraterSample Simulation<Dim>::sampleCrater() const {
+  CraterSample s = _crater->sample(_p, _search.list());
+  if (!_halo)
+    return s;
+  // The lowest open floor over every rank (a rank without one offers +infinity).
+  const double inf = std::numeric_limits<double>::infinity();
+  const double z = globalMin(s.found ? s.z_min : inf);
+  s.found = z < inf;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.z_min = s.found ? z : nan;
+  s.depth = s.found ? _crater->level() - z : nan;
+  return s;
 }
 
 template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
@@ -536,7 +662,7 @@ template <int Dim> FrameData Simulation<Dim>::frame() {
   f.step = _step;
   f.time = _time;
   f.l0 = _deck.l0;
-  const int n = _p.count;
+  const int n = _p.owned;
   f.position = hostCopy(_p.position, n);
   f.velocity = hostCopy(_p.velocity, n);
   f.pressure = hostCopy(_p.pressure, n);
@@ -556,6 +682,10 @@ template <int Dim> FrameData Simulation<Dim>::frame() {
     }
     f.extras.push_back(std::move(e));
   }
+#ifdef MPSK_ENABLE_MPI
+  if (_halo)
+    return _halo->gather(f, _p.id); // rank 0 writes the whole scene, in seed order
+#endif
   return f;
 }
 
@@ -606,7 +736,11 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     truncateCsv(csvPath("probes.csv"), 1, _step);
     truncateCsv(csvPath("crater.csv"), 1, _step);
   }
-  FrameSeries frames(sum.directory, restart ? &*resume : nullptr);
+  // On a decomposed run rank 0 writes every file (frames gathered to it) and the others none.
+  const bool writer = !_halo || Runtime::rank() == 0;
+  std::optional<FrameSeries> frames;
+  if (writer)
+    frames.emplace(sum.directory, restart ? &*resume : nullptr);
   const bool iribe = _deck.gradient == GradientModel::Iribe;
   std::vector<std::string> step_columns = {"step",
                                            "time",
@@ -622,14 +756,18 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     step_columns.push_back("gradient_fallbacks");
   if (_deck.remove_escaped)
     step_columns.push_back("removed_particles");
-  CsvSeries steps(csvPath("timeseries.csv"), step_columns, restart);
+  std::optional<CsvSeries> steps;
+  if (writer)
+    steps.emplace(csvPath("timeseries.csv"), step_columns, restart);
   std::vector<std::string> probe_columns = {"time", "step", "kinetic_energy", "potential_energy",
                                             "max_speed"};
   if (_surface_tension)
     probe_columns.push_back("surface_energy");
-  CsvSeries probes(csvPath("probes.csv"), probe_columns, restart);
+  std::optional<CsvSeries> probes;
+  if (writer)
+    probes.emplace(csvPath("probes.csv"), probe_columns, restart);
   std::optional<CsvSeries> crater;
-  if (_crater)
+  if (_crater && writer)
     crater.emplace(csvPath("crater.csv"),
                    std::vector<std::string>{"time", "step", "crater_depth", "crater_floor_z"},
                    restart);
@@ -657,19 +795,24 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
       last_crater = CraterSample{restart->scalar("crater_depth"), restart->scalar("crater_z_min"),
                                  restart->scalar("crater_found") != 0.0};
   } else if (_crater) {
-    last_crater = _crater->sample(_p, _search.list());
+    last_crater = sampleCrater();
   }
 
   auto writeOutput = [&]() {
     auto t = _times.scope(Phase::Output);
-    frames.write(frame());
+    const FrameData f = frame(); // collective on a decomposed run, as are the energies
+    if (frames)
+      frames->write(f);
     const auto [ke, pe] = energies();
     std::vector<double> row = {_time, double(_step), ke, pe, _max_speed};
     if (auto es = surfaceEnergy())
       row.push_back(*es);
-    probes.row(row);
-    probes.flush();
-    steps.flush();
+    last_output = _time;
+    if (!writer)
+      return;
+    probes->row(row);
+    probes->flush();
+    steps->flush();
     if (crater && last_crater) {
       crater->row({_time, double(_step), last_crater->depth, last_crater->z_min});
       crater->flush();
@@ -681,13 +824,15 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   const std::string checkpoint_path = csvPath("checkpoint.h5");
   auto writeCheckpointNow = [&]() {
     auto t = _times.scope(Phase::Output);
-    steps.flush(); // the checkpoint never refers to rows that are not on disk
-    probes.flush();
+    if (_halo)
+      return;       // not yet written on several ranks (see the run's start)
+    steps->flush(); // the checkpoint never refers to rows that are not on disk
+    probes->flush();
     if (crater)
       crater->flush();
     Checkpoint c;
     saveState(c);
-    const FrameSeries::Resume series = frames.resumeState();
+    const FrameSeries::Resume series = frames->resumeState();
     c.arrays["frame_times"] = series.times;
     c.arrays["frame_counts"] = series.counts;
     c.scalars["last_output"] = last_output;
@@ -709,6 +854,11 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     writeCheckpoint(checkpoint_path, c);
   };
 
+  if (_halo && writer && _deck.checkpoint_interval > 0)
+    std::fprintf(stderr,
+                 "mpsk: note: checkpoints are not written on %d ranks yet "
+                 "(output.checkpoint_interval ignored)\n",
+                 Runtime::ranks());
   if (!restart)
     writeOutput();
   // A failing step leaves its report beside the last good frame and checkpoint.
@@ -716,7 +866,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     try {
       return step();
     } catch (const RunError& e) {
-      steps.flush();
+      if (steps)
+        steps->flush();
       const std::string path = csvPath("failure.txt");
       if (std::FILE* f = std::fopen(path.c_str(), "w")) {
         std::fprintf(f, "%s\n", e.what());
@@ -728,7 +879,7 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   };
   while (_time < _deck.end_time - 1e-12 * _deck.end_time) {
     StepReport r = guardedStep();
-    particle_steps += _p.count;
+    particle_steps += _halo ? globalSum(long(_p.owned)) : _p.count;
     cg_total += r.solve.iterations;
     sum.max_cg_iterations = std::max(sum.max_cg_iterations, r.solve.iterations);
     std::vector<double> row = {double(r.step),
@@ -745,7 +896,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
       row.push_back(r.gradient_fallbacks);
     if (_deck.remove_escaped)
       row.push_back(r.removed);
-    steps.row(row);
+    if (steps)
+      steps->row(row);
     if (r.crater) {
       last_crater = r.crater;
       if (r.crater->found && (!sum.max_crater_depth || r.crater->depth > *sum.max_crater_depth)) {
@@ -763,14 +915,19 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
         next_checkpoint += _deck.checkpoint_interval;
       writeCheckpointNow();
     }
-    if (detail::stop_signal) {
+    // Every rank stops at the same step: a signal that reached one reaches all.
+    if (_halo ? globalSum(long(detail::stop_signal)) != 0 : detail::stop_signal != 0) {
       if (last_output < _time)
         writeOutput();
       writeCheckpointNow();
       std::ostringstream s;
       s << "stopped by signal " << int(detail::stop_signal) << " after step " << _step
-        << " (t = " << _time << " s); the last frame and " << checkpoint_path
-        << " hold the state: continue with mpsk run --restart " << checkpoint_path;
+        << " (t = " << _time << " s); ";
+      if (_halo)
+        s << "the last frame holds the state (no checkpoint on several ranks yet)";
+      else
+        s << "the last frame and " << checkpoint_path
+          << " hold the state: continue with mpsk run --restart " << checkpoint_path;
       throw RunError(ExitInterrupted, s.str());
     }
     progress.maybePrint(r, _deck.end_time);
@@ -784,7 +941,7 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   sum.wall_seconds = wall_before + progress.elapsed();
   sum.seconds_per_particle_step = particle_steps ? sum.wall_seconds / particle_steps : 0.0;
   sum.mean_cg_iterations = _step ? double(cg_total) / _step : 0.0;
-  sum.frames = frames.frames();
+  sum.frames = frames ? frames->frames() : 0;
   sum.solver_failures = _solver_failures;
   sum.removed = _removed;
   sum.phases = _times;
@@ -839,7 +996,49 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   return bytes;
 }
 
+namespace detail {
+
+// Refuses, before any work, what a decomposed run cannot do yet.
+void checkDecomposable(const Deck& d) {
+  const std::string ranks = std::to_string(Runtime::ranks());
+  if (d.solver != "hypre-amg")
+    throw DeckError("pressure.solver = \"" + d.solver + "\" solves on one rank; on " + ranks +
+                    " MPI ranks use pressure.solver = \"hypre-amg\"");
+  if (d.surface_tension && d.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
+    throw DeckError("effects.surface_tension.model = \"curvature\" chains neighbour sums the "
+                    "halo does not cover yet; on " +
+                    ranks + " MPI ranks use \"kondo2007\"");
+}
+
+template <int Dim> RunSummary runDecomposed(const Deck& deck, const RunOptions& options) {
+#ifdef MPSK_ENABLE_MPI
+  checkDecomposable(deck);
+  const ParticleSeed seed = buildParticles(deck);
+  Deck d = deck;
+  d.domain = sceneDomain(deck, seed); // every rank bins the whole scene's domain
+  const SlabLayout layout =
+      chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic, d.largestRadius() * d.l0);
+  std::vector<int> ids;
+  const ParticleSeed mine = slabSeed(seed, layout, Runtime::rank(), ids);
+  Simulation<Dim> sim(
+      d, mine, std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks()), ids);
+  RunOptions o = options;
+  o.progress = options.progress && Runtime::rank() == 0;
+  return sim.run(o);
+#else
+  (void)deck;
+  (void)options;
+  throw std::logic_error("a decomposed run needs an MPI build");
+#endif
+}
+
+} // namespace detail
+
 RunSummary restartRun(const Deck& deck, const Checkpoint& c, const RunOptions& options) {
+  if (Runtime::ranks() > 1)
+    throw DeckError("--restart runs on one rank for now (checkpoints are not written on several "
+                    "ranks); started on " +
+                    std::to_string(Runtime::ranks()));
   ParticleSeed seed;
   seed.dim = c.dim;
   seed.position = c.array("position");
@@ -862,6 +1061,9 @@ RunSummary restartRun(const Deck& deck, const Checkpoint& c, const RunOptions& o
 }
 
 RunSummary runDeck(const Deck& deck, const RunOptions& options) {
+  if (Runtime::ranks() > 1)
+    return deck.dim == 2 ? detail::runDecomposed<2>(deck, options)
+                         : detail::runDecomposed<3>(deck, options);
   const ParticleSeed seed = buildParticles(deck);
   if (deck.dim == 2) {
     Simulation<2> sim(deck, seed);

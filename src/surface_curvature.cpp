@@ -253,7 +253,7 @@ double SurfaceCurvature<Dim>::surfaceEnergy(const Particles<Dim>& p,
   const double near = surface_band * _bulk;
   double sum = 0.0;
   Kokkos::parallel_reduce(
-      "mpsk::SurfaceCurvature::energy", Policy(0, p.count),
+      "mpsk::SurfaceCurvature::energy", Policy(0, p.owned),
       KOKKOS_LAMBDA(int i, double& acc) { acc += type(i) == Fluid && c(i) < near ? gn(i) : 0.0; },
       sum);
   return _sigma * std::pow(_l0, Dim - 1) * sum / _plane_gradient;

@@ -35,6 +35,7 @@ template <int Dim> int WallGuard<Dim>::apply(Particles<Dim>& p) {
   auto tanks = _tanks;
   const int ntanks = _count;
   const double e = _restitution;
+  const int owned = p.owned;
   int moved = 0;
   Kokkos::parallel_reduce(
       "mpsk::WallGuard::apply", Kokkos::RangePolicy<ExecSpace>(0, p.count),
@@ -97,7 +98,7 @@ template <int Dim> int WallGuard<Dim>::apply(Particles<Dim>& p) {
               }
             }
           }
-          ++acc;
+          acc += i < owned ? 1 : 0;
         }
       },
       moved);

@@ -29,8 +29,24 @@ Scalars permuted(const Scalars& src, const Indices& perm);
 Indices permuted(const Indices& src, const Indices& perm);
 template <int Dim> Vectors<Dim> permuted(const Vectors<Dim>& src, const Indices& perm);
 
+// Reallocates v to n entries when it holds fewer, keeping its first `keep` (unallocated views
+// stay so: an effect that is off owns nothing).
+template <class V> void growKeeping(V& v, int n, int keep) {
+  if (!v.data() || static_cast<int>(v.extent(0)) >= n)
+    return;
+  V bigger(Kokkos::view_alloc(Kokkos::WithoutInitializing, v.label()), n);
+  const auto live = Kokkos::make_pair(0, keep);
+  if constexpr (V::rank == 1)
+    Kokkos::deep_copy(Kokkos::subview(bigger, live), Kokkos::subview(v, live));
+  else
+    Kokkos::deep_copy(Kokkos::subview(bigger, live, Kokkos::ALL),
+                      Kokkos::subview(v, live, Kokkos::ALL));
+  v = bigger;
+}
+
 template <int Dim> struct Particles {
-  int count = 0;
+  int count = 0; // live entries: the owned particles, then the ghosts of other ranks
+  int owned = 0; // equals count on one rank; reductions sum and compare owned particles only
   Vectors<Dim> position;
   Vectors<Dim> velocity;
   Scalars pressure;
@@ -38,6 +54,8 @@ template <int Dim> struct Particles {
   Indices type;
   // 1 where the particle is on the free surface (Dirichlet P = 0), else 0.
   Indices free_surface;
+  // Index in the initial seed, carried across ranks (allocated only by a domain decomposition).
+  Indices id;
   // Lengths of the periodic axes, for the nearest-image separations of every pair kernel.
   Periodic<Dim> periodic;
 
@@ -47,6 +65,9 @@ template <int Dim> struct Particles {
 
   // Reorders every per-particle array so that new index k holds old index perm(k).
   void permute(const Indices& perm);
+  // Grows every per-particle array to hold n entries, keeping the first `count`.
+  void reserve(int n);
+  int capacity() const { return static_cast<int>(type.extent(0)); }
   int countOfType(ParticleType t) const;
 };
 

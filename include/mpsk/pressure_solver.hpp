@@ -8,6 +8,8 @@
 
 namespace mpsk {
 
+class GhostExchange;
+
 struct SolveResult {
   int iterations = 0;
   double relative_residual = 0.0; // true residual ||b - Ax|| / ||b||, recomputed after the loop
@@ -24,6 +26,13 @@ public:
   virtual SolveResult solve(const CrsMatrix& a, const Scalars& b, Scalars& x) = 0;
   // Matrix-vector products per iteration, the preconditioner's included.
   virtual int spmvPerIteration() const = 0;
+  // Solves one global system over every rank, each owning its first rows (the rest are ghosts of
+  // other ranks' rows); only solvers that say so accept a decomposition.
+  virtual bool distributed() const { return false; }
+  void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
+
+protected:
+  const GhostExchange* _halo = nullptr;
 };
 
 namespace detail {

@@ -7,6 +7,7 @@
 #include "mpsk/particles.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace mpsk {
 
@@ -25,6 +26,8 @@ public:
                        Scalars source) = 0;
   // Per-particle state follows the particles when they are reordered.
   virtual void permute(const Indices&) {}
+  // Per-particle state that must travel with particles to another rank (none when stateless).
+  virtual std::vector<Scalars*> carried() { return {}; }
   // State a restarted run needs (none for a source of the current state alone).
   virtual void save(Checkpoint&, int /*count*/) const {}
   virtual void restore(const Checkpoint&, int /*count*/) {}
@@ -54,6 +57,9 @@ public:
   void compute(const Scalars& n_star, const Indices& type, int count, double dt,
                Scalars source) override;
   void permute(const Indices& perm) override;
+  std::vector<Scalars*> carried() override {
+    return _first ? std::vector<Scalars*>{} : std::vector<Scalars*>{&_n_k, &_n_km1};
+  }
   void save(Checkpoint& c, int count) const override;
   void restore(const Checkpoint& c, int count) override;
   const Scalars& current() const { return _n_k; }

@@ -13,6 +13,8 @@ public:
   // This process's rank and the number of ranks (0 and 1 without MPI).
   static int rank();
   static int ranks();
+  // Ends every rank with `code` when several run (one failed while the others wait on it).
+  static void abort(int code);
 };
 
 // True when this binary was built with MPSK_ENABLE_MPI (HYPRE solvers available).

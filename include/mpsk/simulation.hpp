@@ -4,6 +4,7 @@
 #include "mpsk/deck.hpp"
 #include "mpsk/effects.hpp"
 #include "mpsk/geometry.hpp"
+#include "mpsk/halo.hpp"
 #include "mpsk/lattice.hpp"
 #include "mpsk/neighbours.hpp"
 #include "mpsk/output.hpp"
@@ -60,25 +61,59 @@ struct RunOptions {
 
 template <int Dim> class Simulation {
 public:
-  Simulation(const Deck& deck, const ParticleSeed& seed);
+#ifdef MPSK_ENABLE_MPI
+  using Halo = SlabHalo<Dim>;
+#else
+  using Halo = GhostExchange; // a build without MPI never decomposes
+#endif
+
+  // With a halo, one rank's part of a decomposed run: `seed` holds its slab's particles, `ids`
+  // their seed indices, and the deck the whole scene's domain.
+  Simulation(const Deck& deck, const ParticleSeed& seed, std::unique_ptr<Halo> halo = nullptr,
+             const std::vector<int>& ids = {});
+  ~Simulation();
 
   // Advances one step; throws RunError for instability, solver failure or escaping particles.
   StepReport step();
   RunSummary run(const RunOptions& options);
 
-  Particles<Dim>& particles() { return _p; }
-  const Particles<Dim>& particles() const { return _p; }
-  double time() const { return _time; }
-  int stepIndex() const { return _step; }
-  double speedLimit() const { return _speed_limit; }
-  const LatticeConstants& numberDensityConstants() const { return _nd; }
-  const LatticeConstants& gradientConstants() const { return _grad; }
-  const LatticeConstants& laplacianConstants() const { return _lap; }
-  const NeighbourSearch<Dim>& neighbours() const { return _search; }
-  const PressurePoissonSystem<Dim>& ppe() const { return _ppe; }
-  const PressureSolver& ppeSolver() const { return *_solver; }
+  Particles<Dim>& particles() {
+    return _p;
+  }
+  const Particles<Dim>& particles() const {
+    return _p;
+  }
+  double time() const {
+    return _time;
+  }
+  int stepIndex() const {
+    return _step;
+  }
+  double speedLimit() const {
+    return _speed_limit;
+  }
+  const LatticeConstants& numberDensityConstants() const {
+    return _nd;
+  }
+  const LatticeConstants& gradientConstants() const {
+    return _grad;
+  }
+  const LatticeConstants& laplacianConstants() const {
+    return _lap;
+  }
+  const NeighbourSearch<Dim>& neighbours() const {
+    return _search;
+  }
+  const PressurePoissonSystem<Dim>& ppe() const {
+    return _ppe;
+  }
+  const PressureSolver& ppeSolver() const {
+    return *_solver;
+  }
   // Wall time per phase since construction or the last reset.
-  PhaseTimes& phaseTimes() { return _times; }
+  PhaseTimes& phaseTimes() {
+    return _times;
+  }
 
   // The state a restart needs, and putting it back (same deck, same particles).
   void saveState(Checkpoint& c) const;
@@ -90,8 +125,12 @@ public:
   std::pair<double, double> energies() const;
   // Surface energy of the surface-tension model (only with surface tension).
   std::optional<double> surfaceEnergy() const;
-  const PressureSource& pressureSource() const { return *_source; }
-  const std::optional<CraterProbe<Dim>>& craterProbe() const { return _crater; }
+  const PressureSource& pressureSource() const {
+    return *_source;
+  }
+  const std::optional<CraterProbe<Dim>>& craterProbe() const {
+    return _crater;
+  }
 
   // The phases of a step; public only because CUDA lambdas may not live in private members.
   void buildNeighbours();
@@ -106,8 +145,19 @@ public:
   void checkHealth(StepReport& r);
   std::string describeNeighbourhood(int i) const;
   int markSurface();
+  // Migration, re-ordering and the ghosts of a decomposed run, before the neighbour search.
+  void exchangeParticles();
+  CraterSample sampleCrater() const;
 
 private:
+  // Ghost values from their owners (no-ops on one rank), and sums and extrema over the ranks.
+  template <class V> void refreshGhosts(const V& v) const;
+  long globalSum(long v) const;
+  double globalSum(double v) const;
+  double globalMax(double v) const;
+  double globalMin(double v) const;
+  void ensureCapacity();
+  std::unique_ptr<Halo> _halo;
   Deck _deck;
   Particles<Dim> _p;
   LatticeConstants _nd, _grad, _lap;

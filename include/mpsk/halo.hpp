@@ -1,0 +1,83 @@
+#pragma once
+// Domain decomposition in slabs along one axis (MPI builds): each rank owns the particles of its
+// slab and holds, after them, copies (ghosts) of its neighbours' particles within one neighbour
+// cutoff of its faces. Every kernel runs over owned and ghost particles alike; values a later
+// kernel reads from neighbours are refreshed on the ghosts from their owners
+// (docs/decomposition.md).
+#include "mpsk/deck.hpp"
+#include "mpsk/output.hpp"
+#include "mpsk/particles.hpp"
+
+#include <array>
+#include <vector>
+
+namespace mpsk {
+
+// What the PPE and its solver need of a decomposition: how many rows a rank owns and ghost values
+// taken from their owners.
+class GhostExchange {
+public:
+  virtual ~GhostExchange() = default;
+  virtual int owned() const = 0;
+  // Ghost entries (index >= owned) take their owners' values.
+  virtual void refresh(const Indices& v) const = 0;
+  virtual void refresh(const Scalars& v) const = 0;
+  virtual void refreshHost(std::vector<double>& v) const = 0;
+  // The sum over every rank.
+  virtual long sum(long v) const = 0;
+  virtual double sum(double v) const = 0;
+};
+
+// Slab bounds along `axis`: rank r owns cuts[r] <= x < cuts[r + 1] (the outer bounds are open).
+struct SlabLayout {
+  int axis = 0;
+  std::vector<double> cuts;
+  double halo = 0.0; // ghost width: the neighbour cutoff
+};
+
+// Cuts the longest axis that is not periodic so that every rank holds about as many particles of
+// the seed; throws DeckError when a slab would be thinner than the halo.
+SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
+                       const std::array<bool, 3>& periodic, double halo);
+// The seed's particles inside slab `rank`, with their seed indices.
+ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
+                      std::vector<int>& ids);
+
+template <int Dim> class SlabHalo final : public GhostExchange {
+public:
+  SlabHalo(SlabLayout layout, int rank, int ranks);
+
+  // Per-particle state of an enabled model that travels with its particles (unallocated: none).
+  using Carried = std::vector<Scalars*>;
+  // Drops the ghosts and hands owned particles that left the slab to the neighbour they entered;
+  // throws RunError when one crossed more than a neighbour's slab in a step.
+  void migrate(Particles<Dim>& p, const Carried& carried);
+  // Appends the neighbours' particles within the halo of this slab's faces as ghosts.
+  void buildGhosts(Particles<Dim>& p, const Carried& carried);
+
+  int owned() const override { return _owned; }
+  int ghosts() const { return _ghosts_left + _ghosts_right; }
+  void refresh(const Indices& v) const override;
+  void refresh(const Scalars& v) const override;
+  void refresh(const Vectors<Dim>& v) const;
+  void refreshHost(std::vector<double>& v) const override;
+  long sum(long v) const override;
+  double sum(double v) const override;
+  double min(double v) const;
+
+  // Rank 0 receives every rank's owned particles of a frame, in seed order; other ranks get an
+  // empty frame.
+  FrameData gather(const FrameData& local, const Indices& ids) const;
+  const SlabLayout& layout() const { return _layout; }
+
+private:
+  template <class V> void exchange(const V& v) const;
+  SlabLayout _layout;
+  int _rank, _ranks, _left, _right; // neighbour ranks (MPI_PROC_NULL at the ends)
+  int _owned = 0;
+  int _send_left = 0, _send_right = 0, _ghosts_left = 0, _ghosts_right = 0;
+  Indices _send; // owned particles copied to the left neighbour, then to the right one
+  mutable Scalars _buffer;
+};
+
+} // namespace mpsk

@@ -1,0 +1,470 @@
+#include "mpsk/halo.hpp"
+
+#include "mpsk/deck_parser.hpp"
+#include "mpsk/errors.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace mpsk {
+
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
+                       const std::array<bool, 3>& periodic, double halo) {
+  SlabLayout s;
+  s.halo = halo;
+  s.axis = -1;
+  for (int d = 0; d < seed.dim; ++d)
+    if (!periodic[d] &&
+        (s.axis < 0 || domain[1][d] - domain[0][d] > domain[1][s.axis] - domain[0][s.axis]))
+      s.axis = d;
+  if (s.axis < 0)
+    throw DeckError("simulation.periodic: every axis is periodic; a domain decomposition over " +
+                    std::to_string(ranks) + " ranks needs one that is not");
+  const std::size_t n = seed.count();
+  std::vector<double> x(n);
+  for (std::size_t i = 0; i < n; ++i)
+    x[i] = seed.position[i * seed.dim + s.axis];
+  std::sort(x.begin(), x.end());
+  const double inf = std::numeric_limits<double>::infinity();
+  s.cuts.assign(ranks + 1, -inf);
+  s.cuts[ranks] = inf;
+  for (int r = 1; r < ranks; ++r) {
+    // Between two lattice planes: the first distinct coordinate at or after the quantile.
+    std::size_t q = std::min(n - 1, n * r / ranks);
+    while (q > 0 && q < n && x[q] == x[q - 1])
+      ++q;
+    s.cuts[r] = q == 0 || q >= n ? x[std::min(q, n - 1)] : 0.5 * (x[q - 1] + x[q]);
+  }
+  for (int r = 1; r + 1 < ranks; ++r)
+    if (!(s.cuts[r + 1] - s.cuts[r] >= halo)) {
+      std::ostringstream m;
+      m << "the domain decomposition over " << ranks << " ranks cuts axis " << s.axis
+        << " into slabs thinner than the neighbour cutoff (" << halo << " m; slab " << r << " is "
+        << s.cuts[r + 1] - s.cuts[r] << " m): run on fewer ranks";
+      throw DeckError(m.str());
+    }
+  return s;
+}
+
+ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
+                      std::vector<int>& ids) {
+  ParticleSeed out;
+  out.dim = seed.dim;
+  ids.clear();
+  for (std::size_t i = 0; i < seed.count(); ++i) {
+    const double x = seed.position[i * seed.dim + s.axis];
+    if (!(x >= s.cuts[rank] && x < s.cuts[rank + 1]))
+      continue;
+    ids.push_back(static_cast<int>(i));
+    out.type.push_back(seed.type[i]);
+    for (int d = 0; d < seed.dim; ++d) {
+      out.position.push_back(seed.position[i * seed.dim + d]);
+      out.velocity.push_back(seed.velocity[i * seed.dim + d]);
+    }
+  }
+  return out;
+}
+
+namespace detail {
+
+// A particle as it travels: position, velocity, pressure, number density, type, free-surface
+// flag, seed index, then the carried model state.
+template <int Dim> constexpr int record_fields = 2 * Dim + 5;
+
+template <int Dim>
+void packRecords(const Particles<Dim>& p, const Indices& which, int count, int width,
+                 const std::vector<Scalars*>& carried, const Scalars& buf) {
+  auto x = p.position;
+  auto u = p.velocity;
+  auto P = p.pressure;
+  auto n = p.number_density;
+  auto type = p.type;
+  auto fs = p.free_surface;
+  auto id = p.id;
+  Kokkos::parallel_for(
+      "mpsk::Halo::pack", Policy(0, count), KOKKOS_LAMBDA(int k) {
+        const int i = which(k);
+        double* r = &buf(std::size_t(k) * width);
+        for (int d = 0; d < Dim; ++d) {
+          r[d] = x(i, d);
+          r[Dim + d] = u(i, d);
+        }
+        r[2 * Dim] = P(i);
+        r[2 * Dim + 1] = n(i);
+        r[2 * Dim + 2] = type(i);
+        r[2 * Dim + 3] = fs(i);
+        r[2 * Dim + 4] = id(i);
+      });
+  for (std::size_t e = 0; e < carried.size(); ++e) {
+    auto c = *carried[e];
+    const int f = record_fields<Dim> + int(e);
+    Kokkos::parallel_for(
+        "mpsk::Halo::packCarried", Policy(0, count),
+        KOKKOS_LAMBDA(int k) { buf(std::size_t(k) * width + f) = c(which(k)); });
+  }
+}
+
+template <int Dim>
+void unpackRecords(Particles<Dim>& p, int at, int count, int width,
+                   const std::vector<Scalars*>& carried, const Scalars& buf) {
+  auto x = p.position;
+  auto u = p.velocity;
+  auto P = p.pressure;
+  auto n = p.number_density;
+  auto type = p.type;
+  auto fs = p.free_surface;
+  auto id = p.id;
+  Kokkos::parallel_for(
+      "mpsk::Halo::unpack", Policy(0, count), KOKKOS_LAMBDA(int k) {
+        const int i = at + k;
+        const double* r = &buf(std::size_t(k) * width);
+        for (int d = 0; d < Dim; ++d) {
+          x(i, d) = r[d];
+          u(i, d) = r[Dim + d];
+        }
+        P(i) = r[2 * Dim];
+        n(i) = r[2 * Dim + 1];
+        type(i) = int(r[2 * Dim + 2]);
+        fs(i) = int(r[2 * Dim + 3]);
+        id(i) = int(r[2 * Dim + 4]);
+      });
+  for (std::size_t e = 0; e < carried.size(); ++e) {
+    auto c = *carried[e];
+    const int f = record_fields<Dim> + int(e);
+    Kokkos::parallel_for(
+        "mpsk::Halo::unpackCarried", Policy(0, count),
+        KOKKOS_LAMBDA(int k) { c(at + k) = buf(std::size_t(k) * width + f); });
+  }
+}
+
+// Sends `to_left` / `to_right` and receives `from_left` / `from_right` (sized by the caller).
+void swapWithNeighbours(int left, int right, const double* to_left, int n_to_left,
+                        const double* to_right, int n_to_right, double* from_left, int n_from_left,
+                        double* from_right, int n_from_right) {
+  MPI_Sendrecv(to_left, n_to_left, MPI_DOUBLE, left, 1, from_right, n_from_right, MPI_DOUBLE, right,
+               1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  MPI_Sendrecv(to_right, n_to_right, MPI_DOUBLE, right, 2, from_left, n_from_left, MPI_DOUBLE, left,
+               2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+}
+
+void swapCounts(int left, int right, int to_left, int to_right, int& from_left, int& from_right) {
+  from_left = from_right = 0;
+  MPI_Sendrecv(&to_left, 1, MPI_INT, left, 3, &from_right, 1, MPI_INT, right, 3, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
+  MPI_Sendrecv(&to_right, 1, MPI_INT, right, 4, &from_left, 1, MPI_INT, left, 4, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
+}
+
+// Sends the records of `which` (the first `to_left` of them to the left) and appends what the
+// neighbours send at index `at`; returns how many arrived.
+template <int Dim>
+int tradeRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
+                 const std::vector<int>& which, int to_left, int left, int right, int at,
+                 int* arrived_left = nullptr) {
+  const int width = record_fields<Dim> + int(carried.size());
+  const int to_right = int(which.size()) - to_left;
+  int from_left = 0, from_right = 0;
+  swapCounts(left, right, to_left, to_right, from_left, from_right);
+  const int sent = int(which.size()), got = from_left + from_right;
+  Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"),
+              std::size_t(std::max(sent, got)) * width);
+  if (sent > 0) {
+    Indices list(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::list"), sent);
+    Kokkos::deep_copy(list, Kokkos::View<const int*, Kokkos::HostSpace>(which.data(), sent));
+    packRecords(p, list, sent, width, carried, buf);
+  }
+  std::vector<double> out(std::size_t(sent) * width), in(std::size_t(got) * width);
+  Kokkos::deep_copy(Kokkos::View<double*, Kokkos::HostSpace>(out.data(), out.size()),
+                    Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), out.size())));
+  swapWithNeighbours(left, right, out.data(), to_left * width, out.data() + to_left * width,
+                     to_right * width, in.data(), from_left * width,
+                     in.data() + std::size_t(from_left) * width, from_right * width);
+  const int need = at + got;
+  if (need > p.capacity()) {
+    const int cap = need + need / 8;
+    p.reserve(cap);
+    for (Scalars* c : carried)
+      growKeeping(*c, cap, p.count);
+  }
+  if (got > 0) {
+    Kokkos::deep_copy(Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), in.size())),
+                      Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
+    unpackRecords(p, at, got, width, carried, buf);
+  }
+  if (arrived_left)
+    *arrived_left = from_left;
+  return got;
+}
+
+template <int Dim>
+std::vector<int> slabSide(const Particles<Dim>& p, int axis, double lo, double hi) {
+  // -1 below lo, +1 at or above hi, 0 between, per owned particle (on the host).
+  Indices side(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::side"), p.owned);
+  auto x = p.position;
+  Kokkos::parallel_for(
+      "mpsk::Halo::classify", Policy(0, p.owned), KOKKOS_LAMBDA(int i) {
+        const double c = x(i, axis);
+        side(i) = c < lo ? -1 : (c >= hi ? 1 : 0);
+      });
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), side);
+  return std::vector<int>(h.data(), h.data() + p.owned);
+}
+
+template <class V> void packValues(const V& v, const Indices& send, int count, const Scalars& buf) {
+  const int w = V::rank == 2 ? int(v.extent(1)) : 1;
+  Kokkos::parallel_for(
+      "mpsk::Halo::packGhosts", Policy(0, count), KOKKOS_LAMBDA(int k) {
+        for (int d = 0; d < w; ++d)
+          buf(std::size_t(k) * w + d) = double(v.access(send(k), d));
+      });
+}
+
+template <class V> void unpackValues(const V& v, int at, int count, const Scalars& buf) {
+  const int w = V::rank == 2 ? int(v.extent(1)) : 1;
+  using T = typename V::non_const_value_type;
+  Kokkos::parallel_for(
+      "mpsk::Halo::unpackGhosts", Policy(0, count), KOKKOS_LAMBDA(int k) {
+        for (int d = 0; d < w; ++d)
+          v.access(at + k, d) = T(buf(std::size_t(k) * w + d));
+      });
+}
+
+} // namespace detail
+
+template <int Dim>
+SlabHalo<Dim>::SlabHalo(SlabLayout layout, int rank, int ranks)
+    : _layout(std::move(layout)), _rank(rank), _ranks(ranks),
+      _left(rank > 0 ? rank - 1 : MPI_PROC_NULL),
+      _right(rank + 1 < ranks ? rank + 1 : MPI_PROC_NULL) {}
+
+template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried& carried) {
+  p.count = p.owned; // ghosts are rebuilt after the move
+  const double lo = _layout.cuts[_rank], hi = _layout.cuts[_rank + 1];
+  const auto side = detail::slabSide(p, _layout.axis, lo, hi);
+  std::vector<int> leave, stay;
+  for (int i = 0; i < p.owned; ++i)
+    if (side[i] < 0)
+      leave.push_back(i);
+  const int to_left = int(leave.size());
+  for (int i = 0; i < p.owned; ++i)
+    if (side[i] > 0)
+      leave.push_back(i);
+  // A particle may only enter the next slab: beyond it the halo would have missed neighbours.
+  if (!leave.empty()) {
+    auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.position);
+    const double below = _rank > 0 ? _layout.cuts[_rank - 1] : lo;
+    const double above = _rank + 2 <= _ranks ? _layout.cuts[std::min(_rank + 2, _ranks)] : hi;
+    for (int i : leave) {
+      const double c = hx(i, _layout.axis);
+      if ((c < lo && (_rank == 0 || c < below)) ||
+          (c >= hi && (_rank + 1 == _ranks || c >= above))) {
+        std::ostringstream m;
+        m << "particle " << i << " of rank " << _rank << " moved to " << c << " m along axis "
+          << _layout.axis << ", beyond the neighbouring slab (" << below << " - " << above
+          << " m) in one step: the run is unstable; reduce simulation.dt";
+        throw RunError(ExitUnstable, m.str());
+      }
+    }
+  }
+  for (int i = 0; i < p.owned; ++i)
+    if (side[i] == 0)
+      stay.push_back(i);
+  const int kept = int(stay.size());
+  // Records of the leavers go first (into a buffer), then the stayers close ranks.
+  const int width = detail::record_fields<Dim> + int(carried.size());
+  const int to_right = int(leave.size()) - to_left;
+  int from_left = 0, from_right = 0;
+  detail::swapCounts(_left, _right, to_left, to_right, from_left, from_right);
+  const int sent = int(leave.size()), got = from_left + from_right;
+  Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"),
+              std::size_t(std::max({sent, got, 1})) * width);
+  std::vector<double> out(std::size_t(sent) * width), in(std::size_t(got) * width);
+  if (sent > 0) {
+    Indices list(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::list"), sent);
+    Kokkos::deep_copy(list, Kokkos::View<const int*, Kokkos::HostSpace>(leave.data(), sent));
+    detail::packRecords(p, list, sent, width, carried, buf);
+    Kokkos::deep_copy(Kokkos::View<double*, Kokkos::HostSpace>(out.data(), out.size()),
+                      Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), out.size())));
+    Indices perm(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::perm"), kept);
+    Kokkos::deep_copy(perm, Kokkos::View<const int*, Kokkos::HostSpace>(stay.data(), kept));
+    p.permute(perm);
+    for (Scalars* c : carried)
+      *c = permuted(*c, perm);
+  }
+  detail::swapWithNeighbours(_left, _right, out.data(), to_left * width,
+                             out.data() + std::size_t(to_left) * width, to_right * width, in.data(),
+                             from_left * width, in.data() + std::size_t(from_left) * width,
+                             from_right * width);
+  const int need = kept + got;
+  if (need > p.capacity()) {
+    const int cap = need + need / 8;
+    p.reserve(cap);
+    for (Scalars* c : carried)
+      growKeeping(*c, cap, kept);
+  }
+  if (got > 0) {
+    Kokkos::deep_copy(Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), in.size())),
+                      Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
+    detail::unpackRecords(p, kept, got, width, carried, buf);
+  }
+  p.count = p.owned = _owned = need;
+}
+
+template <int Dim> void SlabHalo<Dim>::buildGhosts(Particles<Dim>& p, const Carried& carried) {
+  p.count = p.owned;
+  _owned = p.owned;
+  const double lo = _layout.cuts[_rank], hi = _layout.cuts[_rank + 1];
+  const auto side = detail::slabSide(p, _layout.axis, lo + _layout.halo, hi - _layout.halo);
+  std::vector<int> send;
+  if (_rank > 0)
+    for (int i = 0; i < p.owned; ++i)
+      if (side[i] < 0)
+        send.push_back(i);
+  _send_left = int(send.size());
+  if (_rank + 1 < _ranks)
+    for (int i = 0; i < p.owned; ++i)
+      if (side[i] > 0)
+        send.push_back(i);
+  _send_right = int(send.size()) - _send_left;
+  const int got =
+      detail::tradeRecords(p, carried, send, _send_left, _left, _right, p.owned, &_ghosts_left);
+  _ghosts_right = got - _ghosts_left;
+  p.count = p.owned + got;
+  if (int(_send.extent(0)) < int(send.size()))
+    _send = Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::send"),
+                    send.size() + send.size() / 8 + 1);
+  Kokkos::deep_copy(Kokkos::subview(_send, Kokkos::make_pair(std::size_t(0), send.size())),
+                    Kokkos::View<const int*, Kokkos::HostSpace>(send.data(), send.size()));
+}
+
+template <int Dim> template <class V> void SlabHalo<Dim>::exchange(const V& v) const {
+  const int w = V::rank == 2 ? int(v.extent(1)) : 1;
+  const int sent = _send_left + _send_right, got = ghosts();
+  const std::size_t need = std::size_t(std::max({sent, got, 1})) * w;
+  if (_buffer.extent(0) < need)
+    _buffer = Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::buffer"),
+                      need + need / 8);
+  detail::packValues(v, _send, sent, _buffer);
+  std::vector<double> out(std::size_t(sent) * w), in(std::size_t(got) * w);
+  Kokkos::deep_copy(Kokkos::View<double*, Kokkos::HostSpace>(out.data(), out.size()),
+                    Kokkos::subview(_buffer, Kokkos::make_pair(std::size_t(0), out.size())));
+  detail::swapWithNeighbours(_left, _right, out.data(), _send_left * w,
+                             out.data() + std::size_t(_send_left) * w, _send_right * w, in.data(),
+                             _ghosts_left * w, in.data() + std::size_t(_ghosts_left) * w,
+                             _ghosts_right * w);
+  Kokkos::deep_copy(Kokkos::subview(_buffer, Kokkos::make_pair(std::size_t(0), in.size())),
+                    Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
+  detail::unpackValues(v, _owned, got, _buffer);
+}
+
+template <int Dim> void SlabHalo<Dim>::refresh(const Indices& v) const {
+  exchange(v);
+}
+template <int Dim> void SlabHalo<Dim>::refresh(const Scalars& v) const {
+  exchange(v);
+}
+template <int Dim> void SlabHalo<Dim>::refresh(const Vectors<Dim>& v) const {
+  exchange(v);
+}
+
+template <int Dim> void SlabHalo<Dim>::refreshHost(std::vector<double>& v) const {
+  const int sent = _send_left + _send_right, got = ghosts();
+  auto send = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _send);
+  std::vector<double> out(sent), in(got);
+  for (int k = 0; k < sent; ++k)
+    out[k] = v[send(k)];
+  detail::swapWithNeighbours(_left, _right, out.data(), _send_left, out.data() + _send_left,
+                             _send_right, in.data(), _ghosts_left, in.data() + _ghosts_left,
+                             _ghosts_right);
+  std::copy(in.begin(), in.end(), v.begin() + _owned);
+}
+
+template <int Dim> long SlabHalo<Dim>::sum(long v) const {
+  long all = 0;
+  MPI_Allreduce(&v, &all, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  return all;
+}
+template <int Dim> double SlabHalo<Dim>::sum(double v) const {
+  double all = 0;
+  MPI_Allreduce(&v, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return all;
+}
+
+template <int Dim> double SlabHalo<Dim>::min(double v) const {
+  double all = 0;
+  MPI_Allreduce(&v, &all, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  return all;
+}
+
+template <int Dim>
+FrameData SlabHalo<Dim>::gather(const FrameData& local, const Indices& ids) const {
+  const int n = int(local.count());
+  std::vector<int> counts(_ranks), offsets(_ranks + 1, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  for (int r = 0; r < _ranks; ++r)
+    offsets[r + 1] = offsets[r] + counts[r];
+  const int total = offsets[_ranks];
+  auto gatherDoubles = [&](const std::vector<double>& mine, int width) {
+    std::vector<int> c(_ranks), o(_ranks);
+    for (int r = 0; r < _ranks; ++r) {
+      c[r] = counts[r] * width;
+      o[r] = offsets[r] * width;
+    }
+    std::vector<double> all(_rank == 0 ? std::size_t(total) * width : 0);
+    MPI_Gatherv(mine.data(), n * width, MPI_DOUBLE, all.data(), c.data(), o.data(), MPI_DOUBLE, 0,
+                MPI_COMM_WORLD);
+    return all;
+  };
+  const std::vector<double> id = gatherDoubles(hostCopy(ids, n), 1);
+  const std::vector<double> type =
+      gatherDoubles(std::vector<double>(local.type.begin(), local.type.end()), 1);
+  auto pos = gatherDoubles(local.position, Dim), vel = gatherDoubles(local.velocity, Dim);
+  auto pre = gatherDoubles(local.pressure, 1), nd = gatherDoubles(local.number_density, 1);
+  std::vector<std::vector<double>> extras;
+  for (const auto& e : local.extras)
+    extras.push_back(gatherDoubles(e.values, 1));
+  FrameData f;
+  f.dim = local.dim;
+  f.step = local.step;
+  f.time = local.time;
+  f.l0 = local.l0;
+  if (_rank != 0)
+    return f;
+  // Seed order: frames of any rank count line up particle by particle.
+  std::vector<int> order(total);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return id[a] < id[b]; });
+  f.position.resize(std::size_t(total) * Dim);
+  f.velocity.resize(std::size_t(total) * Dim);
+  f.pressure.resize(total);
+  f.number_density.resize(total);
+  f.type.resize(total);
+  for (int k = 0; k < total; ++k) {
+    const int s = order[k];
+    for (int d = 0; d < Dim; ++d) {
+      f.position[std::size_t(k) * Dim + d] = pos[std::size_t(s) * Dim + d];
+      f.velocity[std::size_t(k) * Dim + d] = vel[std::size_t(s) * Dim + d];
+    }
+    f.pressure[k] = pre[s];
+    f.number_density[k] = nd[s];
+    f.type[k] = int(type[s]);
+  }
+  for (std::size_t e = 0; e < extras.size(); ++e) {
+    FrameData::Extra x{local.extras[e].name, std::vector<double>(total)};
+    for (int k = 0; k < total; ++k)
+      x.values[k] = extras[e][order[k]];
+    f.extras.push_back(std::move(x));
+  }
+  return f;
+}
+
+template class SlabHalo<2>;
+template class SlabHalo<3>;
+
+} // namespace mpsk

@@ -1,0 +1,117 @@
+// The domain decomposition (MPI builds): the same deck on 1, 2, 3 and 4 ranks gives the same
+// frames within the pressure solver's tolerance (frames are gathered in seed order, so particle
+// k of one run is particle k of the other).
+#include "run_mpsk.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mpsk::test {
+namespace {
+
+// `mpsk ARGS` on `ranks` MPI ranks of this machine, one OpenMP thread each.
+RunResult runOnRanks(int ranks, const std::string& args, const fs::path& dir) {
+  // This test process is an MPI singleton itself: its OpenMPI variables must not reach mpirun.
+  const std::string clean =
+      "for v in $(env | grep -o '^\\(OMPI\\|PMIX\\)[A-Za-z0-9_]*'); do unset $v; done; ";
+  const std::string mpirun = clean + "OMP_NUM_THREADS=1 \"" + MPSK_MPIEXEC +
+                             "\" --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) +
+                             " ";
+  RunResult r;
+  r.directory = dir;
+  r.log = dir / ("log_" + std::to_string(ranks) + "ranks.txt");
+  const std::string cmd = mpirun + "\"" + binary() + "\" " + args +
+                          " --set output.progress_interval=0 > \"" + r.log.string() + "\" 2>&1";
+  const int status = std::system(cmd.c_str());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.frames = framesIn(dir);
+  return r;
+}
+
+struct Difference {
+  double pressure = 0.0; // largest |dp| over the largest |p|
+  double position = 0.0; // largest |dx| in l0
+};
+
+Difference compare(const FrameData& a, const FrameData& b) {
+  EXPECT_EQ(a.count(), b.count());
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(a.type, b.type);
+  Difference d;
+  double p_max = 0.0;
+  for (std::size_t i = 0; i < std::min(a.count(), b.count()); ++i) {
+    p_max = std::max(p_max, std::abs(a.pressure[i]));
+    d.pressure = std::max(d.pressure, std::abs(a.pressure[i] - b.pressure[i]));
+    for (int k = 0; k < a.dim; ++k)
+      d.position =
+          std::max(d.position, std::abs(a.position[i * a.dim + k] - b.position[i * a.dim + k]));
+  }
+  d.pressure /= p_max;
+  d.position /= a.l0;
+  return d;
+}
+
+// Runs `deck` on each rank count and holds every later run's last frame against the first's.
+void expectSameOnRanks(const std::string& name, const std::string& deck, const std::string& extra,
+                       const std::vector<int>& ranks, double pressure_tolerance,
+                       double position_tolerance) {
+  const std::string args = "run \"" + sourcePath(deck) +
+                           "\" --set pressure.solver=\"hypre-amg\" "
+                           "--set simulation.reorder_interval=0 " +
+                           extra;
+  std::vector<RunResult> runs;
+  for (int n : ranks) {
+    const fs::path dir = workDir(name + "_" + std::to_string(n) + "ranks");
+    runs.push_back(runOnRanks(n, args + " -o \"" + dir.string() + "\"", dir));
+    ASSERT_EQ(runs.back().exit_code, 0) << logOf(runs.back());
+    ASSERT_FALSE(runs.back().frames.empty());
+  }
+  const FrameData reference = readFrameHdf5(runs.front().frames.back().string());
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    ASSERT_EQ(runs[k].frames.size(), runs.front().frames.size());
+    const Difference d = compare(reference, readFrameHdf5(runs[k].frames.back().string()));
+    std::printf("%s on %d ranks against %d: pressure %.3g of max, positions %.3g l0\n",
+                name.c_str(), ranks[k], ranks.front(), d.pressure, d.position);
+    EXPECT_LT(d.pressure, pressure_tolerance) << ranks[k] << " ranks";
+    EXPECT_LT(d.position, position_tolerance) << ranks[k] << " ranks";
+  }
+}
+
+// Hydrostatic tank, 100 steps: measured 3.6e-9 (2 ranks) and 3.7e-9 (4 ranks) of the largest
+// pressure, positions within 1.1e-9 l0 (the solver's tolerance is 1e-8).
+TEST(Decomposition, HydrostaticTankIsTheSameOn1To4Ranks) {
+  expectSameOnRanks("hydrostatic", "inputs/hydrostatic_2d.toml", "--set simulation.end_time=0.1",
+                    {1, 2, 4}, 1e-6, 1e-6);
+}
+
+// Dam break to 0.1 s (157 steps; the front crosses the slab cuts, particles migrate): measured
+// 1.8e-8 of the largest pressure, positions within 9.5e-9 l0 on 3 ranks. The solver's 1e-8
+// differences grow with the flow later: 5.0e-5 (3 ranks) and 4.2e-4 (4 ranks) at 0.2 s.
+TEST(Decomposition, DamBreakMigratesAndStaysTheSame) {
+  expectSameOnRanks("dam_break", "inputs/dam_break_2d.toml", "--set simulation.end_time=0.1",
+                    {1, 3}, 1e-5, 1e-5);
+}
+
+// The coarse drop impact (3D, 97k particles: Kondo's source and its history carried across
+// ranks, Iribe's gradient, surface tension, air drag, the crater probe's minimum over ranks), 10
+// steps on 2 ranks: measured 2.1e-8 of the largest pressure, positions within 3.6e-11 l0.
+TEST(Decomposition, DropImpactSceneIsTheSameOn2Ranks) {
+  expectSameOnRanks("drop", "inputs/droplet_impact_coarse.toml",
+                    "--set simulation.end_time=0.0005 --set output.interval=0.00025", {1, 2}, 1e-6,
+                    1e-6);
+}
+
+// Mpsk's own CG runs on one rank: a decomposed run says so before any work.
+TEST(Decomposition, CgSolverIsRefusedOnSeveralRanks) {
+  const fs::path dir = workDir("refuse_cg");
+  const RunResult r = runOnRanks(
+      2, "run \"" + sourcePath("inputs/hydrostatic_2d.toml") + "\" -o \"" + dir.string() + "\"",
+      dir);
+  EXPECT_EQ(r.exit_code, 2) << logOf(r);
+  EXPECT_NE(logOf(r).find("pressure.solver"), std::string::npos) << logOf(r);
+  EXPECT_TRUE(r.frames.empty());
+}
+
+} // namespace
+} // namespace mpsk::test
