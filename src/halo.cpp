@@ -186,12 +186,10 @@ int tradeRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
                      to_right * width, in.data(), from_left * width,
                      in.data() + std::size_t(from_left) * width, from_right * width);
   const int need = at + got;
-  if (need > p.capacity()) {
-    const int cap = need + need / 8;
-    p.reserve(cap);
-    for (Scalars* c : carried)
-      growKeeping(*c, cap, p.count);
-  }
+  if (need > p.capacity())
+    p.reserve(need + need / 8);
+  for (Scalars* c : carried) // a model's arrays may be shorter than the particles' capacity
+    growKeeping(*c, p.capacity(), at);
   if (got > 0) {
     Kokkos::deep_copy(Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), in.size())),
                       Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
@@ -302,12 +300,10 @@ template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried&
                              from_left * width, in.data() + std::size_t(from_left) * width,
                              from_right * width);
   const int need = kept + got;
-  if (need > p.capacity()) {
-    const int cap = need + need / 8;
-    p.reserve(cap);
-    for (Scalars* c : carried)
-      growKeeping(*c, cap, kept);
-  }
+  if (need > p.capacity())
+    p.reserve(need + need / 8);
+  for (Scalars* c : carried) // a model's arrays may be shorter than the particles' capacity
+    growKeeping(*c, p.capacity(), kept);
   if (got > 0) {
     Kokkos::deep_copy(Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), in.size())),
                       Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
@@ -403,64 +399,53 @@ template <int Dim> double SlabHalo<Dim>::min(double v) const {
 }
 
 template <int Dim>
-FrameData SlabHalo<Dim>::gather(const FrameData& local, const Indices& ids) const {
-  const int n = int(local.count());
-  std::vector<int> counts(_ranks), offsets(_ranks + 1, 0);
+std::vector<double> SlabHalo<Dim>::gatherInSeedOrder(const std::vector<double>& local, int width,
+                                                     const Indices& ids) const {
+  const int n = _owned;
+  std::vector<int> counts(_ranks), starts(_ranks), values(_ranks), value_starts(_ranks);
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  for (int r = 0; r < _ranks; ++r)
-    offsets[r + 1] = offsets[r] + counts[r];
-  const int total = offsets[_ranks];
-  auto gatherDoubles = [&](const std::vector<double>& mine, int width) {
-    std::vector<int> c(_ranks), o(_ranks);
-    for (int r = 0; r < _ranks; ++r) {
-      c[r] = counts[r] * width;
-      o[r] = offsets[r] * width;
-    }
-    std::vector<double> all(_rank == 0 ? std::size_t(total) * width : 0);
-    MPI_Gatherv(mine.data(), n * width, MPI_DOUBLE, all.data(), c.data(), o.data(), MPI_DOUBLE, 0,
-                MPI_COMM_WORLD);
-    return all;
-  };
-  const std::vector<double> id = gatherDoubles(hostCopy(ids, n), 1);
-  const std::vector<double> type =
-      gatherDoubles(std::vector<double>(local.type.begin(), local.type.end()), 1);
-  auto pos = gatherDoubles(local.position, Dim), vel = gatherDoubles(local.velocity, Dim);
-  auto pre = gatherDoubles(local.pressure, 1), nd = gatherDoubles(local.number_density, 1);
-  std::vector<std::vector<double>> extras;
-  for (const auto& e : local.extras)
-    extras.push_back(gatherDoubles(e.values, 1));
+  int total = 0;
+  for (int r = 0; r < _ranks; ++r) {
+    starts[r] = total;
+    values[r] = counts[r] * width;
+    value_starts[r] = total * width;
+    total += counts[r];
+  }
+  std::vector<double> id(_rank == 0 ? total : 0), all(_rank == 0 ? std::size_t(total) * width : 0);
+  const std::vector<double> mine = hostCopy(ids, n);
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, id.data(), counts.data(), starts.data(), MPI_DOUBLE, 0,
+              MPI_COMM_WORLD);
+  MPI_Gatherv(local.data(), n * width, MPI_DOUBLE, all.data(), values.data(), value_starts.data(),
+              MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  if (_rank != 0)
+    return {};
+  // Sorted by seed index (particles removed on leaving the domain leave gaps).
+  std::vector<int> order(total);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return id[a] < id[b]; });
+  std::vector<double> ordered(all.size());
+  for (int k = 0; k < total; ++k)
+    for (int d = 0; d < width; ++d)
+      ordered[std::size_t(k) * width + d] = all[std::size_t(order[k]) * width + d];
+  return ordered;
+}
+
+template <int Dim>
+FrameData SlabHalo<Dim>::gather(const FrameData& local, const Indices& ids) const {
   FrameData f;
   f.dim = local.dim;
   f.step = local.step;
   f.time = local.time;
   f.l0 = local.l0;
-  if (_rank != 0)
-    return f;
-  // Seed order: frames of any rank count line up particle by particle.
-  std::vector<int> order(total);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return id[a] < id[b]; });
-  f.position.resize(std::size_t(total) * Dim);
-  f.velocity.resize(std::size_t(total) * Dim);
-  f.pressure.resize(total);
-  f.number_density.resize(total);
-  f.type.resize(total);
-  for (int k = 0; k < total; ++k) {
-    const int s = order[k];
-    for (int d = 0; d < Dim; ++d) {
-      f.position[std::size_t(k) * Dim + d] = pos[std::size_t(s) * Dim + d];
-      f.velocity[std::size_t(k) * Dim + d] = vel[std::size_t(s) * Dim + d];
-    }
-    f.pressure[k] = pre[s];
-    f.number_density[k] = nd[s];
-    f.type[k] = int(type[s]);
-  }
-  for (std::size_t e = 0; e < extras.size(); ++e) {
-    FrameData::Extra x{local.extras[e].name, std::vector<double>(total)};
-    for (int k = 0; k < total; ++k)
-      x.values[k] = extras[e][order[k]];
-    f.extras.push_back(std::move(x));
-  }
+  f.position = gatherInSeedOrder(local.position, Dim, ids);
+  f.velocity = gatherInSeedOrder(local.velocity, Dim, ids);
+  f.pressure = gatherInSeedOrder(local.pressure, 1, ids);
+  f.number_density = gatherInSeedOrder(local.number_density, 1, ids);
+  const auto type =
+      gatherInSeedOrder(std::vector<double>(local.type.begin(), local.type.end()), 1, ids);
+  f.type.assign(type.begin(), type.end());
+  for (const auto& e : local.extras)
+    f.extras.push_back({e.name, gatherInSeedOrder(e.values, 1, ids)});
   return f;
 }
 

@@ -322,8 +322,10 @@ int main(int argc, char* argv[]) {
         std::fprintf(stderr, "mpsk: error: %s\n", e.what());
       code = ExitDeck;
     } catch (const RunError& e) {
-      std::fprintf(stderr, "mpsk: error: %s%s\n", rankPrefix().c_str(), e.what());
       code = e.code();
+      if (code != ExitInterrupted || Runtime::rank() == 0) // every rank stops on a signal
+        std::fprintf(stderr, "mpsk: error: %s%s\n",
+                     code == ExitInterrupted ? "" : rankPrefix().c_str(), e.what());
       if (code != ExitInterrupted) // the other ranks wait for this one in their next exchange
         Runtime::abort(code);
     } catch (const OutputError& e) {

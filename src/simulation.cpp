@@ -605,7 +605,7 @@ template <int Dim> CraterSample Simulation<Dim>::sampleCrater() const {
 }
 
 template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
-  const int n = _p.count;
+  const int n = _p.owned;
   c.dim = Dim;
   c.deck_text = _deck.text;
   c.deck_source = _deck.source;
@@ -631,10 +631,48 @@ template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
   c.scalars["solver_failures"] = _solver_failures;
   c.scalars["removed"] = double(_removed);
   _source->save(c, n);
+#ifdef MPSK_ENABLE_MPI
+  if (_halo) { // one checkpoint of the whole scene, in seed order (rank 0 writes it)
+    for (const auto& [key, width] : particleArrays())
+      if (c.arrays.count(key))
+        c.arrays[key] = _halo->gatherInSeedOrder(c.arrays[key], width, _p.id);
+    c.scalars["particles"] = double(globalSum(long(n)));
+  }
+#endif
 }
 
-template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& c) {
-  const int n = _p.count;
+// The per-particle arrays of a checkpoint and their widths.
+template <int Dim>
+std::vector<std::pair<std::string, int>> Simulation<Dim>::particleArrays() const {
+  std::vector<std::pair<std::string, int>> keys = {{"position", Dim}, {"velocity", Dim},
+                                                   {"pressure", 1},   {"number_density", 1},
+                                                   {"type", 1},       {"free_surface", 1}};
+  for (const auto& k : _source->particleArrays())
+    keys.push_back({k, 1});
+  return keys;
+}
+
+template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole) {
+  const int n = _p.owned;
+  Checkpoint mine;
+#ifdef MPSK_ENABLE_MPI
+  if (_halo) { // this rank's particles of the whole scene's checkpoint, by their seed indices
+    mine = whole;
+    const std::vector<double> ids = hostCopy(_p.id, n);
+    for (const auto& [key, width] : particleArrays()) {
+      if (!whole.arrays.count(key))
+        continue;
+      const std::vector<double>& all = whole.arrays.at(key);
+      std::vector<double>& part = mine.arrays[key];
+      part.resize(std::size_t(n) * width);
+      for (int i = 0; i < n; ++i)
+        for (int d = 0; d < width; ++d)
+          part[std::size_t(i) * width + d] = all[std::size_t(ids[i]) * width + d];
+    }
+    mine.scalars["particles"] = n;
+  }
+#endif
+  const Checkpoint& c = _halo ? mine : whole;
   if (c.dim != Dim || int(c.scalar("particles")) != n)
     throw OutputError("checkpoint holds " + std::to_string(int(c.scalar("particles"))) +
                       " particles in " + std::to_string(c.dim) + "D, the scene " +
@@ -652,6 +690,12 @@ template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& c) {
   _solver_failures = int(c.scalar("solver_failures"));
   _removed = long(c.scalar("removed"));
   _source->restore(c, n);
+#ifdef MPSK_ENABLE_MPI
+  if (_halo) { // ghosts of the restored state
+    _halo->buildGhosts(_p, _source->carried());
+    ensureCapacity();
+  }
+#endif
 }
 
 template <int Dim> FrameData Simulation<Dim>::frame() {
@@ -727,7 +771,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   auto csvPath = [&](const char* name) { return (fs::path(sum.directory) / name).string(); };
   const Checkpoint* restart = options.restart;
   std::optional<FrameSeries::Resume> resume;
-  if (restart) {
+  const bool writer = !_halo || Runtime::rank() == 0;
+  if (restart && writer) {
     ensureDirectory(sum.directory);
     resume = FrameSeries::Resume{restart->array("frame_times"), restart->array("frame_counts"),
                                  _deck.extra_fields};
@@ -737,7 +782,6 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     truncateCsv(csvPath("crater.csv"), 1, _step);
   }
   // On a decomposed run rank 0 writes every file (frames gathered to it) and the others none.
-  const bool writer = !_halo || Runtime::rank() == 0;
   std::optional<FrameSeries> frames;
   if (writer)
     frames.emplace(sum.directory, restart ? &*resume : nullptr);
@@ -824,14 +868,16 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   const std::string checkpoint_path = csvPath("checkpoint.h5");
   auto writeCheckpointNow = [&]() {
     auto t = _times.scope(Phase::Output);
-    if (_halo)
-      return;       // not yet written on several ranks (see the run's start)
-    steps->flush(); // the checkpoint never refers to rows that are not on disk
-    probes->flush();
-    if (crater)
-      crater->flush();
+    if (writer) {
+      steps->flush(); // the checkpoint never refers to rows that are not on disk
+      probes->flush();
+      if (crater)
+        crater->flush();
+    }
     Checkpoint c;
-    saveState(c);
+    saveState(c); // collective on a decomposed run
+    if (!writer)
+      return;
     const FrameSeries::Resume series = frames->resumeState();
     c.arrays["frame_times"] = series.times;
     c.arrays["frame_counts"] = series.counts;
@@ -854,11 +900,6 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     writeCheckpoint(checkpoint_path, c);
   };
 
-  if (_halo && writer && _deck.checkpoint_interval > 0)
-    std::fprintf(stderr,
-                 "mpsk: note: checkpoints are not written on %d ranks yet "
-                 "(output.checkpoint_interval ignored)\n",
-                 Runtime::ranks());
   if (!restart)
     writeOutput();
   // A failing step leaves its report beside the last good frame and checkpoint.
@@ -922,12 +963,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
       writeCheckpointNow();
       std::ostringstream s;
       s << "stopped by signal " << int(detail::stop_signal) << " after step " << _step
-        << " (t = " << _time << " s); ";
-      if (_halo)
-        s << "the last frame holds the state (no checkpoint on several ranks yet)";
-      else
-        s << "the last frame and " << checkpoint_path
-          << " hold the state: continue with mpsk run --restart " << checkpoint_path;
+        << " (t = " << _time << " s); the last frame and " << checkpoint_path
+        << " hold the state: continue with mpsk run --restart " << checkpoint_path;
       throw RunError(ExitInterrupted, s.str());
     }
     progress.maybePrint(r, _deck.end_time);
@@ -1010,18 +1047,40 @@ void checkDecomposable(const Deck& d) {
                     ranks + " MPI ranks use \"kondo2007\"");
 }
 
+// A run's particles as a checkpoint holds them, and the deck with the checkpoint's domain.
+ParticleSeed seedOf(const Checkpoint& c, Deck& d) {
+  ParticleSeed seed;
+  seed.dim = c.dim;
+  seed.position = c.array("position");
+  seed.velocity = c.array("velocity");
+  for (double t : c.array("type"))
+    seed.type.push_back(int(t));
+  const auto& box = c.array("domain");
+  d.domain = std::array<Vec3, 2>{Vec3{box[0], box[1], box[2]}, Vec3{box[3], box[4], box[5]}};
+  return seed;
+}
+
+// One rank's part of a decomposed run, new or restarted from a checkpoint of the whole scene
+// (written on any number of ranks).
 template <int Dim> RunSummary runDecomposed(const Deck& deck, const RunOptions& options) {
 #ifdef MPSK_ENABLE_MPI
   checkDecomposable(deck);
-  const ParticleSeed seed = buildParticles(deck);
   Deck d = deck;
-  d.domain = sceneDomain(deck, seed); // every rank bins the whole scene's domain
+  ParticleSeed seed;
+  if (options.restart) {
+    seed = seedOf(*options.restart, d);
+  } else {
+    seed = buildParticles(deck);
+    d.domain = sceneDomain(deck, seed); // every rank bins the whole scene's domain
+  }
   const SlabLayout layout =
       chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic, d.largestRadius() * d.l0);
   std::vector<int> ids;
   const ParticleSeed mine = slabSeed(seed, layout, Runtime::rank(), ids);
   Simulation<Dim> sim(
       d, mine, std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks()), ids);
+  if (options.restart)
+    sim.restoreState(*options.restart);
   RunOptions o = options;
   o.progress = options.progress && Runtime::rank() == 0;
   return sim.run(o);
@@ -1035,21 +1094,12 @@ template <int Dim> RunSummary runDecomposed(const Deck& deck, const RunOptions& 
 } // namespace detail
 
 RunSummary restartRun(const Deck& deck, const Checkpoint& c, const RunOptions& options) {
-  if (Runtime::ranks() > 1)
-    throw DeckError("--restart runs on one rank for now (checkpoints are not written on several "
-                    "ranks); started on " +
-                    std::to_string(Runtime::ranks()));
-  ParticleSeed seed;
-  seed.dim = c.dim;
-  seed.position = c.array("position");
-  seed.velocity = c.array("velocity");
-  for (double t : c.array("type"))
-    seed.type.push_back(int(t));
-  Deck d = deck;
-  const auto& box = c.array("domain");
-  d.domain = std::array<Vec3, 2>{Vec3{box[0], box[1], box[2]}, Vec3{box[3], box[4], box[5]}};
   RunOptions o = options;
   o.restart = &c;
+  if (Runtime::ranks() > 1)
+    return c.dim == 2 ? detail::runDecomposed<2>(deck, o) : detail::runDecomposed<3>(deck, o);
+  Deck d = deck;
+  const ParticleSeed seed = detail::seedOf(c, d);
   if (c.dim == 2) {
     Simulation<2> sim(d, seed);
     sim.restoreState(c);

@@ -28,8 +28,10 @@ public:
   virtual void permute(const Indices&) {}
   // Per-particle state that must travel with particles to another rank (none when stateless).
   virtual std::vector<Scalars*> carried() { return {}; }
-  // State a restarted run needs (none for a source of the current state alone).
+  // State a restarted run needs (none for a source of the current state alone), and the names of
+  // its per-particle arrays (one value per particle), which a decomposed run gathers and splits.
   virtual void save(Checkpoint&, int /*count*/) const {}
+  virtual std::vector<std::string> particleArrays() const { return {}; }
   virtual void restore(const Checkpoint&, int /*count*/) {}
 };
 
@@ -61,6 +63,7 @@ public:
     return _first ? std::vector<Scalars*>{} : std::vector<Scalars*>{&_n_k, &_n_km1};
   }
   void save(Checkpoint& c, int count) const override;
+  std::vector<std::string> particleArrays() const override { return {"kondo_n_k", "kondo_n_km1"}; }
   void restore(const Checkpoint& c, int count) override;
   const Scalars& current() const { return _n_k; }
   const Scalars& previous() const { return _n_km1; }

@@ -148,6 +148,7 @@ public:
   // Migration, re-ordering and the ghosts of a decomposed run, before the neighbour search.
   void exchangeParticles();
   CraterSample sampleCrater() const;
+  std::vector<std::pair<std::string, int>> particleArrays() const;
 
 private:
   // Ghost values from their owners (no-ops on one rank), and sums and extrema over the ranks.

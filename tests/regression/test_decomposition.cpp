@@ -15,9 +15,10 @@ RunResult runOnRanks(int ranks, const std::string& args, const fs::path& dir) {
   // This test process is an MPI singleton itself: its OpenMPI variables must not reach mpirun.
   const std::string clean =
       "for v in $(env | grep -o '^\\(OMPI\\|PMIX\\)[A-Za-z0-9_]*'); do unset $v; done; ";
-  const std::string mpirun = clean + "OMP_NUM_THREADS=1 \"" + MPSK_MPIEXEC +
-                             "\" --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) +
-                             " ";
+  const std::string mpirun =
+      clean + "OMP_NUM_THREADS=1 \"" + MPSK_MPIEXEC +
+      "\" --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np " +
+      std::to_string(ranks) + " ";
   RunResult r;
   r.directory = dir;
   r.log = dir / ("log_" + std::to_string(ranks) + "ranks.txt");
@@ -85,7 +86,7 @@ TEST(Decomposition, HydrostaticTankIsTheSameOn1To4Ranks) {
                     {1, 2, 4}, 1e-6, 1e-6);
 }
 
-// Dam break to 0.1 s (157 steps; the front crosses the slab cuts, particles migrate): measured
+// Dam break to 0.1 s (122 steps; the front crosses the slab cuts, particles migrate): measured
 // 1.8e-8 of the largest pressure, positions within 9.5e-9 l0 on 3 ranks. The solver's 1e-8
 // differences grow with the flow later: 5.0e-5 (3 ranks) and 4.2e-4 (4 ranks) at 0.2 s.
 TEST(Decomposition, DamBreakMigratesAndStaysTheSame) {
@@ -100,6 +101,39 @@ TEST(Decomposition, DropImpactSceneIsTheSameOn2Ranks) {
   expectSameOnRanks("drop", "inputs/droplet_impact_coarse.toml",
                     "--set simulation.end_time=0.0005 --set output.interval=0.00025", {1, 2}, 1e-6,
                     1e-6);
+}
+
+// A checkpoint holds the whole scene in seed order, whatever the ranks that wrote it: 51 steps on
+// 2 ranks, continued on 3 to 0.1 s, against one rank's uninterrupted run (measured 2.1e-8 of the
+// largest pressure, positions within 1.3e-8 l0).
+TEST(Decomposition, CheckpointOf2RanksContinuesOn3) {
+  const std::string common = " --set pressure.solver=\"hypre-amg\" "
+                             "--set simulation.reorder_interval=0";
+  const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
+  const fs::path whole = workDir("checkpoint_whole"), part = workDir("checkpoint_part");
+  const RunResult one = runOnRanks(1,
+                                   "run " + deck + " -o \"" + whole.string() + "\"" + common +
+                                       " --set simulation.end_time=0.1",
+                                   whole);
+  ASSERT_EQ(one.exit_code, 0) << logOf(one);
+  const RunResult first = runOnRanks(2,
+                                     "run " + deck + " -o \"" + part.string() + "\"" + common +
+                                         " --set simulation.end_time=0.05",
+                                     part);
+  ASSERT_EQ(first.exit_code, 0) << logOf(first);
+  const RunResult rest = runOnRanks(3,
+                                    "run --restart \"" + (part / "checkpoint.h5").string() +
+                                        "\" --set simulation.end_time=0.1",
+                                    part);
+  ASSERT_EQ(rest.exit_code, 0) << logOf(rest);
+  ASSERT_EQ(rest.frames.size(), one.frames.size());
+  const Difference d = compare(readFrameHdf5(one.frames.back().string()),
+                               readFrameHdf5(rest.frames.back().string()));
+  std::printf("restart on 3 ranks of a 2-rank checkpoint: pressure %.3g of max, positions %.3g "
+              "l0\n",
+              d.pressure, d.position);
+  EXPECT_LT(d.pressure, 1e-5);
+  EXPECT_LT(d.position, 1e-5);
 }
 
 // Mpsk's own CG runs on one rank: a decomposed run says so before any work.
