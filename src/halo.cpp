@@ -26,6 +26,8 @@ SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec
   if (s.axis < 0)
     throw DeckError("simulation.periodic: every axis is periodic; a domain decomposition over " +
                     std::to_string(ranks) + " ranks needs one that is not");
+  s.lo = domain[0][s.axis];
+  s.hi = domain[1][s.axis];
   const std::size_t n = seed.count();
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -214,6 +216,41 @@ std::vector<int> slabSide(const Particles<Dim>& p, int axis, double lo, double h
   return std::vector<int>(h.data(), h.data() + p.owned);
 }
 
+// The rank whose slab holds each owned particle (on the host).
+template <int Dim> std::vector<int> slabOf(const Particles<Dim>& p, const SlabLayout& s) {
+  Kokkos::View<double*, MemSpace> cuts("mpsk::Halo::cuts", s.cuts.size());
+  Kokkos::deep_copy(cuts,
+                    Kokkos::View<const double*, Kokkos::HostSpace>(s.cuts.data(), s.cuts.size()));
+  const int ranks = int(s.cuts.size()) - 1, axis = s.axis;
+  Indices dest(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::dest"), p.owned);
+  auto x = p.position;
+  Kokkos::parallel_for(
+      "mpsk::Halo::slabOf", Policy(0, p.owned), KOKKOS_LAMBDA(int i) {
+        const double c = x(i, axis);
+        int r = 0;
+        while (r + 1 < ranks && c >= cuts(r + 1))
+          ++r;
+        dest(i) = r;
+      });
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dest);
+  return std::vector<int>(h.data(), h.data() + p.owned);
+}
+
+template <int Dim>
+std::vector<long> histogram(const Particles<Dim>& p, int axis, double lo, double hi, int bins) {
+  Kokkos::View<long*, MemSpace> counts("mpsk::Halo::histogram", bins);
+  auto x = p.position;
+  const double scale = bins / (hi - lo);
+  Kokkos::parallel_for(
+      "mpsk::Halo::histogram", Policy(0, p.owned), KOKKOS_LAMBDA(int i) {
+        int b = int((x(i, axis) - lo) * scale);
+        b = b < 0 ? 0 : (b >= bins ? bins - 1 : b);
+        Kokkos::atomic_increment(&counts(b));
+      });
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), counts);
+  return std::vector<long>(h.data(), h.data() + bins);
+}
+
 template <class V> void packValues(const V& v, const Indices& send, int count, const Scalars& buf) {
   const int w = V::rank == 2 ? int(v.extent(1)) : 1;
   Kokkos::parallel_for(
@@ -243,46 +280,42 @@ SlabHalo<Dim>::SlabHalo(SlabLayout layout, int rank, int ranks)
 
 template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried& carried) {
   p.count = p.owned; // ghosts are rebuilt after the move
-  const double lo = _layout.cuts[_rank], hi = _layout.cuts[_rank + 1];
-  const auto side = detail::slabSide(p, _layout.axis, lo, hi);
-  std::vector<int> leave, stay;
+  const std::vector<int> dest = detail::slabOf(p, _layout);
+  // Leavers grouped by the rank they entered (usually a neighbour; any after a re-cut).
+  std::vector<int> leave, stay, to(_ranks, 0);
   for (int i = 0; i < p.owned; ++i)
-    if (side[i] < 0)
-      leave.push_back(i);
-  const int to_left = int(leave.size());
-  for (int i = 0; i < p.owned; ++i)
-    if (side[i] > 0)
-      leave.push_back(i);
-  // A particle may only enter the next slab: beyond it the halo would have missed neighbours.
-  if (!leave.empty()) {
-    auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.position);
-    const double below = _rank > 0 ? _layout.cuts[_rank - 1] : lo;
-    const double above = _rank + 2 <= _ranks ? _layout.cuts[std::min(_rank + 2, _ranks)] : hi;
-    for (int i : leave) {
-      const double c = hx(i, _layout.axis);
-      if ((c < lo && (_rank == 0 || c < below)) ||
-          (c >= hi && (_rank + 1 == _ranks || c >= above))) {
-        std::ostringstream m;
-        m << "particle " << i << " of rank " << _rank << " moved to " << c << " m along axis "
-          << _layout.axis << ", beyond the neighbouring slab (" << below << " - " << above
-          << " m) in one step: the run is unstable; reduce simulation.dt";
-        throw RunError(ExitUnstable, m.str());
-      }
-    }
-  }
-  for (int i = 0; i < p.owned; ++i)
-    if (side[i] == 0)
+    if (dest[i] == _rank)
       stay.push_back(i);
-  const int kept = int(stay.size());
-  // Records of the leavers go first (into a buffer), then the stayers close ranks.
+    else
+      ++to[dest[i]];
+  std::vector<int> start(_ranks + 1, 0);
+  for (int r = 0; r < _ranks; ++r)
+    start[r + 1] = start[r] + to[r];
+  leave.resize(start[_ranks]);
+  {
+    std::vector<int> cursor(start.begin(), start.end() - 1);
+    for (int i = 0; i < p.owned; ++i)
+      if (dest[i] != _rank)
+        leave[cursor[dest[i]]++] = i;
+  }
+  std::vector<int> from(_ranks, 0);
+  MPI_Alltoall(to.data(), 1, MPI_INT, from.data(), 1, MPI_INT, MPI_COMM_WORLD);
   const int width = detail::record_fields<Dim> + int(carried.size());
-  const int to_right = int(leave.size()) - to_left;
-  int from_left = 0, from_right = 0;
-  detail::swapCounts(_left, _right, to_left, to_right, from_left, from_right);
-  const int sent = int(leave.size()), got = from_left + from_right;
+  const int kept = int(stay.size()), sent = int(leave.size());
+  int got = 0;
+  std::vector<int> send_counts(_ranks), send_starts(_ranks), recv_counts(_ranks),
+      recv_starts(_ranks);
+  for (int r = 0; r < _ranks; ++r) {
+    send_counts[r] = to[r] * width;
+    send_starts[r] = start[r] * width;
+    recv_counts[r] = from[r] * width;
+    recv_starts[r] = got * width;
+    got += from[r];
+  }
   Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"),
               std::size_t(std::max({sent, got, 1})) * width);
   std::vector<double> out(std::size_t(sent) * width), in(std::size_t(got) * width);
+  // Records of the leavers go first (into a buffer), then the stayers close ranks.
   if (sent > 0) {
     Indices list(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::list"), sent);
     Kokkos::deep_copy(list, Kokkos::View<const int*, Kokkos::HostSpace>(leave.data(), sent));
@@ -295,10 +328,8 @@ template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried&
     for (Scalars* c : carried)
       *c = permuted(*c, perm);
   }
-  detail::swapWithNeighbours(_left, _right, out.data(), to_left * width,
-                             out.data() + std::size_t(to_left) * width, to_right * width, in.data(),
-                             from_left * width, in.data() + std::size_t(from_left) * width,
-                             from_right * width);
+  MPI_Alltoallv(out.data(), send_counts.data(), send_starts.data(), MPI_DOUBLE, in.data(),
+                recv_counts.data(), recv_starts.data(), MPI_DOUBLE, MPI_COMM_WORLD);
   const int need = kept + got;
   if (need > p.capacity())
     p.reserve(need + need / 8);
@@ -310,6 +341,40 @@ template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried&
     detail::unpackRecords(p, kept, got, width, carried, buf);
   }
   p.count = p.owned = _owned = need;
+}
+
+template <int Dim> bool SlabHalo<Dim>::rebalance(Particles<Dim>& p, const Carried& carried) {
+  p.count = p.owned;
+  const long mine = p.owned;
+  long most = 0, total = 0;
+  MPI_Allreduce(&mine, &most, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  if (total == 0 || double(most) * _ranks <= (1.0 + _layout.tolerance) * double(total))
+    return false;
+  // A histogram of the axis coordinates over every rank, in bins a quarter of the halo wide.
+  const double lo = _layout.lo, hi = _layout.hi;
+  const int bins = std::max(1, int(std::ceil(4.0 * (hi - lo) / _layout.halo)));
+  const std::vector<long> local = detail::histogram(p, _layout.axis, lo, hi, bins);
+  std::vector<long> counts(bins);
+  MPI_Allreduce(local.data(), counts.data(), bins, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  std::vector<double> cuts(_ranks + 1);
+  cuts[0] = _layout.cuts[0];
+  cuts[_ranks] = _layout.cuts[_ranks];
+  long below = 0;
+  int r = 1;
+  for (int b = 0; b < bins && r < _ranks; ++b) {
+    below += counts[b];
+    while (r < _ranks && below * _ranks >= long(r) * total)
+      cuts[r++] = lo + (hi - lo) * (b + 1) / bins;
+  }
+  for (; r < _ranks; ++r)
+    cuts[r] = hi;
+  for (int k = 1; k + 1 < _ranks; ++k)
+    if (!(cuts[k + 1] - cuts[k] >= _layout.halo))
+      return false; // a slab thinner than the halo: keep the old cuts
+  _layout.cuts = cuts;
+  migrate(p, carried);
+  return true;
 }
 
 template <int Dim> void SlabHalo<Dim>::buildGhosts(Particles<Dim>& p, const Carried& carried) {

@@ -248,6 +248,9 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart)
     std::printf("mpsk: %ld fluid particles left the domain and were removed (timeseries.csv: "
                 "removed_particles)\n",
                 s.removed);
+  if (s.rebalances > 0)
+    std::printf("mpsk: slabs re-cut %d times to balance the %d ranks\n", s.rebalances,
+                Runtime::ranks());
   if (s.solver_failures > 0)
     std::printf("mpsk: warning: %d pressure solves did not converge (pressure.on_failure = warn)\n",
                 s.solver_failures);

@@ -205,11 +205,16 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
   _p.count = _p.owned;
   if (_p.periodic.any())
     wrapPeriodic();
-  _halo->migrate(_p, _source->carried());
+  // The slabs are re-cut at the locality sorts' cadence when the ranks' shares drifted apart.
+  const bool sort_now =
+      _deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0;
+  if (sort_now && _halo->rebalance(_p, _source->carried()))
+    ++_rebalances;
+  else
+    _halo->migrate(_p, _source->carried());
   if (_deck.remove_escaped)
     removeEscaped();
-  if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0 &&
-      _search.build(_p.position, _p.count) < 0) {
+  if (sort_now && _search.build(_p.position, _p.count) < 0) {
     const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
     _p.permute(perm);
     _source->permute(perm);
@@ -981,6 +986,7 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   sum.frames = frames ? frames->frames() : 0;
   sum.solver_failures = _solver_failures;
   sum.removed = _removed;
+  sum.rebalances = _rebalances;
   sum.phases = _times;
   return sum;
 }

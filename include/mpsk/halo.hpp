@@ -32,7 +32,10 @@ public:
 struct SlabLayout {
   int axis = 0;
   std::vector<double> cuts;
-  double halo = 0.0; // ghost width: the neighbour cutoff
+  double halo = 0.0;      // ghost width: the neighbour cutoff
+  double lo = 0.0;        // the domain along the axis
+  double hi = 0.0;        //
+  double tolerance = 0.1; // re-cut when the fullest rank holds this much more than the mean
 };
 
 // Cuts the longest axis that is not periodic so that every rank holds about as many particles of
@@ -49,9 +52,11 @@ public:
 
   // Per-particle state of an enabled model that travels with its particles (unallocated: none).
   using Carried = std::vector<Scalars*>;
-  // Drops the ghosts and hands owned particles that left the slab to the neighbour they entered;
-  // throws RunError when one crossed more than a neighbour's slab in a step.
+  // Drops the ghosts and hands owned particles that left the slab to the rank they entered.
   void migrate(Particles<Dim>& p, const Carried& carried);
+  // Re-cuts the slabs so that every rank holds about as many particles, when the fullest rank
+  // holds more than `tolerance` above the mean, and migrates; returns whether it did.
+  bool rebalance(Particles<Dim>& p, const Carried& carried);
   // Appends the neighbours' particles within the halo of this slab's faces as ghosts.
   void buildGhosts(Particles<Dim>& p, const Carried& carried);
 

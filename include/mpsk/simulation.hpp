@@ -48,6 +48,7 @@ struct RunSummary {
   int frames = 0;
   int solver_failures = 0; // non-converged solves accepted under on_failure = "warn"
   long removed = 0;        // fluid particles removed on leaving the domain
+  int rebalances = 0;      // re-cuts of the slabs of a decomposed run
   std::optional<double> max_crater_depth, max_crater_time;
   std::string directory;
   PhaseTimes phases; // wall time per phase over the whole run
@@ -179,6 +180,7 @@ private:
   double _speed_limit = 0.0;
   int _solver_failures = 0;
   long _removed = 0, _removed_this_step = 0;
+  int _rebalances = 0;
   PhaseTimes _times;
 };
 

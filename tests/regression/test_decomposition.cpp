@@ -103,6 +103,32 @@ TEST(Decomposition, DropImpactSceneIsTheSameOn2Ranks) {
                     1e-6);
 }
 
+// The slabs follow the flow: checked every 10 steps (the locality sorts' cadence), re-cut when a
+// rank holds 10 % more than the mean; the frames still match one rank's.
+TEST(Decomposition, DamBreakSlabsAreReCutAndStayTheSame) {
+  const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
+  const std::string common = " --set pressure.solver=\"hypre-amg\" --set simulation.end_time=0.1";
+  const fs::path one_dir = workDir("recut_1rank"), three_dir = workDir("recut_3ranks");
+  const RunResult one = runOnRanks(1,
+                                   "run " + deck + " -o \"" + one_dir.string() + "\"" + common +
+                                       " --set simulation.reorder_interval=0",
+                                   one_dir);
+  const RunResult three = runOnRanks(3,
+                                     "run " + deck + " -o \"" + three_dir.string() + "\"" + common +
+                                         " --set simulation.reorder_interval=10",
+                                     three_dir);
+  ASSERT_EQ(one.exit_code, 0) << logOf(one);
+  ASSERT_EQ(three.exit_code, 0) << logOf(three);
+  EXPECT_NE(logOf(three).find("slabs re-cut"), std::string::npos) << logOf(three);
+  ASSERT_EQ(three.frames.size(), one.frames.size());
+  const Difference d = compare(readFrameHdf5(one.frames.back().string()),
+                               readFrameHdf5(three.frames.back().string()));
+  std::printf("re-cut slabs on 3 ranks: pressure %.3g of max, positions %.3g l0\n", d.pressure,
+              d.position);
+  EXPECT_LT(d.pressure, 1e-5);
+  EXPECT_LT(d.position, 1e-5);
+}
+
 // A checkpoint holds the whole scene in seed order, whatever the ranks that wrote it: 51 steps on
 // 2 ranks, continued on 3 to 0.1 s, against one rank's uninterrupted run (measured 2.1e-8 of the
 // largest pressure, positions within 1.3e-8 l0).
