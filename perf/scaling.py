@@ -47,7 +47,9 @@ def run(args, ranks, threads, deck, sets, solver):
     steps, wall, pps, mean_it = int(m.group(1)), float(m.group(2)), float(m.group(3)), float(m.group(4))
     phases = PHASES.search(text).group(1) if PHASES.search(text) else ""
     solve = re.search(r"solve (\d+)%", phases)
-    particles = round(wall / (pps * steps)) if pps > 0 else 0
+    check = subprocess.run([args.mpsk, "check", deck] + [a for s in sets for a in ("--set", s)],
+                           capture_output=True, text=True).stdout
+    particles = int(re.search(r"particles\s+(\d+)", check).group(1))
     return {"ranks": ranks, "threads": threads, "solver": solver if solver == "hypre-amg" else f"cg+{solver}",
             "particles": particles, "steps": steps, "seconds_per_step": wall / steps,
             "ns_per_particle_step": pps * 1e9, "iterations": mean_it,
@@ -65,12 +67,16 @@ def main():
     ap.add_argument("--end-time", type=float, default=0.003, help="simulated time per run")
     ap.add_argument("--weak", action="store_true", help="widen the 2D tank with the rank count")
     ap.add_argument("--cg", default="", help="single-rank CG baselines, e.g. jacobi,sgs")
+    ap.add_argument("--cg-threads", type=int, default=0,
+                    help="OpenMP threads of the CG baselines (default: ranks x threads of the largest run)")
     ap.add_argument("--out", default="perf/results/scaling.csv")
     args = ap.parse_args()
     rows = []
+    rank_counts = [int(r) for r in args.ranks.split(",")]
+    cg_threads = args.cg_threads or max(rank_counts) * args.threads
     for solver in [s for s in args.cg.split(",") if s]:
-        rows.append(run(args, 1, args.threads, args.deck, args.set, solver))
-    for n in [int(r) for r in args.ranks.split(",")]:
+        rows.append(run(args, 1, cg_threads, args.deck, args.set, solver))
+    for n in rank_counts:
         deck, sets = args.deck, list(args.set)
         if args.weak:
             # A tank n times as wide: the 2D column of hydrostatic_2d, 0.2 m per rank.
@@ -83,8 +89,8 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         w.writerows(rows)
-    base = rows[len([s for s in args.cg.split(",") if s])]
-    print("| ranks | threads | solver | particles | s/step | ns/particle-step | iterations | solve share | speed-up |")
+    base = rows[len([s for s in args.cg.split(",") if s])]  # AMG on one rank
+    print("| ranks | threads | solver | particles | s/step | ns/particle-step | iterations | solve share | " + ("efficiency |" if args.weak else "speed-up |"))
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['ranks']} | {r['threads']} | {r['solver']} | {r['particles']} | {r['seconds_per_step']:.3g} | "
