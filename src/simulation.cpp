@@ -556,7 +556,7 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   _time += dt;
   ++_step;
   r.time = _time;
-  r.removed = int(_removed_this_step);
+  r.removed = int(globalSum(_removed_this_step));
   checkHealth(r);
   return r;
 }
@@ -634,7 +634,7 @@ template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
   c.scalars["max_speed"] = _max_speed;
   c.scalars["speed_limit"] = _speed_limit;
   c.scalars["solver_failures"] = _solver_failures;
-  c.scalars["removed"] = double(_removed);
+  c.scalars["removed"] = double(globalSum(_removed)); // every rank's count
   _source->save(c, n);
 #ifdef MPSK_ENABLE_MPI
   if (_halo) { // one checkpoint of the whole scene, in seed order (rank 0 writes it)
@@ -693,7 +693,7 @@ template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole) {
   _max_speed = c.scalar("max_speed");
   _speed_limit = c.scalar("speed_limit");
   _solver_failures = int(c.scalar("solver_failures"));
-  _removed = long(c.scalar("removed"));
+  _removed = !_halo || Runtime::rank() == 0 ? long(c.scalar("removed")) : 0; // counted once
   _source->restore(c, n);
 #ifdef MPSK_ENABLE_MPI
   if (_halo) { // ghosts of the restored state
@@ -985,7 +985,7 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   sum.mean_cg_iterations = _step ? double(cg_total) / _step : 0.0;
   sum.frames = frames ? frames->frames() : 0;
   sum.solver_failures = _solver_failures;
-  sum.removed = _removed;
+  sum.removed = globalSum(_removed);
   sum.rebalances = _rebalances;
   sum.phases = _times;
   return sum;

@@ -162,6 +162,36 @@ TEST(Decomposition, CheckpointOf2RanksContinuesOn3) {
   EXPECT_LT(d.position, 1e-5);
 }
 
+// Particles leaving the domain: removed and counted over every rank (the same 120 as one rank),
+// or, with leave_domain = "stop", the rank that found one reports it, every rank ends with exit
+// code 5 and the frames written before stay complete.
+TEST(Decomposition, EscapesAreCountedOrStopEveryRank) {
+  const std::string deck = "\"" + sourcePath("tests/decks/escape_2d.toml") + "\"";
+  const std::string amg = " --set pressure.solver=\"hypre-amg\"";
+  const fs::path one_dir = workDir("escape_1rank"), two_dir = workDir("escape_2ranks");
+  const RunResult one =
+      runOnRanks(1, "run " + deck + " -o \"" + one_dir.string() + "\"" + amg, one_dir);
+  const RunResult two =
+      runOnRanks(2, "run " + deck + " -o \"" + two_dir.string() + "\"" + amg, two_dir);
+  ASSERT_EQ(one.exit_code, 0) << logOf(one);
+  ASSERT_EQ(two.exit_code, 0) << logOf(two);
+  const std::string counted = "120 fluid particles left the domain and were removed";
+  EXPECT_NE(logOf(one).find(counted), std::string::npos) << logOf(one);
+  EXPECT_NE(logOf(two).find(counted), std::string::npos) << logOf(two);
+
+  const fs::path stop_dir = workDir("escape_stop");
+  const RunResult stop = runOnRanks(2,
+                                    "run " + deck + " -o \"" + stop_dir.string() + "\"" + amg +
+                                        " --set simulation.leave_domain=\"stop\"",
+                                    stop_dir);
+  EXPECT_EQ(stop.exit_code, 5) << logOf(stop);
+  EXPECT_NE(logOf(stop).find("left the domain"), std::string::npos) << logOf(stop);
+  EXPECT_TRUE(fs::exists(stop_dir / "failure.txt"));
+  ASSERT_FALSE(stop.frames.empty());
+  for (const auto& f : stop.frames)
+    EXPECT_EQ(readFrameHdf5(f.string()).count(), 200u) << f; // every particle, every frame
+}
+
 // Mpsk's own CG runs on one rank: a decomposed run says so before any work.
 TEST(Decomposition, CgSolverIsRefusedOnSeveralRanks) {
   const fs::path dir = workDir("refuse_cg");
