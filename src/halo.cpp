@@ -6,52 +6,107 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 namespace mpsk {
 
 using Policy = Kokkos::RangePolicy<ExecSpace>;
 
-SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
-                       const std::array<bool, 3>& periodic, double halo) {
+namespace detail {
+
+// Cuts `axis` at the particle-count quantiles, between two lattice planes.
+SlabLayout cutAxis(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain, int axis,
+                   double halo) {
   SlabLayout s;
   s.halo = halo;
-  s.axis = -1;
-  for (int d = 0; d < seed.dim; ++d)
-    if (!periodic[d] &&
-        (s.axis < 0 || domain[1][d] - domain[0][d] > domain[1][s.axis] - domain[0][s.axis]))
-      s.axis = d;
-  if (s.axis < 0)
-    throw DeckError("simulation.periodic: every axis is periodic; a domain decomposition over " +
-                    std::to_string(ranks) + " ranks needs one that is not");
-  s.lo = domain[0][s.axis];
-  s.hi = domain[1][s.axis];
+  s.axis = axis;
+  s.lo = domain[0][axis];
+  s.hi = domain[1][axis];
   const std::size_t n = seed.count();
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i)
-    x[i] = seed.position[i * seed.dim + s.axis];
+    x[i] = seed.position[i * seed.dim + axis];
   std::sort(x.begin(), x.end());
   const double inf = std::numeric_limits<double>::infinity();
   s.cuts.assign(ranks + 1, -inf);
   s.cuts[ranks] = inf;
   for (int r = 1; r < ranks; ++r) {
-    // Between two lattice planes: the first distinct coordinate at or after the quantile.
+    // The first distinct coordinate at or after the quantile.
     std::size_t q = std::min(n - 1, n * r / ranks);
     while (q > 0 && q < n && x[q] == x[q - 1])
       ++q;
     s.cuts[r] = q == 0 || q >= n ? x[std::min(q, n - 1)] : 0.5 * (x[q - 1] + x[q]);
   }
-  for (int r = 1; r + 1 < ranks; ++r)
-    if (!(s.cuts[r + 1] - s.cuts[r] >= halo)) {
-      std::ostringstream m;
-      m << "the domain decomposition over " << ranks << " ranks cuts axis " << s.axis
-        << " into slabs thinner than the neighbour cutoff (" << halo << " m; slab " << r << " is "
-        << s.cuts[r + 1] - s.cuts[r] << " m): run on fewer ranks";
-      throw DeckError(m.str());
-    }
   return s;
+}
+
+// The thinnest inner slab (the outer ones are open).
+double thinnest(const SlabLayout& s) {
+  double t = std::numeric_limits<double>::infinity();
+  for (std::size_t r = 1; r + 2 < s.cuts.size(); ++r)
+    t = std::min(t, s.cuts[r + 1] - s.cuts[r]);
+  return t;
+}
+
+} // namespace detail
+
+SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
+                       const std::array<bool, 3>& periodic, double halo) {
+  // Of the axes that are not periodic, the cut that copies the fewest ghosts.
+  std::optional<SlabLayout> best;
+  long best_ghosts = 0;
+  double thinnest = 0.0;
+  int tried = -1;
+  for (int d = 0; d < seed.dim; ++d) {
+    if (periodic[d])
+      continue;
+    SlabLayout s = detail::cutAxis(seed, ranks, domain, d, halo);
+    const double t = detail::thinnest(s);
+    if (tried < 0 || t > thinnest) {
+      thinnest = t;
+      tried = d;
+    }
+    if (!(t >= halo))
+      continue;
+    long ghosts = 0;
+    for (const auto& c : slabCounts(seed, s))
+      ghosts += c[1];
+    if (!best || ghosts < best_ghosts) {
+      best = std::move(s);
+      best_ghosts = ghosts;
+    }
+  }
+  if (tried < 0)
+    throw DeckError("simulation.periodic: every axis is periodic; a domain decomposition over " +
+                    std::to_string(ranks) + " ranks needs one that is not");
+  if (!best) {
+    std::ostringstream m;
+    m << "a domain decomposition over " << ranks << " ranks cuts every axis into slabs thinner "
+      << "than the neighbour cutoff (" << halo << " m; the thickest cut, along "
+      << "xyz"[tried] << ", leaves one of " << thinnest << " m): run on fewer ranks";
+    throw DeckError(m.str());
+  }
+  return *best;
+}
+
+std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s) {
+  const int ranks = int(s.cuts.size()) - 1;
+  std::vector<std::array<long, 2>> counts(ranks, {0, 0});
+  for (std::size_t i = 0; i < seed.count(); ++i) {
+    const double x = seed.position[i * seed.dim + s.axis];
+    const int r =
+        int(std::upper_bound(s.cuts.begin() + 1, s.cuts.end() - 1, x) - s.cuts.begin()) - 1;
+    ++counts[r][0];
+    if (r > 0 && x < s.cuts[r] + s.halo)
+      ++counts[r - 1][1];
+    if (r + 1 < ranks && x >= s.cuts[r + 1] - s.halo)
+      ++counts[r + 1][1];
+  }
+  return counts;
 }
 
 ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
@@ -74,6 +129,15 @@ ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
 }
 
 namespace detail {
+
+// Adds the wall time of a scope to a total.
+struct Stopwatch {
+  double& total;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  ~Stopwatch() {
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+};
 
 // A particle as it travels: position, velocity, pressure, number density, type, free-surface
 // flag, seed index, then the carried model state.
@@ -279,6 +343,7 @@ SlabHalo<Dim>::SlabHalo(SlabLayout layout, int rank, int ranks)
       _right(rank + 1 < ranks ? rank + 1 : MPI_PROC_NULL) {}
 
 template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried& carried) {
+  const detail::Stopwatch clock{_seconds};
   p.count = p.owned; // ghosts are rebuilt after the move
   const std::vector<int> dest = detail::slabOf(p, _layout);
   // Leavers grouped by the rank they entered (usually a neighbour; any after a re-cut).
@@ -378,6 +443,7 @@ template <int Dim> bool SlabHalo<Dim>::rebalance(Particles<Dim>& p, const Carrie
 }
 
 template <int Dim> void SlabHalo<Dim>::buildGhosts(Particles<Dim>& p, const Carried& carried) {
+  const detail::Stopwatch clock{_seconds};
   p.count = p.owned;
   _owned = p.owned;
   const double lo = _layout.cuts[_rank], hi = _layout.cuts[_rank + 1];
@@ -405,6 +471,7 @@ template <int Dim> void SlabHalo<Dim>::buildGhosts(Particles<Dim>& p, const Carr
 }
 
 template <int Dim> template <class V> void SlabHalo<Dim>::exchange(const V& v) const {
+  const detail::Stopwatch clock{_seconds};
   const int w = V::rank == 2 ? int(v.extent(1)) : 1;
   const int sent = _send_left + _send_right, got = ghosts();
   const std::size_t need = std::size_t(std::max({sent, got, 1})) * w;
@@ -435,6 +502,7 @@ template <int Dim> void SlabHalo<Dim>::refresh(const Vectors<Dim>& v) const {
 }
 
 template <int Dim> void SlabHalo<Dim>::refreshHost(std::vector<double>& v) const {
+  const detail::Stopwatch clock{_seconds};
   const int sent = _send_left + _send_right, got = ghosts();
   auto send = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _send);
   std::vector<double> out(sent), in(got);

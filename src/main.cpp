@@ -159,6 +159,25 @@ int check(const Deck& deck) {
               periodic.empty() ? "" : (", periodic along " + periodic).c_str());
   std::printf("memory      %.1f MiB estimated on the device\n",
               estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));
+#ifdef MPSK_ENABLE_MPI
+  if (Runtime::ranks() > 1) {
+    checkDecomposable(deck);
+    const SlabLayout s =
+        chooseSlabs(seed, Runtime::ranks(), dom, deck.periodic, deck.largestRadius() * deck.l0);
+    std::string cuts;
+    for (int r = 1; r < Runtime::ranks(); ++r)
+      cuts += (r > 1 ? ", " : "") + std::to_string(s.cuts[r]);
+    long lo = c.total(), hi = 0, ghosts = 0;
+    for (const auto& [owned, ghost] : slabCounts(seed, s)) {
+      lo = std::min(lo, owned);
+      hi = std::max(hi, owned);
+      ghosts = std::max(ghosts, ghost);
+    }
+    std::printf("ranks       %d slabs along %c cut at %s m; %ld - %ld particles a rank, up to %ld "
+                "ghosts (halo %g m)\n",
+                Runtime::ranks(), "xyz"[s.axis], cuts.c_str(), lo, hi, ghosts, s.halo);
+  }
+#endif
   // The price of the run before paying it: adaptive steps at the Courant limit of the speed the
   // fluid reaches falling its own height.
   const double fluid_fall =
@@ -248,6 +267,11 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart)
     std::printf("mpsk: %ld fluid particles left the domain and were removed (timeseries.csv: "
                 "removed_particles)\n",
                 s.removed);
+  if (Runtime::ranks() > 1)
+    std::printf("mpsk: halo exchanges (migration, ghosts, refreshes; staged through the host): "
+                "%.3g s on the busiest of %d ranks, %.1f%% of the run\n",
+                s.halo_seconds, Runtime::ranks(),
+                100.0 * s.halo_seconds / std::max(s.wall_seconds, 1e-12));
   if (s.rebalances > 0)
     std::printf("mpsk: slabs re-cut %d times to balance the %d ranks\n", s.rebalances,
                 Runtime::ranks());

@@ -987,6 +987,10 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   sum.solver_failures = _solver_failures;
   sum.removed = globalSum(_removed);
   sum.rebalances = _rebalances;
+#ifdef MPSK_ENABLE_MPI
+  if (_halo)
+    sum.halo_seconds = globalMax(_halo->seconds());
+#endif
   sum.phases = _times;
   return sum;
 }
@@ -1039,9 +1043,6 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   return bytes;
 }
 
-namespace detail {
-
-// Refuses, before any work, what a decomposed run cannot do yet.
 void checkDecomposable(const Deck& d) {
   const std::string ranks = std::to_string(Runtime::ranks());
   if (d.solver != "hypre-amg")
@@ -1052,6 +1053,8 @@ void checkDecomposable(const Deck& d) {
                     "halo does not cover yet; on " +
                     ranks + " MPI ranks use \"kondo2007\"");
 }
+
+namespace detail {
 
 // A run's particles as a checkpoint holds them, and the deck with the checkpoint's domain.
 ParticleSeed seedOf(const Checkpoint& c, Deck& d) {

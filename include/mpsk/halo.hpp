@@ -42,6 +42,8 @@ struct SlabLayout {
 // the seed; throws DeckError when a slab would be thinner than the halo.
 SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
                        const std::array<bool, 3>& periodic, double halo);
+// Owned and ghost particles of every slab for the seed (what `mpsk check` shows).
+std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s);
 // The seed's particles inside slab `rank`, with their seed indices.
 ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
                       std::vector<int>& ids);
@@ -78,6 +80,8 @@ public:
   std::vector<double> gatherInSeedOrder(const std::vector<double>& local, int width,
                                         const Indices& ids) const;
   const SlabLayout& layout() const { return _layout; }
+  // Wall time spent moving particles and refreshing ghosts (packing, host staging, MPI).
+  double seconds() const { return _seconds; }
 
 private:
   template <class V> void exchange(const V& v) const;
@@ -87,6 +91,7 @@ private:
   int _send_left = 0, _send_right = 0, _ghosts_left = 0, _ghosts_right = 0;
   Indices _send; // owned particles copied to the left neighbour, then to the right one
   mutable Scalars _buffer;
+  mutable double _seconds = 0.0;
 };
 
 } // namespace mpsk

@@ -49,6 +49,7 @@ struct RunSummary {
   int solver_failures = 0; // non-converged solves accepted under on_failure = "warn"
   long removed = 0;        // fluid particles removed on leaving the domain
   int rebalances = 0;      // re-cuts of the slabs of a decomposed run
+  double halo_seconds = 0; // its particle moves and ghost refreshes, on the busiest rank
   std::optional<double> max_crater_depth, max_crater_time;
   std::string directory;
   PhaseTimes phases; // wall time per phase over the whole run
@@ -188,6 +189,9 @@ private:
 // counts by type and its domain; tests hold it against what a run allocates.
 double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
                            const std::array<Vec3, 2>& domain);
+
+// Refuses, before any work, what a run on several MPI ranks cannot do yet (DeckError).
+void checkDecomposable(const Deck& deck);
 
 // Runs a deck of either dimension.
 RunSummary runDeck(const Deck& deck, const RunOptions& options);

@@ -79,8 +79,8 @@ void expectSameOnRanks(const std::string& name, const std::string& deck, const s
   }
 }
 
-// Hydrostatic tank, 100 steps: measured 3.6e-9 (2 ranks) and 3.7e-9 (4 ranks) of the largest
-// pressure, positions within 1.1e-9 l0 (the solver's tolerance is 1e-8).
+// Hydrostatic tank, 100 steps: measured 4.5e-9 (2 ranks) and 3.6e-9 (4 ranks) of the largest
+// pressure, positions within 6.0e-10 l0 (the solver's tolerance is 1e-8).
 TEST(Decomposition, HydrostaticTankIsTheSameOn1To4Ranks) {
   expectSameOnRanks("hydrostatic", "inputs/hydrostatic_2d.toml", "--set simulation.end_time=0.1",
                     {1, 2, 4}, 1e-6, 1e-6);
@@ -96,7 +96,7 @@ TEST(Decomposition, DamBreakMigratesAndStaysTheSame) {
 
 // The coarse drop impact (3D, 97k particles: Kondo's source and its history carried across
 // ranks, Iribe's gradient, surface tension, air drag, the crater probe's minimum over ranks), 10
-// steps on 2 ranks: measured 2.1e-8 of the largest pressure, positions within 3.6e-11 l0.
+// steps on 2 ranks: measured 7.8e-8 of the largest pressure, positions within 3.2e-11 l0.
 TEST(Decomposition, DropImpactSceneIsTheSameOn2Ranks) {
   expectSameOnRanks("drop", "inputs/droplet_impact_coarse.toml",
                     "--set simulation.end_time=0.0005 --set output.interval=0.00025", {1, 2}, 1e-6,
