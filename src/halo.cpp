@@ -497,7 +497,10 @@ template <int Dim> void SlabHalo<Dim>::refresh(const Indices& v) const {
 template <int Dim> void SlabHalo<Dim>::refresh(const Scalars& v) const {
   exchange(v);
 }
-template <int Dim> void SlabHalo<Dim>::refresh(const Vectors<Dim>& v) const {
+template <int Dim> void SlabHalo<Dim>::refresh(const Vectors<2>& v) const {
+  exchange(v);
+}
+template <int Dim> void SlabHalo<Dim>::refresh(const Vectors<3>& v) const {
   exchange(v);
 }
 

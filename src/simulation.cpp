@@ -124,6 +124,8 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
     _p.id = Indices("mpsk::Particles::id", _p.capacity());
     deviceCopy(std::vector<double>(ids.begin(), ids.end()), _p.id);
     _solver->setGhostExchange(_halo.get());
+    for (auto& f : _forces)
+      f->setGhostExchange(_halo.get());
     _halo->buildGhosts(_p, _source->carried());
     ensureCapacity();
   }
@@ -1048,10 +1050,6 @@ void checkDecomposable(const Deck& d) {
   if (d.solver != "hypre-amg")
     throw DeckError("pressure.solver = \"" + d.solver + "\" solves on one rank; on " + ranks +
                     " MPI ranks use pressure.solver = \"hypre-amg\"");
-  if (d.surface_tension && d.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
-    throw DeckError("effects.surface_tension.model = \"curvature\" chains neighbour sums the "
-                    "halo does not cover yet; on " +
-                    ranks + " MPI ranks use \"kondo2007\"");
 }
 
 namespace detail {

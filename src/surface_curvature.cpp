@@ -1,5 +1,7 @@
 #include "mpsk/surface_curvature.hpp"
 
+#include "mpsk/halo.hpp"
+
 #include "mpsk/gradient_kernels.hpp"
 
 #include <array>
@@ -118,6 +120,11 @@ void SurfaceCurvature<Dim>::colour(const Particles<Dim>& p, const NeighbourList&
 template <int Dim>
 void SurfaceCurvature<Dim>::curvature(const Particles<Dim>& p, const NeighbourList& nl) const {
   colour(p, nl);
+  if (this->_halo) { // the curvature reads the neighbours' colour, its gradient and the normal
+    this->_halo->refresh(_colour);
+    this->_halo->refresh(_gradient_norm);
+    this->_halo->refresh(_normal);
+  }
   auto x = p.position;
   const Periodic<Dim> per = p.periodic;
   auto type = p.type;
@@ -168,6 +175,8 @@ template <int Dim>
 void SurfaceCurvature<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                                             Vectors<Dim> acc) {
   curvature(p, nl);
+  if (this->_halo) // the balanced force reads the neighbours' curvature
+    this->_halo->refresh(_kappa);
   if (_balanced)
     addBalancedForce(p, nl, acc);
   else

@@ -13,6 +13,8 @@
 
 namespace mpsk {
 
+class GhostExchange;
+
 // Adds an acceleration to fluid particles in the explicit part of the step.
 template <int Dim> class ForceEffect {
 public:
@@ -22,6 +24,11 @@ public:
                                Vectors<Dim> acc) = 0;
   // The largest stable time step this effect allows (infinity when it sets none).
   virtual double timeStepLimit() const;
+  // On a decomposed run: an effect whose neighbour sums chain refreshes its ghosts between them.
+  void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
+
+protected:
+  const GhostExchange* _halo = nullptr;
 };
 
 template <int Dim> class Gravity final : public ForceEffect<Dim> {

@@ -22,6 +22,8 @@ public:
   // Ghost entries (index >= owned) take their owners' values.
   virtual void refresh(const Indices& v) const = 0;
   virtual void refresh(const Scalars& v) const = 0;
+  virtual void refresh(const Vectors<2>& v) const = 0;
+  virtual void refresh(const Vectors<3>& v) const = 0;
   virtual void refreshHost(std::vector<double>& v) const = 0;
   // The sum over every rank.
   virtual long sum(long v) const = 0;
@@ -66,7 +68,8 @@ public:
   int ghosts() const { return _ghosts_left + _ghosts_right; }
   void refresh(const Indices& v) const override;
   void refresh(const Scalars& v) const override;
-  void refresh(const Vectors<Dim>& v) const;
+  void refresh(const Vectors<2>& v) const override;
+  void refresh(const Vectors<3>& v) const override;
   void refreshHost(std::vector<double>& v) const override;
   long sum(long v) const override;
   double sum(double v) const override;
