@@ -17,7 +17,7 @@ add_executable(mpsk_unit_tests
   unit/test_memory.cpp
   unit/test_cost_model.cpp)
 if(MPSK_ENABLE_MPI)
-  target_sources(mpsk_unit_tests PRIVATE unit/test_hypre.cpp)
+  target_sources(mpsk_unit_tests PRIVATE unit/test_hypre.cpp unit/test_decomposition.cpp)
 endif()
 target_link_libraries(mpsk_unit_tests PRIVATE mpsk_core GTest::gtest)
 target_include_directories(mpsk_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

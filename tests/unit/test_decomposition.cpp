@@ -1,0 +1,83 @@
+// Slab layouts of the domain decomposition (MPI builds), on seeds with known answers.
+#include "mpsk/deck_parser.hpp"
+#include "mpsk/halo.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace mpsk {
+namespace {
+
+// An nx x ny lattice of spacing 1 (2D), cell centres at 0.5, 1.5, ...
+ParticleSeed lattice(int nx, int ny) {
+  ParticleSeed s;
+  s.dim = 2;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      s.position.insert(s.position.end(), {i + 0.5, j + 0.5});
+      s.velocity.insert(s.velocity.end(), {0.0, 0.0});
+      s.type.push_back(0);
+    }
+  return s;
+}
+
+std::array<Vec3, 2> box(double x, double y) {
+  return {Vec3{0.0, 0.0, 0.0}, Vec3{x, y, 0.0}};
+}
+
+// A 40 x 10 strip on 4 ranks: cut across its length (fewest ghosts), 100 particles each, cuts
+// between lattice planes, each particle in exactly one slab.
+TEST(Decomposition, SlabsCutTheAxisWithTheFewestGhostsAtQuantiles) {
+  const ParticleSeed seed = lattice(40, 10);
+  const SlabLayout s = chooseSlabs(seed, 4, box(40, 10), {false, false, false}, 3.0);
+  EXPECT_EQ(s.axis, 0);
+  ASSERT_EQ(s.cuts.size(), 5u);
+  EXPECT_DOUBLE_EQ(s.cuts[1], 10.0);
+  EXPECT_DOUBLE_EQ(s.cuts[2], 20.0);
+  EXPECT_DOUBLE_EQ(s.cuts[3], 30.0);
+  const auto counts = slabCounts(seed, s);
+  for (int r = 0; r < 4; ++r) {
+    EXPECT_EQ(counts[r][0], 100) << r;
+    // Ghosts: 3 columns of 10 from each neighbour.
+    EXPECT_EQ(counts[r][1], (r == 0 || r == 3) ? 30 : 60) << r;
+  }
+  std::set<int> seen;
+  for (int r = 0; r < 4; ++r) {
+    std::vector<int> ids;
+    const ParticleSeed part = slabSeed(seed, s, r, ids);
+    EXPECT_EQ(part.count(), 100u);
+    for (int id : ids)
+      EXPECT_TRUE(seen.insert(id).second) << id;
+  }
+  EXPECT_EQ(seen.size(), seed.count());
+}
+
+// The same strip standing upright is cut along y; a periodic x is never cut.
+TEST(Decomposition, SlabsFollowTheLongSideAndAvoidPeriodicAxes) {
+  const ParticleSeed upright = [] {
+    ParticleSeed s = lattice(40, 10);
+    for (std::size_t i = 0; i < s.count(); ++i)
+      std::swap(s.position[2 * i], s.position[2 * i + 1]);
+    return s;
+  }();
+  EXPECT_EQ(chooseSlabs(upright, 4, box(10, 40), {false, false, false}, 3.0).axis, 1);
+  EXPECT_EQ(chooseSlabs(lattice(40, 40), 2, box(40, 40), {true, false, false}, 3.0).axis, 1);
+  EXPECT_THROW(chooseSlabs(lattice(40, 40), 2, box(40, 40), {true, true, false}, 3.0), DeckError);
+}
+
+// Slabs thinner than the halo would need ghosts from beyond the neighbour: refused, with the
+// thickness that was possible.
+TEST(Decomposition, SlabsThinnerThanTheHaloAreRefused) {
+  try {
+    chooseSlabs(lattice(8, 8), 4, box(8, 8), {false, false, false}, 3.0);
+    FAIL() << "expected a DeckError";
+  } catch (const DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("thinner than the neighbour cutoff"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("run on fewer ranks"), std::string::npos) << e.what();
+  }
+}
+
+} // namespace
+} // namespace mpsk
