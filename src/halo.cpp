@@ -227,43 +227,57 @@ void swapCounts(int left, int right, int to_left, int to_right, int& from_left, 
                MPI_STATUS_IGNORE);
 }
 
+// The records of particles `which`, copied to the host.
+template <int Dim>
+std::vector<double> recordsOf(const Particles<Dim>& p, const std::vector<Scalars*>& carried,
+                              const std::vector<int>& which, int width) {
+  const int n = int(which.size());
+  std::vector<double> out(std::size_t(n) * width);
+  if (n == 0)
+    return out;
+  Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"), out.size());
+  Indices list(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::list"), n);
+  Kokkos::deep_copy(list, Kokkos::View<const int*, Kokkos::HostSpace>(which.data(), n));
+  packRecords(p, list, n, width, carried, buf);
+  Kokkos::deep_copy(Kokkos::View<double*, Kokkos::HostSpace>(out.data(), out.size()), buf);
+  return out;
+}
+
+// Appends the records `in` at index `at`, growing the arrays (and the carried ones) as needed.
+template <int Dim>
+void appendRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
+                   const std::vector<double>& in, int width, int at) {
+  const int got = int(in.size() / width), need = at + got;
+  if (need > p.capacity())
+    p.reserve(need + need / 8);
+  for (Scalars* c : carried) // a model's arrays may be shorter than the particles' capacity
+    growKeeping(*c, p.capacity(), at);
+  if (got == 0)
+    return;
+  Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"), in.size());
+  Kokkos::deep_copy(buf, Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
+  unpackRecords(p, at, got, width, carried, buf);
+}
+
 // Sends the records of `which` (the first `to_left` of them to the left) and appends what the
 // neighbours send at index `at`; returns how many arrived.
 template <int Dim>
 int tradeRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
                  const std::vector<int>& which, int to_left, int left, int right, int at,
-                 int* arrived_left = nullptr) {
+                 int* arrived_left) {
   const int width = record_fields<Dim> + int(carried.size());
   const int to_right = int(which.size()) - to_left;
   int from_left = 0, from_right = 0;
   swapCounts(left, right, to_left, to_right, from_left, from_right);
-  const int sent = int(which.size()), got = from_left + from_right;
-  Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"),
-              std::size_t(std::max(sent, got)) * width);
-  if (sent > 0) {
-    Indices list(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::list"), sent);
-    Kokkos::deep_copy(list, Kokkos::View<const int*, Kokkos::HostSpace>(which.data(), sent));
-    packRecords(p, list, sent, width, carried, buf);
-  }
-  std::vector<double> out(std::size_t(sent) * width), in(std::size_t(got) * width);
-  Kokkos::deep_copy(Kokkos::View<double*, Kokkos::HostSpace>(out.data(), out.size()),
-                    Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), out.size())));
-  swapWithNeighbours(left, right, out.data(), to_left * width, out.data() + to_left * width,
-                     to_right * width, in.data(), from_left * width,
-                     in.data() + std::size_t(from_left) * width, from_right * width);
-  const int need = at + got;
-  if (need > p.capacity())
-    p.reserve(need + need / 8);
-  for (Scalars* c : carried) // a model's arrays may be shorter than the particles' capacity
-    growKeeping(*c, p.capacity(), at);
-  if (got > 0) {
-    Kokkos::deep_copy(Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), in.size())),
-                      Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
-    unpackRecords(p, at, got, width, carried, buf);
-  }
-  if (arrived_left)
-    *arrived_left = from_left;
-  return got;
+  const std::vector<double> out = recordsOf(p, carried, which, width);
+  std::vector<double> in(std::size_t(from_left + from_right) * width);
+  swapWithNeighbours(left, right, out.data(), to_left * width,
+                     out.data() + std::size_t(to_left) * width, to_right * width, in.data(),
+                     from_left * width, in.data() + std::size_t(from_left) * width,
+                     from_right * width);
+  appendRecords(p, carried, in, width, at);
+  *arrived_left = from_left;
+  return from_left + from_right;
 }
 
 template <int Dim>
@@ -377,34 +391,20 @@ template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried&
     recv_starts[r] = got * width;
     got += from[r];
   }
-  Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"),
-              std::size_t(std::max({sent, got, 1})) * width);
-  std::vector<double> out(std::size_t(sent) * width), in(std::size_t(got) * width);
-  // Records of the leavers go first (into a buffer), then the stayers close ranks.
+  // The leavers' records first, then the stayers close ranks.
+  const std::vector<double> out = detail::recordsOf(p, carried, leave, width);
   if (sent > 0) {
-    Indices list(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::list"), sent);
-    Kokkos::deep_copy(list, Kokkos::View<const int*, Kokkos::HostSpace>(leave.data(), sent));
-    detail::packRecords(p, list, sent, width, carried, buf);
-    Kokkos::deep_copy(Kokkos::View<double*, Kokkos::HostSpace>(out.data(), out.size()),
-                      Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), out.size())));
     Indices perm(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::perm"), kept);
     Kokkos::deep_copy(perm, Kokkos::View<const int*, Kokkos::HostSpace>(stay.data(), kept));
     p.permute(perm);
     for (Scalars* c : carried)
       *c = permuted(*c, perm);
   }
+  std::vector<double> in(std::size_t(got) * width);
   MPI_Alltoallv(out.data(), send_counts.data(), send_starts.data(), MPI_DOUBLE, in.data(),
                 recv_counts.data(), recv_starts.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  detail::appendRecords(p, carried, in, width, kept);
   const int need = kept + got;
-  if (need > p.capacity())
-    p.reserve(need + need / 8);
-  for (Scalars* c : carried) // a model's arrays may be shorter than the particles' capacity
-    growKeeping(*c, p.capacity(), kept);
-  if (got > 0) {
-    Kokkos::deep_copy(Kokkos::subview(buf, Kokkos::make_pair(std::size_t(0), in.size())),
-                      Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
-    detail::unpackRecords(p, kept, got, width, carried, buf);
-  }
   p.count = p.owned = _owned = need;
 }
 

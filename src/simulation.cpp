@@ -149,45 +149,22 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
 
 template <int Dim> Simulation<Dim>::~Simulation() = default;
 
+// Through the interface, so that a build without MPI (never decomposed) needs no halo code.
 template <int Dim> template <class V> void Simulation<Dim>::refreshGhosts(const V& v) const {
-#ifdef MPSK_ENABLE_MPI
   if (_halo)
     _halo->refresh(v);
-#else
-  (void)v;
-#endif
 }
-
 template <int Dim> long Simulation<Dim>::globalSum(long v) const {
-#ifdef MPSK_ENABLE_MPI
-  if (_halo)
-    return _halo->sum(v);
-#endif
-  return v;
+  return _halo ? _halo->sum(v) : v;
 }
-
 template <int Dim> double Simulation<Dim>::globalSum(double v) const {
-#ifdef MPSK_ENABLE_MPI
-  if (_halo)
-    return _halo->sum(v);
-#endif
-  return v;
+  return _halo ? _halo->sum(v) : v;
 }
-
 template <int Dim> double Simulation<Dim>::globalMax(double v) const {
-#ifdef MPSK_ENABLE_MPI
-  if (_halo)
-    return -_halo->min(-v);
-#endif
-  return v;
+  return _halo ? -_halo->min(-v) : v;
 }
-
 template <int Dim> double Simulation<Dim>::globalMin(double v) const {
-#ifdef MPSK_ENABLE_MPI
-  if (_halo)
-    return _halo->min(v);
-#endif
-  return v;
+  return _halo ? _halo->min(v) : v;
 }
 
 // Scratch arrays of the step follow the particle arrays' capacity (ghosts included).

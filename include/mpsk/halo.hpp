@@ -25,9 +25,10 @@ public:
   virtual void refresh(const Vectors<2>& v) const = 0;
   virtual void refresh(const Vectors<3>& v) const = 0;
   virtual void refreshHost(std::vector<double>& v) const = 0;
-  // The sum over every rank.
+  // The sum and the minimum over every rank.
   virtual long sum(long v) const = 0;
   virtual double sum(double v) const = 0;
+  virtual double min(double v) const = 0;
 };
 
 // Slab bounds along `axis`: rank r owns cuts[r] <= x < cuts[r + 1] (the outer bounds are open).
@@ -73,7 +74,7 @@ public:
   void refreshHost(std::vector<double>& v) const override;
   long sum(long v) const override;
   double sum(double v) const override;
-  double min(double v) const;
+  double min(double v) const override;
 
   // Rank 0 receives every rank's owned particles of a frame, in seed order; other ranks get an
   // empty frame.

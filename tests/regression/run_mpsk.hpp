@@ -58,12 +58,14 @@ inline std::vector<fs::path> framesIn(const fs::path& dir) {
 }
 
 // Runs `mpsk ARGS` (progress off) with its output in DIR/log_N.txt; frames read from DIR.
-inline RunResult runMpsk(const std::string& args, const fs::path& dir) {
+// `launcher` goes before the binary (mpirun and its options).
+inline RunResult runMpsk(const std::string& args, const fs::path& dir,
+                         const std::string& launcher = "") {
   static int calls = 0;
   RunResult r;
   r.directory = dir;
   r.log = dir / ("log_" + std::to_string(++calls) + ".txt");
-  const std::string cmd = "\"" + binary() + "\" " + args +
+  const std::string cmd = launcher + "\"" + binary() + "\" " + args +
                           " --set output.progress_interval=0 > \"" + r.log.string() + "\" 2>&1";
   const int status = std::system(cmd.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -15,19 +15,10 @@ RunResult runOnRanks(int ranks, const std::string& args, const fs::path& dir) {
   // This test process is an MPI singleton itself: its OpenMPI variables must not reach mpirun.
   const std::string clean =
       "for v in $(env | grep -o '^\\(OMPI\\|PMIX\\)[A-Za-z0-9_]*'); do unset $v; done; ";
-  const std::string mpirun =
-      clean + "OMP_NUM_THREADS=1 \"" + MPSK_MPIEXEC +
-      "\" --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np " +
-      std::to_string(ranks) + " ";
-  RunResult r;
-  r.directory = dir;
-  r.log = dir / ("log_" + std::to_string(ranks) + "ranks.txt");
-  const std::string cmd = mpirun + "\"" + binary() + "\" " + args +
-                          " --set output.progress_interval=0 > \"" + r.log.string() + "\" 2>&1";
-  const int status = std::system(cmd.c_str());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.frames = framesIn(dir);
-  return r;
+  return runMpsk(args, dir,
+                 clean + "OMP_NUM_THREADS=1 \"" + MPSK_MPIEXEC +
+                     "\" --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np " +
+                     std::to_string(ranks) + " ");
 }
 
 struct Difference {
