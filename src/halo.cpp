@@ -468,6 +468,7 @@ template <int Dim> void SlabHalo<Dim>::buildGhosts(Particles<Dim>& p, const Carr
                     send.size() + send.size() / 8 + 1);
   Kokkos::deep_copy(Kokkos::subview(_send, Kokkos::make_pair(std::size_t(0), send.size())),
                     Kokkos::View<const int*, Kokkos::HostSpace>(send.data(), send.size()));
+  _send_host = std::move(send);
 }
 
 template <int Dim> template <class V> void SlabHalo<Dim>::exchange(const V& v) const {
@@ -504,17 +505,14 @@ template <int Dim> void SlabHalo<Dim>::refresh(const Vectors<3>& v) const {
   exchange(v);
 }
 
-template <int Dim> void SlabHalo<Dim>::refreshHost(std::vector<double>& v) const {
+template <int Dim> void SlabHalo<Dim>::refreshHost(double* v) const {
   const detail::Stopwatch clock{_seconds};
-  const int sent = _send_left + _send_right, got = ghosts();
-  auto send = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _send);
-  std::vector<double> out(sent), in(got);
-  for (int k = 0; k < sent; ++k)
-    out[k] = v[send(k)];
+  std::vector<double> out(_send_host.size());
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = v[_send_host[k]];
   detail::swapWithNeighbours(_left, _right, out.data(), _send_left, out.data() + _send_left,
-                             _send_right, in.data(), _ghosts_left, in.data() + _ghosts_left,
+                             _send_right, v + _owned, _ghosts_left, v + _owned + _ghosts_left,
                              _ghosts_right);
-  std::copy(in.begin(), in.end(), v.begin() + _owned);
 }
 
 template <int Dim> long SlabHalo<Dim>::sum(long v) const {

@@ -59,7 +59,7 @@ public:
     for (int k = 0; k < m; ++k)
       global[_coupled[k]] = _lower + k;
     if (_halo)
-      _halo->refreshHost(global);
+      _halo->refreshHost(global.data());
     // Reduced rows; entries in decoupled columns move to the right-hand side at solve time.
     std::vector<HYPRE_Int> sizes(m), row_ids(m), col_ids;
     std::vector<HYPRE_Real> values;
@@ -192,12 +192,8 @@ private:
   }
 
   template <class H> void refreshGhosts(H& hx) const {
-    if (!_halo)
-      return;
-    std::vector<double> v(hx.data(), hx.data() + hx.extent(0));
-    _halo->refreshHost(v);
-    for (std::size_t i = _owned; i < v.size(); ++i)
-      hx(i) = v[i];
+    if (_halo)
+      _halo->refreshHost(hx.data());
   }
 
   void release() {

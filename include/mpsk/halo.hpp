@@ -24,7 +24,8 @@ public:
   virtual void refresh(const Scalars& v) const = 0;
   virtual void refresh(const Vectors<2>& v) const = 0;
   virtual void refresh(const Vectors<3>& v) const = 0;
-  virtual void refreshHost(std::vector<double>& v) const = 0;
+  // Host values indexed like the particles (owned then ghosts), in place.
+  virtual void refreshHost(double* v) const = 0;
   // The sum and the minimum over every rank.
   virtual long sum(long v) const = 0;
   virtual double sum(double v) const = 0;
@@ -71,7 +72,7 @@ public:
   void refresh(const Scalars& v) const override;
   void refresh(const Vectors<2>& v) const override;
   void refresh(const Vectors<3>& v) const override;
-  void refreshHost(std::vector<double>& v) const override;
+  void refreshHost(double* v) const override;
   long sum(long v) const override;
   double sum(double v) const override;
   double min(double v) const override;
@@ -94,6 +95,7 @@ private:
   int _owned = 0;
   int _send_left = 0, _send_right = 0, _ghosts_left = 0, _ghosts_right = 0;
   Indices _send; // owned particles copied to the left neighbour, then to the right one
+  std::vector<int> _send_host; // the same list, for host values
   mutable Scalars _buffer;
   mutable double _seconds = 0.0;
 };
