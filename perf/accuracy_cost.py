@@ -21,7 +21,10 @@ Cases and error measures:
                T_Rayleigh,damped| / T of mode 2, T from the zero crossings of <x^2> - <y^2>
                (3D: <x^2> - (<y^2> + <z^2>)/2).
   drop         inputs/droplet_impact_coarse.toml (reduced) or droplet_impact.toml (full) to 20 ms:
-               maximum crater depth against the measured 4.115 mm (relative error).
+               maximum crater depth against the measured 4.115 mm (relative error; the signed
+               depth in crater_mm); history_error: RMS over the 1 ms frames of the crater depth
+               minus the finest run's (smallest l0, the reference among equals), relative to the
+               finest run's maximum depth.
 Frames are read with h5py (Debian: python3-h5py; run with /usr/bin/python3).
 """
 import argparse
@@ -150,7 +153,7 @@ DECKS = {
     "oscillation": ("inputs/analytic/oscillating_drop_2d.toml", []),
     "laplace3d": ("inputs/analytic/static_drop_3d.toml", []),
     "oscillation3d": ("inputs/analytic/oscillating_drop_3d.toml", []),
-    "drop": (None, ["simulation.end_time=0.02", "output.interval=0.002"]),
+    "drop": (None, ["simulation.end_time=0.02", "output.interval=0.001"]),
 }
 
 
@@ -259,11 +262,41 @@ def oscillation_error(directory, dim, radius, viscosity, density=1000.0):
 
 
 def drop_error(log):
-    """|error| of the run's maximum crater depth, and the summary line's depth and time for the note."""
+    """|error| of the run's maximum crater depth, the depth in mm, and the summary line for the note."""
     m = re.search(r"crater: maximum depth (([0-9.eE+-]+) mm at t = [0-9.eE+-]+ s)", log)
     if not m:
-        return float("nan"), ""
-    return abs(float(m.group(2)) - MEASURED_CRATER_MM) / MEASURED_CRATER_MM, "maximum depth " + m.group(1)
+        return float("nan"), float("nan"), ""
+    depth = float(m.group(2))
+    return abs(depth - MEASURED_CRATER_MM) / MEASURED_CRATER_MM, depth, "maximum depth " + m.group(1)
+
+
+def crater_history(directory):
+    """{time rounded to 0.1 ms: depth in m} from a run's crater.csv (empty if there is none)."""
+    path = os.path.join(directory, "crater.csv")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        return {round(float(r["time"]), 4): float(r["crater_depth"]) for r in csv.DictReader(f)
+                if r["crater_depth"] not in ("", "nan")}
+
+
+def history_errors(rows, out):
+    """Sets history_error on every drop row: RMS(depth - finest depth) / finest maximum depth over
+    the frame times both runs have; the finest run is the one with the smallest l0."""
+    drops = [r for r in rows if r["case"] == "drop" and r["exit_code"] == 0]
+    if not drops:
+        return
+    def l0_of(r):
+        m = re.search(r"simulation\.l0=([0-9.eE+-]+)", r["overrides"])
+        return float(m.group(1)) if m else 0.0  # the shipped deck's l0 is the finest swept
+    finest = min(drops, key=l0_of)
+    ref = crater_history(os.path.join(out, "runs", finest["label"]))
+    scale = max(ref.values(), default=0.0)
+    for r in drops:
+        h = crater_history(os.path.join(out, "runs", r["label"]))
+        common = sorted(set(h) & set(ref))
+        if common and scale > 0:
+            r["history_error"] = math.sqrt(sum((h[t] - ref[t]) ** 2 for t in common) / len(common)) / scale
 
 
 def run(args, case, knob, value, overrides):
@@ -279,7 +312,7 @@ def run(args, case, knob, value, overrides):
     p = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.time() - start
     log = p.stdout + p.stderr
-    row = {"case": case, "knob": knob, "value": value, "overrides": " ".join(overrides),
+    row = {"case": case, "knob": knob, "value": value, "overrides": " ".join(overrides), "label": label,
            "exit_code": p.returncode, "wall_seconds": round(wall, 3)}
     m = re.search(r"done: (\d+) steps to t = ([0-9.eE+-]+) s in ([0-9.eE+-]+) s wall \(([0-9.eE+-]+) s "
                   r"per particle-step\), CG iterations mean ([0-9.]+) max (\d+)", log)
@@ -304,7 +337,7 @@ def run(args, case, knob, value, overrides):
     elif case.startswith("oscillation"):
         row["error"] = oscillation_error(out, *DROPS[case])
     else:
-        row["error"], row["note"] = drop_error(log)  # the error column is |error|
+        row["error"], row["crater_mm"], row["note"] = drop_error(log)  # the error column is |error|
     if not args.keep:
         for f in glob.glob(os.path.join(out, "*.h5")):
             os.remove(f)
@@ -313,7 +346,7 @@ def run(args, case, knob, value, overrides):
 
 FIELDS = ["case", "knob", "value", "overrides", "exit_code", "error", "wall_seconds", "run_seconds",
           "steps", "seconds_per_step", "seconds_per_particle_step", "cg_iterations_mean",
-          "cg_iterations_max", "particles", "machine", "backend", "note"]
+          "cg_iterations_max", "particles", "crater_mm", "history_error", "machine", "backend", "note"]
 
 
 def main():
@@ -334,20 +367,26 @@ def main():
     global HYPRE
     HYPRE = "HYPRE" in version
     path = os.path.join(args.out, "accuracy_cost.csv")
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
-        w.writeheader()
-        for case in args.cases.split(","):
-            for knob, value, overrides in knobs(case, args.sizes):
-                if wanted and knob not in wanted:
-                    continue
-                row = run(args, case, knob, value, overrides)
-                row.update(machine=args.machine, backend=backend.group(1) if backend else "?")
-                w.writerow(row)
-                f.flush()
-                print(f"{case:12s} {knob:22s} {value:10s} error {row['error']:.4g} "
-                      f"wall {row['wall_seconds']:.1f} s, CG {row.get('cg_iterations_mean', '-')}",
-                      flush=True)
+    rows = []
+
+    def write():  # rewritten after every run, so an interrupted sweep keeps what it measured
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
+            w.writeheader()
+            w.writerows(rows)
+
+    for case in args.cases.split(","):
+        for knob, value, overrides in knobs(case, args.sizes):
+            if wanted and knob not in wanted:
+                continue
+            row = run(args, case, knob, value, overrides)
+            row.update(machine=args.machine, backend=backend.group(1) if backend else "?")
+            rows.append(row)
+            history_errors(rows, args.out)
+            write()
+            print(f"{case:12s} {knob:22s} {value:10s} error {row['error']:.4g} "
+                  f"wall {row['wall_seconds']:.1f} s, CG {row.get('cg_iterations_mean', '-')}",
+                  flush=True)
     print(f"wrote {path}")
 
 

@@ -5,12 +5,18 @@
 #                               comparison, the run summary of hydrostatic_3d
 #   perf/gpu_session.sh bench   perf/run_benchmarks.py --backend cuda (OPTIONS after the word)
 #   perf/gpu_session.sh study   the drop-impact scene at full resolution (Table 1), to 40 ms
+#   perf/gpu_session.sh craters study at full resolution, sigma x10 and l0 = 0.25 mm
+#   perf/gpu_session.sh mpi     the CUDA + MPI build (cmake/bundle_mpi_for_device.sh, carried in
+#                               .device too) on 1, 2 and 4 ranks sharing the GPU: frames compared
+#                               with one rank's, the halo's share of the run (host-staged)
 #   perf/gpu_session.sh all     study, tests and a short bench in one call (< 600 s)
 # Results land in $OUT.
 set -u
 OUT=${OUT:-/tmp/mpsk-gpu}
 mkdir -p "$OUT"
-[ -f .device/bundle.tar.xz ] && tar -C .device -xJf .device/bundle.tar.xz
+# unpacked once per machine (the modes below call this script again)
+[ -f .device/bundle.tar.xz ] && [ ! .device/bin/mpsk -nt .device/bundle.tar.xz ] &&
+  tar -C .device -mxJf .device/bundle.tar.xz # -m: the binary is newer than the bundle then
 export LD_LIBRARY_PATH=$PWD/.device/lib:${LD_LIBRARY_PATH:-}
 B=$PWD/.device/bin
 what=${1:-tests}
@@ -40,18 +46,54 @@ bench)
 study)
   # 1 ms frames (the crater's maximum lasts a few ms); a frame is ~60 MB, over the 16 MiB that
   # comes back, so the slice pictures and a slab of the deepest frame are made here.
+  # STUDY_TAG names the files in $OUT (several studies in one call).
   every=${STUDY_INTERVAL:-0.001}
-  timeout "${STUDY_SECONDS:-560}" "$B/mpsk" run inputs/droplet_impact.toml -o /tmp/df \
+  tag=${STUDY_TAG:-full}
+  dir=/tmp/df_$tag
+  timeout "${STUDY_SECONDS:-560}" "$B/mpsk" run inputs/droplet_impact.toml -o $dir \
     --set simulation.end_time=${STUDY_END:-0.04} --set output.interval=$every \
-    --set output.progress_interval=30 "$@"
-  echo "exit $?"
-  tail -4 /tmp/df/timeseries.csv
-  for f in crater.csv timeseries.csv; do cp /tmp/df/$f "$OUT/full_$f"; done
-  deepest=$(python3 -c "import csv; r=max(csv.DictReader(open('/tmp/df/crater.csv')), key=lambda r: float(r['crater_depth']) if r['crater_depth'] != 'nan' else -1); print(round(float(r['time']) / $every))")
-  frame=/tmp/df/frame_$(printf %06d "$deepest").h5
+    --set output.progress_interval=30 "$@" 2>&1 | tee "$OUT/${tag}_run.log"
+  echo "exit ${PIPESTATUS[0]}"
+  tail -4 $dir/timeseries.csv
+  for f in crater.csv timeseries.csv; do cp $dir/$f "$OUT/${tag}_$f"; done
+  deepest=$(python3 -c "import csv; r=max(csv.DictReader(open('$dir/crater.csv')), key=lambda r: float(r['crater_depth']) if r['crater_depth'] != 'nan' else -1); print(round(float(r['time']) / $every))")
+  frame=$dir/frame_$(printf %06d "$deepest").h5
   echo "deepest frame $deepest"
-  python3 docs/plot_slice.py "$frame" "$OUT/slice_speed.png" --field speed --slab "$OUT/slab.h5"
-  python3 docs/plot_slice.py "$OUT/slab.h5" "$OUT/slice_pressure.png" --field pressure
+  python3 docs/plot_slice.py "$frame" "$OUT/${tag}_slice_speed.png" --field speed --slab "$OUT/${tag}_slab.h5"
+  python3 docs/plot_slice.py "$OUT/${tag}_slab.h5" "$OUT/${tag}_slice_pressure.png" --field pressure
+  rm -rf $dir
+  ;;
+craters)
+  # The crater at full resolution (40 ms), the tenfold sigma (25 ms) and l0 = 0.25 mm (20 ms).
+  STUDY_SECONDS=240 bash "$0" study
+  STUDY_TAG=sigma10 STUDY_END=0.025 STUDY_SECONDS=120 bash "$0" study \
+    --set effects.surface_tension.sigma=0.02361
+  STUDY_TAG=l0_0.25mm STUDY_END=0.02 STUDY_SECONDS=90 bash "$0" study --set simulation.l0=0.00025
+  ;;
+mpi)
+  M=$PWD/.device/mpi
+  mkdir -p "$M" && tar -C "$M" -xJf .device/bundle-mpi.tar.xz
+  # Debian's OpenMPI and PMIx relocated to the bundle; shared memory and TCP only.
+  export OPAL_PREFIX=$M/prefix PMIX_PREFIX=$M/pmix2 PMIX_MCA_mca_base_component_path=$M/pmix2/lib/pmix
+  export LD_LIBRARY_PATH=$M/lib:$LD_LIBRARY_PATH PATH=$M/bin:$PATH
+  export OMPI_MCA_pml=ob1 OMPI_MCA_btl=self,vader,tcp OMPI_MCA_osc=sm,rdma OMPI_MCA_mtl=^ofi
+  export OMPI_MCA_btl_base_warn_component_unused=0 OMPI_MCA_plm_rsh_agent=false
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+  ldd "$M/bin/mpsk" | grep -i "not found"
+  "$M/bin/mpsk" --version
+  deck=${MPI_DECK:-inputs/droplet_impact_coarse.toml}
+  end=${MPI_END:-0.002}
+  for n in ${MPI_RANKS:-1 2 4}; do
+    echo "== $n ranks: $deck to $end s"
+    timeout "${MPI_SECONDS:-150}" mpirun -np $n --oversubscribe --bind-to none "$M/bin/mpsk" run $deck \
+      -o /tmp/mpi_$n --set pressure.solver='"hypre-amg"' --set simulation.reorder_interval=0 \
+      --set simulation.end_time=$end --set output.interval=$end --set output.progress_interval=0 \
+      "$@" > "$OUT/mpi_${n}ranks.log" 2>&1
+    echo "exit $?"
+    grep -E "done:|halo|crater:|rebalanc" "$OUT/mpi_${n}ranks.log"
+    last=$(ls /tmp/mpi_$n/frame_*.h5 | tail -1)
+    [ $n != 1 ] && python3 perf/compare_frames.py "$(ls /tmp/mpi_1/frame_*.h5 | tail -1)" "$last"
+  done
   ;;
 all)
   start=$SECONDS

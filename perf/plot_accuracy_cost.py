@@ -32,7 +32,19 @@ LABELS = {
     "oscillation": "oscillating drop 2D: |T - T_Rayleigh| / T",
     "oscillation3d": "oscillating drop 3D: |T - T_Rayleigh| / T",
     "drop": "drop impact: |crater - 4.115 mm| / 4.115 mm",
+    "drop_history": "drop impact: RMS (depth(t) - finest) / finest max",
 }
+
+
+def with_history(rows):
+    """The drop runs once more as case drop_history, error = their crater history's RMS distance
+    from the finest run's (itself left out: zero on a log axis)."""
+    extra = []
+    for r in rows:
+        h = r.get("history_error", "")
+        if r["case"] == "drop" and h not in ("", "nan") and float(h) > 0:
+            extra.append(dict(r, case="drop_history", error=h))
+    return rows + extra
 
 
 def table(all_rows, path):
@@ -40,6 +52,8 @@ def table(all_rows, path):
              "| time per step [ms] | CG iterations | particles | exit |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     ref = {r["case"]: r for r in all_rows if r["knob"] == "reference" and r["exit_code"] == "0"}
+    for r in all_rows:  # the finest drop run has no history error of its own: relative to the first
+        ref.setdefault(r["case"], r)
     for r in all_rows:
         base = ref.get(r["case"])
         ok = r["exit_code"] == "0" and r["error"] not in ("", "nan")
@@ -61,7 +75,7 @@ def table(all_rows, path):
 def main():
     if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
-    all_rows = list(csv.DictReader(open(sys.argv[1])))
+    all_rows = with_history(list(csv.DictReader(open(sys.argv[1]))))
     if len(sys.argv) == 4:
         table(all_rows, sys.argv[3])
     rows = [r for r in all_rows if r["exit_code"] == "0" and r["error"] not in ("", "nan")]
