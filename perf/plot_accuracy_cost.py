@@ -52,14 +52,13 @@ def table(all_rows, path):
              "| time per step [ms] | CG iterations | particles | exit |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     ref = {r["case"]: r for r in all_rows if r["knob"] == "reference" and r["exit_code"] == "0"}
-    for r in all_rows:  # the finest drop run has no history error of its own: relative to the first
-        ref.setdefault(r["case"], r)
     for r in all_rows:
-        base = ref.get(r["case"])
+        # The history error's reference run is the finest (zero); times against the drop's reference.
+        base = ref.get("drop" if r["case"] == "drop_history" else r["case"])
         ok = r["exit_code"] == "0" and r["error"] not in ("", "nan")
         t = float(r["run_seconds"]) if r["run_seconds"] else None
         e = float(r["error"]) if ok else None
-        ratio_e = f"{e / float(base['error']):.2f}" if ok and base else "-"
+        ratio_e = f"{e / float(base['error']):.2f}" if ok and base and base is ref.get(r["case"]) else "-"
         ratio_t = f"{t / float(base['run_seconds']):.2f}" if t and base else "-"
         step = f"{1e3 * float(r['seconds_per_step']):.2f}" if r["seconds_per_step"] else "-"
         err = f"{e:.4f}" if ok else "failed"
