@@ -29,8 +29,6 @@ for f in "$stage"/bin/* "$ompi"/*.so "$pmix"/*.so; do ldd "$f" 2>/dev/null || tr
   awk '/=>/ && $3 ~ /^\// {print $3}' | sort -u |
   grep -v -E '/(libc|libm|libdl|libpthread|librt|libcuda)\.so|libcudart' |
   while read -r lib; do cp -L "$lib" "$stage/lib/"; done
-# The components' own common libraries sit beside libmpi in Debian.
-cp -L /usr/lib/$arch/openmpi/lib/libmca_common_{sm,monitoring,ompio}.so* "$stage/lib/" 2>/dev/null || true
 mkdir -p .device
 tar -C "$stage" -cJf .device/bundle-mpi.tar.xz .
 du -sh .device/bundle-mpi.tar.xz

@@ -280,7 +280,7 @@ def crater_history(directory):
                 if r["crater_depth"] not in ("", "nan")}
 
 
-def history_errors(rows, out):
+def history_errors(rows):
     """Sets history_error on every drop row: RMS(depth - finest depth) / finest maximum depth over
     the frame times both runs have; the finest run is the one with the smallest l0."""
     drops = [r for r in rows if r["case"] == "drop" and r["exit_code"] == 0]
@@ -289,11 +289,10 @@ def history_errors(rows, out):
     def l0_of(r):
         m = re.search(r"simulation\.l0=([0-9.eE+-]+)", r["overrides"])
         return float(m.group(1)) if m else 0.0  # the shipped deck's l0 is the finest swept
-    finest = min(drops, key=l0_of)
-    ref = crater_history(os.path.join(out, "runs", finest["label"]))
+    ref = min(drops, key=l0_of)["history"]
     scale = max(ref.values(), default=0.0)
     for r in drops:
-        h = crater_history(os.path.join(out, "runs", r["label"]))
+        h = r["history"]
         common = sorted(set(h) & set(ref))
         if common and scale > 0:
             r["history_error"] = math.sqrt(sum((h[t] - ref[t]) ** 2 for t in common) / len(common)) / scale
@@ -312,7 +311,7 @@ def run(args, case, knob, value, overrides):
     p = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.time() - start
     log = p.stdout + p.stderr
-    row = {"case": case, "knob": knob, "value": value, "overrides": " ".join(overrides), "label": label,
+    row = {"case": case, "knob": knob, "value": value, "overrides": " ".join(overrides),
            "exit_code": p.returncode, "wall_seconds": round(wall, 3)}
     m = re.search(r"done: (\d+) steps to t = ([0-9.eE+-]+) s in ([0-9.eE+-]+) s wall \(([0-9.eE+-]+) s "
                   r"per particle-step\), CG iterations mean ([0-9.]+) max (\d+)", log)
@@ -338,6 +337,7 @@ def run(args, case, knob, value, overrides):
         row["error"] = oscillation_error(out, *DROPS[case])
     else:
         row["error"], row["crater_mm"], row["note"] = drop_error(log)  # the error column is |error|
+        row["history"] = crater_history(out)  # read once; history_errors compares the runs
     if not args.keep:
         for f in glob.glob(os.path.join(out, "*.h5")):
             os.remove(f)
@@ -382,7 +382,7 @@ def main():
             row = run(args, case, knob, value, overrides)
             row.update(machine=args.machine, backend=backend.group(1) if backend else "?")
             rows.append(row)
-            history_errors(rows, args.out)
+            history_errors(rows)
             write()
             print(f"{case:12s} {knob:22s} {value:10s} error {row['error']:.4g} "
                   f"wall {row['wall_seconds']:.1f} s, CG {row.get('cg_iterations_mean', '-')}",
