@@ -321,11 +321,12 @@ def run(args, case, knob, value, overrides):
                    seconds_per_step=float(m.group(3)) / max(steps, 1),
                    seconds_per_particle_step=float(m.group(4)), cg_iterations_mean=float(m.group(5)),
                    cg_iterations_max=int(m.group(6)))
-        row["particles"] = round(float(m.group(3)) / float(m.group(4)) / max(steps, 1))
     first = os.path.join(out, "frame_000000.h5")
-    if os.path.exists(first):  # exact; the estimate above carries the 3 digits of the printed figure
+    if os.path.exists(first):
         with h5py.File(first) as f:
             row["particles"] = int(f["type"].shape[0])
+    elif m:  # no frame: estimated from the printed time per particle-step (3 digits)
+        row["particles"] = round(row["run_seconds"] / row["seconds_per_particle_step"] / max(row["steps"], 1))
     if p.returncode != 0:
         row["error"] = float("nan")
         row["note"] = log.strip().splitlines()[-1][:200] if log.strip() else ""

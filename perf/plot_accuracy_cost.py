@@ -54,11 +54,12 @@ def table(all_rows, path):
     ref = {r["case"]: r for r in all_rows if r["knob"] == "reference" and r["exit_code"] == "0"}
     for r in all_rows:
         # The history error's reference run is the finest (zero); times against the drop's reference.
-        base = ref.get("drop" if r["case"] == "drop_history" else r["case"])
+        history = r["case"] == "drop_history"
+        base = ref.get("drop" if history else r["case"])
         ok = r["exit_code"] == "0" and r["error"] not in ("", "nan")
         t = float(r["run_seconds"]) if r["run_seconds"] else None
         e = float(r["error"]) if ok else None
-        ratio_e = f"{e / float(base['error']):.2f}" if ok and base and r["case"] != "drop_history" else "-"
+        ratio_e = f"{e / float(base['error']):.2f}" if ok and base and not history else "-"
         ratio_t = f"{t / float(base['run_seconds']):.2f}" if t and base else "-"
         step = f"{1e3 * float(r['seconds_per_step']):.2f}" if r["seconds_per_step"] else "-"
         err = f"{e:.4f}" if ok else "failed"
