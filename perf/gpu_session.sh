@@ -94,6 +94,10 @@ mpi)
     last=$(ls /tmp/mpi_$n/frame_*.h5 | tail -1)
     [ $n != 1 ] && python3 perf/compare_frames.py "$(ls /tmp/mpi_1/frame_*.h5 | tail -1)" "$last"
   done
+  echo "== --halo-transfer direct (refused unless this OpenMPI reads CUDA memory)"
+  timeout 60 mpirun -np 2 --oversubscribe --bind-to none "$M/bin/mpsk" run $deck -o /tmp/mpi_d \
+    --set pressure.solver='"hypre-amg"' --set simulation.end_time=$end --halo-transfer direct 2>&1 |
+    tail -3
   ;;
 all)
   start=$SECONDS

@@ -4,6 +4,9 @@
 #include "mpsk/errors.hpp"
 
 #include <mpi.h>
+#if defined(OPEN_MPI) && __has_include(<mpi-ext.h>)
+#include <mpi-ext.h> // MPIX_Query_cuda_support
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -11,10 +14,51 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 namespace mpsk {
 
 using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+namespace {
+
+// Whether MPI can read and write this build's View memory: 1 yes, 0 no, -1 the library does not
+// say (only OpenMPI answers the question for CUDA).
+int mpiReadsViewMemory() {
+  if (Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible)
+    return 1;
+#if defined(MPIX_CUDA_AWARE_SUPPORT) && MPIX_CUDA_AWARE_SUPPORT
+  return MPIX_Query_cuda_support() == 1 ? 1 : 0;
+#elif defined(MPIX_CUDA_AWARE_SUPPORT)
+  return 0; // an OpenMPI built without CUDA (Debian's)
+#else
+  return -1;
+#endif
+}
+
+} // namespace
+
+HaloTransfer chooseHaloTransfer(const std::string& requested) {
+  if (requested == "host")
+    return HaloTransfer::Host;
+  const int readable = mpiReadsViewMemory();
+  if (requested == "auto")
+    return readable == 1 ? HaloTransfer::Direct : HaloTransfer::Host;
+  if (requested == "direct") {
+    if (readable == 0)
+      throw std::invalid_argument(
+          "halo transfer \"direct\": this MPI library cannot read " +
+          std::string(MemSpace::name()) +
+          " memory (it was built without CUDA support); use \"auto\" or \"host\"");
+    return HaloTransfer::Direct; // -1: the user vouches for the library
+  }
+  throw std::invalid_argument("halo transfer \"" + requested +
+                              "\": expected \"auto\", \"direct\" or \"host\"");
+}
+
+const char* describe(HaloTransfer t) {
+  return t == HaloTransfer::Direct ? "MPI reads the buffers in place" : "staged through the host";
+}
 
 namespace detail {
 
@@ -143,6 +187,48 @@ struct Stopwatch {
 // flag, seed index, then the carried model state.
 template <int Dim> constexpr int record_fields = 2 * Dim + 5;
 
+using HostDoubles = Kokkos::View<double*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>;
+
+// The first n entries of a View.
+Scalars head(const Scalars& v, std::size_t n) {
+  return Kokkos::subview(v, Kokkos::make_pair(std::size_t(0), n));
+}
+
+// Where MPI finds n doubles packed into `packed`: the View itself, or its copy in `host`.
+const double* sendable(HaloTransfer t, const Scalars& packed, std::size_t n,
+                       std::vector<double>& host) {
+  if (t == HaloTransfer::Direct) {
+    Kokkos::fence(); // MPI reads what the kernel wrote
+    return packed.data();
+  }
+  host.resize(n);
+  Kokkos::deep_copy(HostDoubles(host.data(), n), head(packed, n));
+  return host.data();
+}
+
+// Where MPI writes n doubles bound for `incoming`: the View itself, or `host` (see `landed`).
+double* receivable(HaloTransfer t, const Scalars& incoming, std::size_t n,
+                   std::vector<double>& host) {
+  if (t == HaloTransfer::Direct)
+    return incoming.data();
+  host.resize(n);
+  return host.data();
+}
+
+// Moves what MPI wrote into `host` to `incoming` (HaloTransfer::Host).
+void landed(HaloTransfer t, const Scalars& incoming, const std::vector<double>& host) {
+  if (t == HaloTransfer::Host)
+    Kokkos::deep_copy(head(incoming, host.size()),
+                      Kokkos::View<const double*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>(
+                          host.data(), host.size()));
+}
+
+// A View of at least n doubles (never empty, so that its data pointer is valid).
+void ensure(Scalars& v, std::size_t n, const char* label) {
+  if (v.extent(0) < std::max<std::size_t>(n, 1))
+    v = Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), n + n / 8 + 1);
+}
+
 template <int Dim>
 void packRecords(const Particles<Dim>& p, const Indices& which, int count, int width,
                  const std::vector<Scalars*>& carried, const Scalars& buf) {
@@ -227,36 +313,33 @@ void swapCounts(int left, int right, int to_left, int to_right, int& from_left, 
                MPI_STATUS_IGNORE);
 }
 
-// The records of particles `which`, copied to the host.
+// The records of particles `which`, packed into a View.
 template <int Dim>
-std::vector<double> recordsOf(const Particles<Dim>& p, const std::vector<Scalars*>& carried,
-                              const std::vector<int>& which, int width) {
+Scalars recordsOf(const Particles<Dim>& p, const std::vector<Scalars*>& carried,
+                  const std::vector<int>& which, int width) {
   const int n = int(which.size());
-  std::vector<double> out(std::size_t(n) * width);
+  Scalars buf;
+  ensure(buf, std::size_t(n) * width, "mpsk::Halo::records");
   if (n == 0)
-    return out;
-  Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"), out.size());
+    return buf;
   Indices list(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::list"), n);
   Kokkos::deep_copy(list, Kokkos::View<const int*, Kokkos::HostSpace>(which.data(), n));
   packRecords(p, list, n, width, carried, buf);
-  Kokkos::deep_copy(Kokkos::View<double*, Kokkos::HostSpace>(out.data(), out.size()), buf);
-  return out;
+  return buf;
 }
 
-// Appends the records `in` at index `at`, growing the arrays (and the carried ones) as needed.
+// Appends `got` records of `in` at index `at`, growing the arrays (and the carried ones) as
+// needed.
 template <int Dim>
-void appendRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
-                   const std::vector<double>& in, int width, int at) {
-  const int got = int(in.size() / width), need = at + got;
+void appendRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried, const Scalars& in,
+                   int got, int width, int at) {
+  const int need = at + got;
   if (need > p.capacity())
     p.reserve(need + need / 8);
   for (Scalars* c : carried) // a model's arrays may be shorter than the particles' capacity
     growKeeping(*c, p.capacity(), at);
-  if (got == 0)
-    return;
-  Scalars buf(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::records"), in.size());
-  Kokkos::deep_copy(buf, Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
-  unpackRecords(p, at, got, width, carried, buf);
+  if (got > 0)
+    unpackRecords(p, at, got, width, carried, in);
 }
 
 // Sends the records of `which` (the first `to_left` of them to the left) and appends what the
@@ -264,18 +347,23 @@ void appendRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
 template <int Dim>
 int tradeRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
                  const std::vector<int>& which, int to_left, int left, int right, int at,
-                 int* arrived_left) {
+                 int* arrived_left, HaloTransfer transfer) {
   const int width = record_fields<Dim> + int(carried.size());
   const int to_right = int(which.size()) - to_left;
   int from_left = 0, from_right = 0;
   swapCounts(left, right, to_left, to_right, from_left, from_right);
-  const std::vector<double> out = recordsOf(p, carried, which, width);
-  std::vector<double> in(std::size_t(from_left + from_right) * width);
-  swapWithNeighbours(left, right, out.data(), to_left * width,
-                     out.data() + std::size_t(to_left) * width, to_right * width, in.data(),
-                     from_left * width, in.data() + std::size_t(from_left) * width,
+  const Scalars packed = recordsOf(p, carried, which, width);
+  const std::size_t got = std::size_t(from_left + from_right) * width;
+  Scalars incoming;
+  ensure(incoming, got, "mpsk::Halo::records");
+  std::vector<double> out_host, in_host;
+  const double* out = sendable(transfer, packed, which.size() * width, out_host);
+  double* in = receivable(transfer, incoming, got, in_host);
+  swapWithNeighbours(left, right, out, to_left * width, out + std::size_t(to_left) * width,
+                     to_right * width, in, from_left * width, in + std::size_t(from_left) * width,
                      from_right * width);
-  appendRecords(p, carried, in, width, at);
+  landed(transfer, incoming, in_host);
+  appendRecords(p, carried, incoming, from_left + from_right, width, at);
   *arrived_left = from_left;
   return from_left + from_right;
 }
@@ -351,10 +439,10 @@ template <class V> void unpackValues(const V& v, int at, int count, const Scalar
 } // namespace detail
 
 template <int Dim>
-SlabHalo<Dim>::SlabHalo(SlabLayout layout, int rank, int ranks)
+SlabHalo<Dim>::SlabHalo(SlabLayout layout, int rank, int ranks, HaloTransfer transfer)
     : _layout(std::move(layout)), _rank(rank), _ranks(ranks),
       _left(rank > 0 ? rank - 1 : MPI_PROC_NULL),
-      _right(rank + 1 < ranks ? rank + 1 : MPI_PROC_NULL) {}
+      _right(rank + 1 < ranks ? rank + 1 : MPI_PROC_NULL), _transfer(transfer) {}
 
 template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried& carried) {
   const detail::Stopwatch clock{_seconds};
@@ -392,7 +480,7 @@ template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried&
     got += from[r];
   }
   // The leavers' records first, then the stayers close ranks.
-  const std::vector<double> out = detail::recordsOf(p, carried, leave, width);
+  const Scalars packed = detail::recordsOf(p, carried, leave, width);
   if (sent > 0) {
     Indices perm(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::perm"), kept);
     Kokkos::deep_copy(perm, Kokkos::View<const int*, Kokkos::HostSpace>(stay.data(), kept));
@@ -400,10 +488,15 @@ template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried&
     for (Scalars* c : carried)
       *c = permuted(*c, perm);
   }
-  std::vector<double> in(std::size_t(got) * width);
-  MPI_Alltoallv(out.data(), send_counts.data(), send_starts.data(), MPI_DOUBLE, in.data(),
-                recv_counts.data(), recv_starts.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-  detail::appendRecords(p, carried, in, width, kept);
+  Scalars incoming;
+  detail::ensure(incoming, std::size_t(got) * width, "mpsk::Halo::records");
+  std::vector<double> out_host, in_host;
+  const double* out = detail::sendable(_transfer, packed, std::size_t(sent) * width, out_host);
+  double* in = detail::receivable(_transfer, incoming, std::size_t(got) * width, in_host);
+  MPI_Alltoallv(out, send_counts.data(), send_starts.data(), MPI_DOUBLE, in, recv_counts.data(),
+                recv_starts.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  detail::landed(_transfer, incoming, in_host);
+  detail::appendRecords(p, carried, incoming, got, width, kept);
   const int need = kept + got;
   p.count = p.owned = _owned = need;
 }
@@ -459,8 +552,8 @@ template <int Dim> void SlabHalo<Dim>::buildGhosts(Particles<Dim>& p, const Carr
       if (side[i] > 0)
         send.push_back(i);
   _send_right = int(send.size()) - _send_left;
-  const int got =
-      detail::tradeRecords(p, carried, send, _send_left, _left, _right, p.owned, &_ghosts_left);
+  const int got = detail::tradeRecords(p, carried, send, _send_left, _left, _right, p.owned,
+                                       &_ghosts_left, _transfer);
   _ghosts_right = got - _ghosts_left;
   p.count = p.owned + got;
   if (int(_send.extent(0)) < int(send.size()))
@@ -474,22 +567,18 @@ template <int Dim> void SlabHalo<Dim>::buildGhosts(Particles<Dim>& p, const Carr
 template <int Dim> template <class V> void SlabHalo<Dim>::exchange(const V& v) const {
   const detail::Stopwatch clock{_seconds};
   const int w = V::rank == 2 ? int(v.extent(1)) : 1;
-  const int sent = _send_left + _send_right, got = ghosts();
-  const std::size_t need = std::size_t(std::max({sent, got, 1})) * w;
-  if (_buffer.extent(0) < need)
-    _buffer = Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::buffer"),
-                      need + need / 8);
-  detail::packValues(v, _send, sent, _buffer);
-  std::vector<double> out(std::size_t(sent) * w), in(std::size_t(got) * w);
-  Kokkos::deep_copy(Kokkos::View<double*, Kokkos::HostSpace>(out.data(), out.size()),
-                    Kokkos::subview(_buffer, Kokkos::make_pair(std::size_t(0), out.size())));
-  detail::swapWithNeighbours(_left, _right, out.data(), _send_left * w,
-                             out.data() + std::size_t(_send_left) * w, _send_right * w, in.data(),
-                             _ghosts_left * w, in.data() + std::size_t(_ghosts_left) * w,
-                             _ghosts_right * w);
-  Kokkos::deep_copy(Kokkos::subview(_buffer, Kokkos::make_pair(std::size_t(0), in.size())),
-                    Kokkos::View<const double*, Kokkos::HostSpace>(in.data(), in.size()));
-  detail::unpackValues(v, _owned, got, _buffer);
+  const std::size_t sent = std::size_t(_send_left + _send_right) * w,
+                    got = std::size_t(ghosts()) * w;
+  detail::ensure(_outgoing, sent, "mpsk::Halo::outgoing");
+  detail::ensure(_incoming, got, "mpsk::Halo::incoming");
+  detail::packValues(v, _send, _send_left + _send_right, _outgoing);
+  const double* out = detail::sendable(_transfer, _outgoing, sent, _out_host);
+  double* in = detail::receivable(_transfer, _incoming, got, _in_host);
+  detail::swapWithNeighbours(_left, _right, out, _send_left * w, out + std::size_t(_send_left) * w,
+                             _send_right * w, in, _ghosts_left * w,
+                             in + std::size_t(_ghosts_left) * w, _ghosts_right * w);
+  detail::landed(_transfer, _incoming, _in_host);
+  detail::unpackValues(v, _owned, ghosts(), _incoming);
 }
 
 template <int Dim> void SlabHalo<Dim>::refresh(const Indices& v) const {

@@ -238,12 +238,14 @@ int check(const Deck& deck) {
   return ExitOk;
 }
 
-int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart) {
+int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
+        const std::string& halo_transfer) {
   if (!restart)
     for (const auto& w : timeStepWarnings(deck, initialSpeed(deck)))
       std::fprintf(stderr, "mpsk: warning: %s\n", w.c_str());
   RunOptions options;
   options.output_directory = out_dir;
+  options.halo_transfer = halo_transfer;
   // SIGINT/SIGTERM finish the step, write a checkpoint and stop (exit code 8).
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
@@ -268,9 +270,9 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart)
                 "removed_particles)\n",
                 s.removed);
   if (Runtime::ranks() > 1)
-    std::printf("mpsk: halo exchanges (migration, ghosts, refreshes; staged through the host): "
+    std::printf("mpsk: halo exchanges (migration, ghosts, refreshes; %s): "
                 "%.3g s on the busiest of %d ranks, %.1f%% of the run\n",
-                s.halo_seconds, Runtime::ranks(),
+                s.halo_transfer.c_str(), s.halo_seconds, Runtime::ranks(),
                 100.0 * s.halo_seconds / std::max(s.wall_seconds, 1e-12));
   if (s.rebalances > 0)
     std::printf("mpsk: slabs re-cut %d times to balance the %d ranks\n", s.rebalances,
@@ -314,6 +316,15 @@ int main(int argc, char* argv[]) {
                      "e.g. simulation.end_time)")
         ->excludes(deck_opt);
     run_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
+    std::string halo_transfer = "auto";
+#ifdef MPSK_ENABLE_MPI
+    run_cmd
+        ->add_option("--halo-transfer", halo_transfer,
+                     "on several MPI ranks, how halo messages reach MPI: auto (in place where "
+                     "the MPI library reads the build's memory, else through the host), direct, "
+                     "host")
+        ->capture_default_str();
+#endif
     auto* check_cmd = app.add_subcommand("check", "validate a deck and print what a run would be");
     check_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
     check_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
@@ -327,6 +338,13 @@ int main(int argc, char* argv[]) {
     try {
       if (run_cmd->parsed() && restart_path.empty() && deck_path.empty())
         throw CLI::RequiredError("deck (or --restart FILE)");
+#ifdef MPSK_ENABLE_MPI
+      try { // before any work: "direct" under an MPI that cannot read the device's memory
+        chooseHaloTransfer(halo_transfer);
+      } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError("--halo-transfer", e.what());
+      }
+#endif
     } catch (const CLI::ParseError& e) {
       const int status = app.exit(e);
       return status == 0 ? ExitOk : ExitUsage;
@@ -339,10 +357,10 @@ int main(int argc, char* argv[]) {
         const Deck deck = parseDeck(c.deck_text, c.deck_source, all);
         const std::string dir =
             out_dir.empty() ? std::filesystem::path(restart_path).parent_path().string() : out_dir;
-        code = run(deck, dir.empty() ? "." : dir, &c);
+        code = run(deck, dir.empty() ? "." : dir, &c, halo_transfer);
       } else {
         const Deck deck = loadDeck(deck_path, overrides);
-        code = run_cmd->parsed() ? run(deck, out_dir, nullptr) : check(deck);
+        code = run_cmd->parsed() ? run(deck, out_dir, nullptr, halo_transfer) : check(deck);
       }
     } catch (const DeckError& e) {
       if (Runtime::rank() == 0) // every rank read the same deck

@@ -967,8 +967,10 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   sum.removed = globalSum(_removed);
   sum.rebalances = _rebalances;
 #ifdef MPSK_ENABLE_MPI
-  if (_halo)
+  if (_halo) {
     sum.halo_seconds = globalMax(_halo->seconds());
+    sum.halo_transfer = describe(_halo->transfer());
+  }
 #endif
   sum.phases = _times;
   return sum;
@@ -1061,8 +1063,10 @@ template <int Dim> RunSummary runDecomposed(const Deck& deck, const RunOptions& 
       chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic, d.largestRadius() * d.l0);
   std::vector<int> ids;
   const ParticleSeed mine = slabSeed(seed, layout, Runtime::rank(), ids);
-  Simulation<Dim> sim(
-      d, mine, std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks()), ids);
+  Simulation<Dim> sim(d, mine,
+                      std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks(),
+                                                      chooseHaloTransfer(options.halo_transfer)),
+                      ids);
   if (options.restart)
     sim.restoreState(*options.restart);
   RunOptions o = options;

@@ -9,9 +9,20 @@
 #include "mpsk/particles.hpp"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace mpsk {
+
+// How halo messages reach MPI. Direct: MPI reads and writes the buffers where the kernels pack
+// them (host backends, or device memory under a CUDA-aware MPI). Host: each message is copied
+// between the device and host memory on both sides.
+enum class HaloTransfer { Direct, Host };
+// "auto" (direct where this MPI library can read this build's memory, else host), "direct" or
+// "host"; throws std::invalid_argument when "direct" cannot work or the name is unknown.
+HaloTransfer chooseHaloTransfer(const std::string& requested);
+// "in place" or "staged through the host", for the run summary.
+const char* describe(HaloTransfer t);
 
 // What the PPE and its solver need of a decomposition: how many rows a rank owns and ghost values
 // taken from their owners.
@@ -54,7 +65,7 @@ ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
 
 template <int Dim> class SlabHalo final : public GhostExchange {
 public:
-  SlabHalo(SlabLayout layout, int rank, int ranks);
+  SlabHalo(SlabLayout layout, int rank, int ranks, HaloTransfer transfer = HaloTransfer::Host);
 
   // Per-particle state of an enabled model that travels with its particles (unallocated: none).
   using Carried = std::vector<Scalars*>;
@@ -85,6 +96,7 @@ public:
   std::vector<double> gatherInSeedOrder(const std::vector<double>& local, int width,
                                         const Indices& ids) const;
   const SlabLayout& layout() const { return _layout; }
+  HaloTransfer transfer() const { return _transfer; }
   // Wall time spent moving particles and refreshing ghosts (packing, host staging, MPI).
   double seconds() const { return _seconds; }
 
@@ -92,11 +104,13 @@ private:
   template <class V> void exchange(const V& v) const;
   SlabLayout _layout;
   int _rank, _ranks, _left, _right; // neighbour ranks (MPI_PROC_NULL at the ends)
+  HaloTransfer _transfer;
   int _owned = 0;
   int _send_left = 0, _send_right = 0, _ghosts_left = 0, _ghosts_right = 0;
   Indices _send; // owned particles copied to the left neighbour, then to the right one
-  std::vector<int> _send_host; // the same list, for host values
-  mutable Scalars _buffer;
+  std::vector<int> _send_host;                     // the same list, for host values
+  mutable Scalars _outgoing, _incoming;            // packed ghost values, sent and received
+  mutable std::vector<double> _out_host, _in_host; // their host copies (HaloTransfer::Host)
   mutable double _seconds = 0.0;
 };
 

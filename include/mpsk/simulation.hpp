@@ -46,10 +46,11 @@ struct RunSummary {
   double mean_cg_iterations = 0.0;
   int max_cg_iterations = 0;
   int frames = 0;
-  int solver_failures = 0; // non-converged solves accepted under on_failure = "warn"
-  long removed = 0;        // fluid particles removed on leaving the domain
-  int rebalances = 0;      // re-cuts of the slabs of a decomposed run
-  double halo_seconds = 0; // its particle moves and ghost refreshes, on the busiest rank
+  int solver_failures = 0;   // non-converged solves accepted under on_failure = "warn"
+  long removed = 0;          // fluid particles removed on leaving the domain
+  int rebalances = 0;        // re-cuts of the slabs of a decomposed run
+  double halo_seconds = 0;   // its particle moves and ghost refreshes, on the busiest rank
+  std::string halo_transfer; // how those reached MPI (describe(HaloTransfer))
   std::optional<double> max_crater_depth, max_crater_time;
   std::string directory;
   PhaseTimes phases; // wall time per phase over the whole run
@@ -59,6 +60,7 @@ struct RunOptions {
   std::string output_directory; // overrides the deck's when non-empty
   bool progress = true;
   const Checkpoint* restart = nullptr; // continue from this state (the simulation restored it)
+  std::string halo_transfer = "auto";  // on several ranks: chooseHaloTransfer's choice
 };
 
 template <int Dim> class Simulation {

@@ -191,6 +191,40 @@ TEST(Decomposition, EscapesAreCountedOrStopEveryRank) {
     EXPECT_EQ(readFrameHdf5(f.string()).count(), 200u) << f; // every particle, every frame
 }
 
+// Halo messages handed to MPI in place (the default on a host backend) and copied through host
+// buffers: the same bits, the run summary names the path taken; an unknown path is refused
+// before any work.
+TEST(Decomposition, HaloTransferInPlaceAndThroughTheHostGiveTheSameBits) {
+  const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
+  const std::string common = " --set pressure.solver=\"hypre-amg\" --set simulation.end_time=0.05";
+  std::vector<RunResult> runs;
+  for (const std::string transfer : {"direct", "host"}) {
+    const fs::path dir = workDir("halo_" + transfer);
+    runs.push_back(runOnRanks(
+        2, "run " + deck + " -o \"" + dir.string() + "\" --halo-transfer " + transfer + common,
+        dir));
+    ASSERT_EQ(runs.back().exit_code, 0) << logOf(runs.back());
+  }
+  EXPECT_NE(logOf(runs[0]).find("MPI reads the buffers in place"), std::string::npos)
+      << logOf(runs[0]);
+  EXPECT_NE(logOf(runs[1]).find("staged through the host"), std::string::npos) << logOf(runs[1]);
+  ASSERT_EQ(runs[0].frames.size(), runs[1].frames.size());
+  const FrameData a = readFrameHdf5(runs[0].frames.back().string()),
+                  b = readFrameHdf5(runs[1].frames.back().string());
+  EXPECT_GT(a.step, 50);
+  EXPECT_EQ(a.position, b.position);
+  EXPECT_EQ(a.velocity, b.velocity);
+  EXPECT_EQ(a.pressure, b.pressure);
+
+  const fs::path bad = workDir("halo_unknown");
+  const RunResult r = runOnRanks(
+      2, "run " + deck + " -o \"" + bad.string() + "\" --halo-transfer device" + common, bad);
+  EXPECT_EQ(r.exit_code, 1) << logOf(r);
+  EXPECT_NE(logOf(r).find("expected \"auto\", \"direct\" or \"host\""), std::string::npos)
+      << logOf(r);
+  EXPECT_FALSE(fs::exists(bad / "frame_000000.h5"));
+}
+
 // Mpsk's own CG runs on one rank: a decomposed run says so before any work.
 TEST(Decomposition, CgSolverIsRefusedOnSeveralRanks) {
   const fs::path dir = workDir("refuse_cg");

@@ -3,8 +3,13 @@
 #include "mpsk/halo.hpp"
 
 #include <gtest/gtest.h>
+#include <mpi.h>
+#if defined(OPEN_MPI) && __has_include(<mpi-ext.h>)
+#include <mpi-ext.h> // MPIX_CUDA_AWARE_SUPPORT
+#endif
 
 #include <set>
+#include <stdexcept>
 
 namespace mpsk {
 namespace {
@@ -76,6 +81,32 @@ TEST(Decomposition, SlabsThinnerThanTheHaloAreRefused) {
     EXPECT_NE(std::string(e.what()).find("thinner than the neighbour cutoff"), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("run on fewer ranks"), std::string::npos) << e.what();
+  }
+}
+
+// Halo messages reach MPI in place where the library can read the Views' memory (always on a
+// host backend; on CUDA only under a CUDA-aware MPI, which Debian's OpenMPI is not), and through
+// the host when asked; "direct" is refused where it cannot work, unknown names always.
+TEST(Decomposition, HaloTransferIsInPlaceOnlyWhereMpiCanReadTheBuffers) {
+  constexpr bool host_memory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+  EXPECT_EQ(chooseHaloTransfer("host"), HaloTransfer::Host);
+  if (host_memory) {
+    EXPECT_EQ(chooseHaloTransfer("auto"), HaloTransfer::Direct);
+    EXPECT_EQ(chooseHaloTransfer("direct"), HaloTransfer::Direct);
+  }
+#if defined(MPIX_CUDA_AWARE_SUPPORT) && !MPIX_CUDA_AWARE_SUPPORT
+  if (!host_memory) {
+    EXPECT_EQ(chooseHaloTransfer("auto"), HaloTransfer::Host);
+    EXPECT_THROW(chooseHaloTransfer("direct"), std::invalid_argument);
+  }
+#endif
+  try {
+    chooseHaloTransfer("device");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("\"device\": expected \"auto\", \"direct\" or \"host\""),
+              std::string::npos)
+        << e.what();
   }
 }
 
