@@ -9,6 +9,8 @@
 #   perf/gpu_session.sh mpi     the CUDA + MPI build (cmake/bundle_mpi_for_device.sh, carried in
 #                               .device too) on 1, 2 and 4 ranks sharing the GPU: frames compared
 #                               with one rank's, the halo's share of the run (host-staged)
+#   perf/gpu_session.sh scaling the MPI bundle on 1, 2, 4, 8 ranks of a machine with several
+#                               GPUs, one a rank: perf/scaling.py on the study scene
 #   perf/gpu_session.sh all     study, tests and a short bench in one call (< 600 s)
 # Results land in $OUT.
 set -u
@@ -70,9 +72,9 @@ craters)
     --set effects.surface_tension.sigma=0.02361
   STUDY_TAG=l0_0.25mm STUDY_END=0.02 STUDY_SECONDS=90 bash "$0" study --set simulation.l0=0.00025
   ;;
-mpi)
+mpi | scaling)
   M=$PWD/.device/mpi
-  mkdir -p "$M" && tar -C "$M" -xJf .device/bundle-mpi.tar.xz
+  [ -x "$M/bin/mpsk" ] || { mkdir -p "$M" && tar -C "$M" -xJf .device/bundle-mpi.tar.xz; }
   # Debian's OpenMPI and PMIx relocated to the bundle; shared memory and TCP only.
   export OPAL_PREFIX=$M/prefix PMIX_PREFIX=$M/pmix2 PMIX_MCA_mca_base_component_path=$M/pmix2/lib/pmix
   export LD_LIBRARY_PATH=$M/lib:$LD_LIBRARY_PATH PATH=$M/bin:$PATH
@@ -81,6 +83,15 @@ mpi)
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
   ldd "$M/bin/mpsk" | grep -i "not found"
   "$M/bin/mpsk" --version
+  if [ "$what" = scaling ]; then
+    # Several GPUs: one a rank (Kokkos takes the node-local rank modulo the GPUs; the run
+    # prints where each rank ran). The study scene against mpsk's CG on one GPU.
+    nvidia-smi -L
+    python3 perf/scaling.py --mpsk "$M/bin/mpsk" --ranks "${SCALING_RANKS:-1,2,4,8}" \
+      --deck "${SCALING_DECK:-inputs/droplet_impact.toml}" --end-time "${SCALING_END:-0.0005}" \
+      --cg jacobi,polynomial --cg-threads 1 --out "$OUT/scaling_gpu.csv" "$@"
+    exit
+  fi
   deck=${MPI_DECK:-inputs/droplet_impact_coarse.toml}
   end=${MPI_END:-0.002}
   for n in ${MPI_RANKS:-1 2 4}; do

@@ -7,7 +7,11 @@ issue asks AMG-PCG to be compared with.
 
   perf/scaling.py --mpsk build/openmp-mpi/mpsk --ranks 1,2 --threads 1          # strong, CPUs
   perf/scaling.py --mpsk build/openmp-mpi/mpsk --ranks 1,2 --weak               # weak, CPUs
-  perf/scaling.py --mpsk .device/bin/mpsk --ranks 1,2,4,8 --gpus                # one GPU a rank
+  perf/scaling.py --mpsk .device/mpi/bin/mpsk --ranks 1,2,4,8 --deck inputs/droplet_impact.toml \
+      --cg jacobi --cg-threads 1                                   # CUDA build, one GPU a rank
+
+On a machine with several GPUs each rank takes the node-local rank modulo the GPUs (Kokkos);
+the `devices` column records where each rank ran, as the run printed it.
 
 Strong: the same deck (--deck, default the 3D hydrostatic tank) on every rank count. Weak: the
 2D hydrostatic tank widened with the rank count (the same particles per rank). Run it on a quiet
@@ -46,6 +50,7 @@ def run(args, ranks, threads, deck, sets, solver):
         sys.exit(f"scaling: {' '.join(cmd)} failed ({p.returncode}):\n{text[-2000:]}")
     steps, wall, pps, mean_it = int(m.group(1)), float(m.group(2)), float(m.group(3)), float(m.group(4))
     phases = PHASES.search(text).group(1) if PHASES.search(text) else ""
+    placed = re.search(r"mpsk: \d+ MPI ranks(?: on |, )(.*)", text)
     solve = re.search(r"solve (\d+)%", phases)
     check = subprocess.run([args.mpsk, "check", deck] + [a for s in sets for a in ("--set", s)],
                            capture_output=True, text=True).stdout
@@ -53,7 +58,8 @@ def run(args, ranks, threads, deck, sets, solver):
     return {"ranks": ranks, "threads": threads, "solver": solver if solver == "hypre-amg" else f"cg+{solver}",
             "particles": particles, "steps": steps, "seconds_per_step": wall / steps,
             "ns_per_particle_step": pps * 1e9, "iterations": mean_it,
-            "solve_share": int(solve.group(1)) / 100 if solve else float("nan")}
+            "solve_share": int(solve.group(1)) / 100 if solve else float("nan"),
+            "devices": placed.group(1) if placed else "one rank"}
 
 
 def main():

@@ -243,6 +243,14 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
   if (!restart)
     for (const auto& w : timeStepWarnings(deck, initialSpeed(deck)))
       std::fprintf(stderr, "mpsk: warning: %s\n", w.c_str());
+  if (Runtime::ranks() > 1) { // where every rank runs: a scaling run must not share one GPU
+    const std::string devices = Runtime::devices();
+    if (devices.empty())
+      std::printf("mpsk: %d MPI ranks, %d %s threads each\n", Runtime::ranks(),
+                  ExecSpace().concurrency(), ExecSpace::name());
+    else
+      std::printf("mpsk: %d MPI ranks on %s\n", Runtime::ranks(), devices.c_str());
+  }
   RunOptions options;
   options.output_directory = out_dir;
   options.halo_transfer = halo_transfer;

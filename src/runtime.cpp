@@ -2,6 +2,8 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <vector>
+
 #ifdef MPSK_ENABLE_MPI
 #include <HYPRE_utilities.h>
 #include <mpi.h>
@@ -52,6 +54,24 @@ void Runtime::abort(int code) {
 #else
   (void)code;
 #endif
+}
+
+std::string Runtime::devices() {
+#ifdef KOKKOS_ENABLE_CUDA
+  int mine = Kokkos::Cuda().cuda_device();
+#else
+  int mine = -1;
+#endif
+  std::vector<int> all(ranks(), mine);
+#ifdef MPSK_ENABLE_MPI
+  MPI_Allgather(&mine, 1, MPI_INT, all.data(), 1, MPI_INT, MPI_COMM_WORLD);
+#endif
+  if (mine < 0)
+    return "";
+  std::string s = all.size() > 1 ? "CUDA devices " : "CUDA device ";
+  for (std::size_t r = 0; r < all.size(); ++r)
+    s += (r ? ", " : "") + std::to_string(all[r]);
+  return s;
 }
 
 bool builtWithMpi() {

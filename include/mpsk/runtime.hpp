@@ -1,6 +1,8 @@
 #pragma once
 // Process-wide start and stop of the libraries a run uses: MPI and HYPRE in MPI builds, then
 // Kokkos (which removes the --kokkos-* flags it understands from argv).
+#include <string>
+
 namespace mpsk {
 
 class Runtime {
@@ -15,6 +17,9 @@ public:
   static int ranks();
   // Ends every rank with `code` when several run (one failed while the others wait on it).
   static void abort(int code);
+  // The GPU each rank runs on (Kokkos picks the node-local rank modulo the GPUs of the node),
+  // e.g. "CUDA devices 0, 1, 0, 1"; empty on a host backend. Collective on several ranks.
+  static std::string devices();
 };
 
 // True when this binary was built with MPSK_ENABLE_MPI (HYPRE solvers available).

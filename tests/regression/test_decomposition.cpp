@@ -192,8 +192,8 @@ TEST(Decomposition, EscapesAreCountedOrStopEveryRank) {
 }
 
 // Halo messages handed to MPI in place (the default on a host backend) and copied through host
-// buffers: the same bits, the run summary names the path taken; an unknown path is refused
-// before any work.
+// buffers: the same bits, the run summary names the path taken (and where the ranks ran); an
+// unknown path is refused before any work.
 TEST(Decomposition, HaloTransferInPlaceAndThroughTheHostGiveTheSameBits) {
   const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
   const std::string common = " --set pressure.solver=\"hypre-amg\" --set simulation.end_time=0.05";
@@ -208,6 +208,8 @@ TEST(Decomposition, HaloTransferInPlaceAndThroughTheHostGiveTheSameBits) {
   EXPECT_NE(logOf(runs[0]).find("MPI reads the buffers in place"), std::string::npos)
       << logOf(runs[0]);
   EXPECT_NE(logOf(runs[1]).find("staged through the host"), std::string::npos) << logOf(runs[1]);
+  EXPECT_NE(logOf(runs[0]).find("mpsk: 2 MPI ranks, 1 OpenMP threads each"), std::string::npos)
+      << logOf(runs[0]);
   ASSERT_EQ(runs[0].frames.size(), runs[1].frames.size());
   const FrameData a = readFrameHdf5(runs[0].frames.back().string()),
                   b = readFrameHdf5(runs[1].frames.back().string());
