@@ -3,7 +3,8 @@
 binary of an MPSK_ENABLE_MPI build on 1..N MPI ranks and prints a table (ranks, threads per rank,
 particles, steps, seconds per step, ns per particle-step, PPE iterations, the share of the solve),
 also written as CSV. A single-rank run with mpsk's own CG (`--cg jacobi,sgs`) is the baseline the
-issue asks AMG-PCG to be compared with.
+issue asks AMG-PCG to be compared with; `--solvers hypre-amg,jacobi` runs mpsk's CG on every rank
+count too (distributed: owned rows per rank, ghost entries refreshed before each product).
 
   perf/scaling.py --mpsk build/openmp-mpi/mpsk --ranks 1,2 --threads 1          # strong, CPUs
   perf/scaling.py --mpsk build/openmp-mpi/mpsk --ranks 1,2 --weak               # weak, CPUs
@@ -73,6 +74,9 @@ def main():
     ap.add_argument("--end-time", type=float, default=0.003, help="simulated time per run")
     ap.add_argument("--weak", action="store_true", help="widen the 2D tank with the rank count")
     ap.add_argument("--cg", default="", help="single-rank CG baselines, e.g. jacobi,sgs")
+    ap.add_argument("--solvers", default="hypre-amg",
+                    help="solvers of the runs on every rank count: hypre-amg and CG "
+                         "preconditioners (jacobi, polynomial, none), e.g. hypre-amg,jacobi")
     ap.add_argument("--cg-threads", type=int, default=0,
                     help="OpenMP threads of the CG baselines (default: ranks x threads of the largest run)")
     ap.add_argument("--out", default="perf/results/scaling.csv")
@@ -89,13 +93,14 @@ def main():
             deck = "inputs/hydrostatic_2d.toml"
             width = 0.2 * n
             sets += [f"geometry.fluid.0.max=[{width}, 0.2]", f"geometry.tank.0.max=[{width}, 0.3]"]
-        rows.append(run(args, n, args.threads, deck, sets, "hypre-amg"))
+        for solver in args.solvers.split(","):
+            rows.append(run(args, n, args.threads, deck, sets, solver))
     os.makedirs(os.path.dirname(args.out) or ".", exist_ok=True)
     with open(args.out, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         w.writerows(rows)
-    base = rows[len([s for s in args.cg.split(",") if s])]  # AMG on one rank
+    base = rows[len([s for s in args.cg.split(",") if s])]  # the first solver on one rank
     print("| ranks | threads | solver | particles | s/step | ns/particle-step | iterations | solve share | " + ("efficiency |" if args.weak else "speed-up |"))
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:

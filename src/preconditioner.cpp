@@ -1,5 +1,7 @@
 #include "mpsk/preconditioner.hpp"
 
+#include "mpsk/halo.hpp"
+
 #include <KokkosBlas1_axpby.hpp>
 #include <KokkosBlas1_mult.hpp>
 #include <KokkosKernels_Handle.hpp>
@@ -72,6 +74,8 @@ public:
     auto t = head(_t, n), d = head(_inv_diag, n);
     KokkosBlas::mult(0.0, z, 1.0, d, r);
     for (int k = 0; k < _degree; ++k) { // z += D^-1 (r - A z)
+      if (_halo)
+        _halo->refresh(z); // A z reads other ranks' z through the ghost columns
       Kokkos::deep_copy(t, r);
       KokkosSparse::spmv("N", -1.0, a, z, 1.0, t);
       KokkosBlas::mult(1.0, z, 1.0, d, t);
@@ -88,6 +92,7 @@ public:
   using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
                                                                   MemSpace, MemSpace>;
   std::string name() const override { return "sgs"; }
+  bool distributed() const override { return false; } // sweeps one rank's rows in order
   void compute(const CrsMatrix& a) override {
     // The neighbour graph changes every step: colour it afresh.
     release();

@@ -1026,9 +1026,10 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
 
 void checkDecomposable(const Deck& d) {
   const std::string ranks = std::to_string(Runtime::ranks());
-  if (d.solver != "hypre-amg")
-    throw DeckError("pressure.solver = \"" + d.solver + "\" solves on one rank; on " + ranks +
-                    " MPI ranks use pressure.solver = \"hypre-amg\"");
+  if (d.solver == "cg" && d.preconditioner == "sgs") // its sweeps run one rank's rows in order
+    throw DeckError("pressure.preconditioner = \"sgs\" sweeps the rows of one rank; on " + ranks +
+                    " MPI ranks use \"jacobi\", \"polynomial\" or \"none\", or "
+                    "pressure.solver = \"hypre-amg\"");
 }
 
 namespace detail {

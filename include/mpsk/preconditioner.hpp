@@ -16,6 +16,8 @@
 
 namespace mpsk {
 
+class GhostExchange;
+
 using CrsMatrix = KokkosSparse::CrsMatrix<double, int, DeviceType, void, int>;
 
 class Preconditioner {
@@ -28,6 +30,13 @@ public:
   virtual void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) = 0;
   // Matrix-vector products one application costs (for the performance model).
   virtual int spmvPerApply() const { return 0; }
+  // Whether it applies the global operator when the rows are split over ranks (pointwise, or
+  // refreshing ghost entries before each product).
+  virtual bool distributed() const { return true; }
+  void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
+
+protected:
+  const GhostExchange* _halo = nullptr;
 };
 
 struct PreconditionerSettings {

@@ -227,14 +227,50 @@ TEST(Decomposition, HaloTransferInPlaceAndThroughTheHostGiveTheSameBits) {
   EXPECT_FALSE(fs::exists(bad / "frame_000000.h5"));
 }
 
-// Mpsk's own CG runs on one rank: a decomposed run says so before any work.
-TEST(Decomposition, CgSolverIsRefusedOnSeveralRanks) {
-  const fs::path dir = workDir("refuse_cg");
-  const RunResult r = runOnRanks(
-      2, "run \"" + sourcePath("inputs/hydrostatic_2d.toml") + "\" -o \"" + dir.string() + "\"",
-      dir);
+// Mpsk's CG on several ranks (dot products summed over ranks, ghost entries refreshed before each
+// product with A, the polynomial preconditioner's included): the same iterations as one rank and
+// the same frames to round-off (dam break, 122 steps, measured 8.5e-9 / 9.3e-9 Pa of 1.6e3 Pa on
+// 2 / 3 ranks with Jacobi, 9.6e-9 / 8.2e-9 with the polynomial).
+TEST(Decomposition, CgSolverGivesOneRanksResultOn2And3Ranks) {
+  for (const std::string pc : {"jacobi", "polynomial"}) {
+    const std::string args = "run \"" + sourcePath("inputs/dam_break_2d.toml") +
+                             "\" --set simulation.reorder_interval=0 "
+                             "--set simulation.end_time=0.1 --set pressure.preconditioner=\"" +
+                             pc + "\"";
+    std::vector<RunResult> runs;
+    for (int n : {1, 2, 3}) {
+      const fs::path dir = workDir("cg_" + pc + "_" + std::to_string(n) + "ranks");
+      runs.push_back(runOnRanks(n, args + " -o \"" + dir.string() + "\"", dir));
+      ASSERT_EQ(runs.back().exit_code, 0) << logOf(runs.back());
+    }
+    const auto iterations = [](const RunResult& r) {
+      const std::string log = logOf(r);
+      const auto at = log.find("CG iterations mean");
+      return at == std::string::npos ? std::string() : log.substr(at, 30);
+    };
+    const FrameData one = readFrameHdf5(runs[0].frames.back().string());
+    for (int k : {1, 2}) {
+      ASSERT_EQ(runs[k].frames.size(), runs[0].frames.size());
+      EXPECT_EQ(iterations(runs[k]), iterations(runs[0])) << pc;
+      const Difference d = compare(one, readFrameHdf5(runs[k].frames.back().string()));
+      std::printf("cg + %s on %d ranks against 1: pressure %.3g of max, positions %.3g l0\n",
+                  pc.c_str(), k + 1, d.pressure, d.position);
+      EXPECT_LT(d.pressure, 1e-9) << pc;
+      EXPECT_LT(d.position, 1e-9) << pc;
+    }
+  }
+}
+
+// The SGS preconditioner sweeps one rank's rows in order: a decomposed run says so before any
+// work.
+TEST(Decomposition, SgsPreconditionerIsRefusedOnSeveralRanks) {
+  const fs::path dir = workDir("refuse_sgs");
+  const RunResult r = runOnRanks(2,
+                                 "run \"" + sourcePath("inputs/hydrostatic_2d.toml") + "\" -o \"" +
+                                     dir.string() + "\" --set pressure.preconditioner=\"sgs\"",
+                                 dir);
   EXPECT_EQ(r.exit_code, 2) << logOf(r);
-  EXPECT_NE(logOf(r).find("pressure.solver"), std::string::npos) << logOf(r);
+  EXPECT_NE(logOf(r).find("pressure.preconditioner = \"sgs\""), std::string::npos) << logOf(r);
   EXPECT_TRUE(r.frames.empty());
 }
 
