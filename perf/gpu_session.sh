@@ -94,16 +94,20 @@ mpi | scaling)
   fi
   deck=${MPI_DECK:-inputs/droplet_impact_coarse.toml}
   end=${MPI_END:-0.002}
-  for n in ${MPI_RANKS:-1 2 4}; do
-    echo "== $n ranks: $deck to $end s"
-    timeout "${MPI_SECONDS:-150}" mpirun -np $n --oversubscribe --bind-to none "$M/bin/mpsk" run $deck \
-      -o /tmp/mpi_$n --set pressure.solver='"hypre-amg"' --set simulation.reorder_interval=0 \
-      --set simulation.end_time=$end --set output.interval=$end --set output.progress_interval=0 \
-      "$@" > "$OUT/mpi_${n}ranks.log" 2>&1
-    echo "exit $?"
-    grep -E "done:|halo|crater:|rebalanc" "$OUT/mpi_${n}ranks.log"
-    last=$(ls /tmp/mpi_$n/frame_*.h5 | tail -1)
-    [ $n != 1 ] && python3 perf/compare_frames.py "$(ls /tmp/mpi_1/frame_*.h5 | tail -1)" "$last"
+  # HYPRE (on the host) and mpsk's CG (on the device, over the ranks), each against its one rank.
+  for solver in ${MPI_SOLVERS:-hypre-amg cg}; do
+    for n in ${MPI_RANKS:-1 2 4}; do
+      echo "== $solver, $n ranks: $deck to $end s"
+      log="$OUT/mpi_${solver}_${n}ranks.log"
+      timeout "${MPI_SECONDS:-150}" mpirun -np $n --oversubscribe --bind-to none "$M/bin/mpsk" \
+        run $deck -o /tmp/mpi_${solver}_$n --set pressure.solver="\"$solver\"" \
+        --set simulation.reorder_interval=0 --set simulation.end_time=$end \
+        --set output.interval=$end --set output.progress_interval=0 "$@" > "$log" 2>&1
+      echo "exit $?"
+      grep -E "MPI ranks|done:|phase|halo|crater:|rebalanc" "$log"
+      last=$(ls /tmp/mpi_${solver}_$n/frame_*.h5 | tail -1)
+      [ $n != 1 ] && python3 perf/compare_frames.py "$(ls /tmp/mpi_${solver}_1/frame_*.h5 | tail -1)" "$last"
+    done
   done
   echo "== --halo-transfer direct (refused unless this OpenMPI reads CUDA memory)"
   timeout 60 mpirun -np 2 --oversubscribe --bind-to none "$M/bin/mpsk" run $deck -o /tmp/mpi_d \

@@ -53,7 +53,20 @@ Preconditioner relativeToJacobi(const Deck& deck, bool gpu) {
 } // namespace
 
 CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double speed,
-                             const std::string& backend, int threads) {
+                             const std::string& backend, int threads, int ranks) {
+  ranks = std::max(1, ranks);
+  const bool host = backend == "OpenMP" || backend == "Serial";
+  // Measured at 2 threads; other counts scaled by the measured 1 -> 2 thread speed-up. Ranks of
+  // one thread each scale alike (coarse drop on 2 cores: 2 ranks against 1, 1.46x with AMG,
+  // 1.76x with CG + polynomial; docs/decomposition.md).
+  const auto parallel = [](double workers) {
+    return std::pow(openmp_threads / std::max(1.0, workers),
+                    std::log(thread_speedup) / std::log(2.0));
+  };
+  const std::string on_ranks =
+      ranks > 1 ? (host ? "; " + std::to_string(ranks) + " ranks counted as threads"
+                        : "; one GPU's figures: " + std::to_string(ranks) + " ranks not modelled")
+                : std::string();
   CostEstimate e;
   double dt = deck.dt;
   if (deck.courant && speed > 0.0)
@@ -65,29 +78,30 @@ CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double
                     std::pow(double(std::max(1L, counts.fluid)), 1.0 / deck.dim);
   if (deck.solver == "hypre-amg") {
     e.cg_iterations = deck.dim == 3 ? 11.0 : 6.0;
-    const double others = backend == "Cuda" ? cuda_explicit : openmp_explicit;
-    e.seconds = e.particle_steps * (others + amg_setup + e.cg_iterations * amg_iteration);
+    // HYPRE runs one host thread a rank; the rest of the step as the backend runs it.
+    const double others =
+        backend == "Cuda" ? cuda_explicit : openmp_explicit * parallel(threads * ranks);
+    const double amg =
+        (amg_setup + e.cg_iterations * amg_iteration) * parallel(2 * ranks) / parallel(2);
+    e.seconds = e.particle_steps * (others + amg);
     std::ostringstream s;
-    s << "HYPRE PCG + BoomerAMG on one host thread, measured on the 2-core machine "
+    s << "HYPRE PCG + BoomerAMG on one host thread a rank, measured on the 2-core machine "
          "(perf/README.md): "
       << amg_setup * 1e6 << " us per particle-step of set-up, " << amg_iteration * 1e6
       << " us per particle per iteration, about " << e.cg_iterations
       << " iterations whatever the size; the rest of the step as measured for " << backend
-      << "; expect a factor 2 either way";
+      << on_ranks << "; expect a factor 2 either way";
     e.basis = s.str();
     return e;
   }
-  if (backend == "OpenMP" || backend == "Serial") {
+  if (host) {
     const double t = openmp_explicit + e.cg_iterations * openmp_iteration * pc.cost;
-    // Measured at 2 threads; other counts scaled by the measured 1 -> 2 thread speed-up.
-    const double scale =
-        std::pow(openmp_threads / std::max(1, threads), std::log(thread_speedup) / std::log(2.0));
-    e.seconds = e.particle_steps * t * scale;
+    e.seconds = e.particle_steps * t * parallel(threads * ranks);
     std::ostringstream s;
     s << "OpenMP figures measured at 2 threads on a 2-core machine (perf/README.md): "
       << openmp_explicit * 1e6 << " us per particle-step outside CG, "
       << openmp_iteration * pc.cost * 1e9 << " ns per particle per CG iteration ("
-      << deck.preconditioner << "); expect a factor 2 either way";
+      << deck.preconditioner << ")" << on_ranks << "; expect a factor 2 either way";
     e.basis = s.str();
   } else if (backend == "Cuda") {
     e.seconds = e.particle_steps * (cuda_explicit + e.cg_iterations * cuda_iteration * pc.cost);
@@ -95,7 +109,8 @@ CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double
     s << "CUDA figures measured on one H200 (perf/README.md): " << cuda_explicit * 1e9
       << " ns per particle-step outside CG, " << cuda_iteration * pc.cost * 1e9
       << " ns per particle per CG iteration (" << deck.preconditioner
-      << "); scenes under ~1e5 particles are launch-bound and slower; expect a factor 2 either way";
+      << "); scenes under ~1e5 particles are launch-bound and slower" << on_ranks
+      << "; expect a factor 2 either way";
     e.basis = s.str();
   } else {
     e.basis = "no measured figures for the " + backend +

@@ -182,14 +182,16 @@ int check(const Deck& deck) {
   // fluid reaches falling its own height.
   const double fluid_fall =
       std::sqrt(u0 * u0 + 2.0 * g * std::max(0.0, fluid_hi - fluid_lo + deck.l0));
-  const CostEstimate cost =
-      estimateRunCost(deck, c, fluid_fall, ExecSpace::name(), ExecSpace().concurrency());
+  const CostEstimate cost = estimateRunCost(deck, c, fluid_fall, ExecSpace::name(),
+                                            ExecSpace().concurrency(), Runtime::ranks());
   std::printf("cost        %ld steps x %ld particles = %.3g particle-steps, about %.0f CG "
               "iterations per step (estimated)\n",
               cost.steps, c.total(), cost.particle_steps, cost.cg_iterations);
   if (cost.seconds)
-    std::printf("            expected wall time %s on %s with %d threads (%s)\n",
+    std::printf("            expected wall time %s on %s with %d threads%s (%s)\n",
                 duration(*cost.seconds).c_str(), ExecSpace::name(), ExecSpace().concurrency(),
+                Runtime::ranks() > 1 ? (" x " + std::to_string(Runtime::ranks()) + " ranks").c_str()
+                                     : "",
                 cost.basis.c_str());
   else
     std::printf("            expected wall time: %s\n", cost.basis.c_str());

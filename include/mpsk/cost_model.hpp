@@ -18,8 +18,9 @@ struct CostEstimate {
 };
 
 // `speed`: the largest speed expected (the initial speed plus a fall over the fluid's height);
-// `backend`, `threads`: Kokkos's default execution space and its concurrency.
+// `backend`, `threads`: Kokkos's default execution space and its concurrency (per rank);
+// `ranks`: MPI ranks of a decomposed run (on a host backend they count as threads do).
 CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double speed,
-                             const std::string& backend, int threads);
+                             const std::string& backend, int threads, int ranks = 1);
 
 } // namespace mpsk

@@ -49,6 +49,10 @@ TEST(CostModel, StepsParticleStepsAndIterations) {
   // One thread is slower than two, by the measured speed-up.
   const CostEstimate one = estimateRunCost(tank({polynomial}), c, 1.0, "OpenMP", 1);
   EXPECT_NEAR(*one.seconds / *fixed.seconds, 1.48, 1e-9);
+  // Two ranks of one thread count as two threads, and say so.
+  const CostEstimate ranks = estimateRunCost(tank({polynomial}), c, 1.0, "OpenMP", 1, 2);
+  EXPECT_NEAR(*ranks.seconds / *fixed.seconds, 1.0, 1e-9);
+  EXPECT_NE(ranks.basis.find("2 ranks counted as threads"), std::string::npos) << ranks.basis;
 }
 
 TEST(CostModel, NoWallTimeWithoutMeasuredFigures) {
@@ -112,6 +116,10 @@ max = [0.2, 0.2, 0.2]
   EXPECT_GT(per_step, 13.8 / 2);
   EXPECT_LT(per_step, 13.8 * 2);
   EXPECT_NE(e.basis.find("BoomerAMG"), std::string::npos);
+  // On two ranks (one thread each) HYPRE's share runs 1.48x faster, as measured.
+  const CostEstimate two = estimateRunCost(d, big, 1.0, "OpenMP", 1, 2);
+  EXPECT_LT(*two.seconds, *e.seconds);
+  EXPECT_GT(*two.seconds, *e.seconds / 1.48 - 1e-9);
 }
 #endif
 
