@@ -1,6 +1,7 @@
 #include "mpsk/neighbours.hpp"
 
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,6 +28,7 @@ NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
       _inv_cell[d] = 1.0 / cutoff;
     }
     total *= _cells_per_axis[d];
+    _first_cell[d] = 0;
   }
   if (total > (1L << 30))
     throw std::invalid_argument("neighbour search: domain has too many cells");
@@ -36,16 +38,41 @@ NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
   _list.offsets = Indices("mpsk::Neighbours::offsets", 1);
 }
 
+template <int Dim> void NeighbourSearch<Dim>::binOnly(int axis, double lo, double hi) {
+  if (_periodic.length[axis] > 0.0)
+    throw std::invalid_argument("neighbour search: a periodic axis is binned whole");
+  // Whole cells of the domain's grid, so that a particle falls in the cell it would there.
+  const int whole =
+      std::max(1, static_cast<int>(std::ceil((_domain.hi[axis] - _domain.lo[axis]) / _cutoff)));
+  const double from = (std::max(lo, _domain.lo[axis]) - _domain.lo[axis]) * _inv_cell[axis];
+  const double to = (std::min(hi, _domain.hi[axis]) - _domain.lo[axis]) * _inv_cell[axis];
+  _first_cell[axis] = std::clamp(static_cast<int>(std::floor(from)), 0, whole - 1);
+  const int last = std::clamp(static_cast<int>(std::ceil(to)), _first_cell[axis] + 1, whole);
+  _cells_per_axis[axis] = last - _first_cell[axis];
+  long total = 1;
+  for (int d = 0; d < Dim; ++d)
+    total *= _cells_per_axis[d];
+  _total_cells = static_cast<int>(total);
+  if (static_cast<int>(_cell_fill.extent(0)) < _total_cells) {
+    _cell_start = Indices("mpsk::Neighbours::cell_start", _total_cells + 1);
+    _cell_fill = Indices("mpsk::Neighbours::cell_fill", _total_cells);
+  }
+}
+
 namespace detail {
 
 template <int Dim> struct CellGrid {
   Vec<Dim> lo;
   Kokkos::Array<double, Dim> inv_cell;
   Kokkos::Array<int, Dim> n;
+  Kokkos::Array<int, Dim> first; // the domain's cell that is this grid's first
   Periodic<Dim> periodic;
 
+  // The domain grid's cell less `first`, clamped: beyond a narrowed grid's faces only its
+  // outermost cells (binOnly).
   KOKKOS_INLINE_FUNCTION int coord(double x, int d) const {
-    return static_cast<int>(math::floor((x - lo[d]) * inv_cell[d]));
+    const int c = static_cast<int>(math::floor((x - lo[d]) * inv_cell[d])) - first[d];
+    return c < 0 ? 0 : (c >= n[d] ? n[d] - 1 : c);
   }
   KOKKOS_INLINE_FUNCTION int linear(const int* c) const {
     int idx = 0;
@@ -82,7 +109,7 @@ template <int Dim> struct CellGrid {
 
 template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _periodic};
+  detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _first_cell, _periodic};
   const Box<Dim> dom = _domain;
 
   if (static_cast<int>(_cell_of.extent(0)) < n) {

@@ -126,6 +126,8 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
     _solver->setGhostExchange(_halo.get());
     for (auto& f : _forces)
       f->setGhostExchange(_halo.get());
+    const auto [lo, hi] = _halo->binned(); // not the whole domain
+    _search.binOnly(_halo->layout().axis, lo, hi);
     _halo->buildGhosts(_p, _source->carried());
     ensureCapacity();
   }
@@ -187,9 +189,11 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
   // The slabs are re-cut at the locality sorts' cadence when the ranks' shares drifted apart.
   const bool sort_now =
       _deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0;
-  if (sort_now && _halo->rebalance(_p, _source->carried()))
+  if (sort_now && _halo->rebalance(_p, _source->carried())) {
     ++_rebalances;
-  else
+    const auto [lo, hi] = _halo->binned(); // the slab moved
+    _search.binOnly(_halo->layout().axis, lo, hi);
+  } else
     _halo->migrate(_p, _source->carried());
   if (_deck.remove_escaped)
     removeEscaped();

@@ -96,6 +96,11 @@ public:
   std::vector<double> gatherInSeedOrder(const std::vector<double>& local, int width,
                                         const Indices& ids) const;
   const SlabLayout& layout() const { return _layout; }
+  // The stretch of the cut axis this rank's particles and ghosts lie in (its slab, a halo each
+  // side and a neighbour cell to spare): all that its neighbour search bins.
+  std::array<double, 2> binned() const {
+    return {_layout.cuts[_rank] - 2.0 * _layout.halo, _layout.cuts[_rank + 1] + 2.0 * _layout.halo};
+  }
   HaloTransfer transfer() const { return _transfer; }
   // Wall time spent moving particles and refreshing ghosts (packing, host staging, MPI).
   double seconds() const { return _seconds; }

@@ -20,6 +20,11 @@ public:
   // Periodic axes bin into whole cells of at least the cutoff (at least 3 of them) and wrap.
   NeighbourSearch(const Box<Dim>& domain, double cutoff, const Periodic<Dim>& periodic = {});
 
+  // Bins only lo <= x < hi along a non-periodic `axis` (clipped to the domain): a rank of a
+  // decomposed run bins its slab and halo, not the whole domain. Every particle built must lie
+  // there (those beyond fall into the outermost cells).
+  void binOnly(int axis, double lo, double hi);
+
   // Bins the first n positions and lists all pairs closer than the cutoff. Returns the index
   // of a particle outside the domain (nothing is built then), or -1.
   int build(const Vectors<Dim>& x, int n);
@@ -37,6 +42,7 @@ private:
   double _cutoff;
   Periodic<Dim> _periodic;
   Kokkos::Array<double, Dim> _inv_cell; // cells per metre along each axis
+  Kokkos::Array<int, Dim> _first_cell;  // the domain's cell that is the grid's first (binOnly)
   Kokkos::Array<int, Dim> _cells_per_axis;
   int _total_cells = 0;
   Indices _cell_of;        // cell of each particle

@@ -125,4 +125,42 @@ TEST(Neighbours, ListsAreDeterministic) {
     ASSERT_EQ(ia(k), ib(k));
 }
 
+// A rank's search bins only its slab and halo (binOnly): particles in 0.4 <= x < 0.6 of a unit
+// cube give the same lists, in the same order, as the whole domain's grid gives them, from a
+// fifth of the cells; a periodic axis is never narrowed.
+TEST(Neighbours, NarrowedGridGivesTheWholeGridsLists) {
+  const int n = 3000;
+  Vectors<3> x("x", n);
+  auto hx = Kokkos::create_mirror_view(x);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> slab(0.4, 0.6), uni(0.0, 1.0);
+  for (int i = 0; i < n; ++i) {
+    hx(i, 0) = slab(rng);
+    hx(i, 1) = uni(rng);
+    hx(i, 2) = uni(rng);
+  }
+  Kokkos::deep_copy(x, hx);
+  Box<3> box;
+  for (int d = 0; d < 3; ++d) {
+    box.lo[d] = 0.0;
+    box.hi[d] = 1.0;
+  }
+  NeighbourSearch<3> whole(box, 0.1), narrow(box, 0.1);
+  narrow.binOnly(0, 0.4, 0.6);
+  EXPECT_EQ(whole.cells(), 1000);
+  EXPECT_EQ(narrow.cells(), 200);
+  ASSERT_EQ(whole.build(x, n), -1);
+  ASSERT_EQ(narrow.build(x, n), -1);
+  ASSERT_EQ(narrow.list().pairs, whole.list().pairs);
+  EXPECT_GT(whole.list().pairs, 5 * n);
+  auto iw = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), whole.list().indices);
+  auto in = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), narrow.list().indices);
+  for (int k = 0; k < whole.list().pairs; ++k)
+    ASSERT_EQ(in(k), iw(k)) << "pair " << k;
+  Periodic<3> per;
+  per.length[0] = 1.0;
+  NeighbourSearch<3> periodic(box, 0.1, per);
+  EXPECT_THROW(periodic.binOnly(0, 0.4, 0.6), std::invalid_argument);
+}
+
 } // namespace
