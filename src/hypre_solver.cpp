@@ -165,15 +165,7 @@ public:
     if (static_cast<int>(_r.extent(0)) < n)
       _r = Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::HypreSolver::r"), n);
     auto r = Kokkos::subview(_r, Kokkos::make_pair(0, n));
-    if (!_halo)
-      return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, iterations);
-    // Over the owned rows of every rank (ghost rows repeat other ranks' rows, unfinished).
-    Kokkos::deep_copy(r, bs);
-    KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r);
-    result.iterations = iterations;
-    result.relative_residual = norm(r) / b_norm;
-    result.converged = result.relative_residual <= 10.0 * _tolerance;
-    return result;
+    return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, iterations, _halo);
   }
 
 private:

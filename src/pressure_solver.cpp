@@ -14,12 +14,17 @@ namespace mpsk {
 namespace detail {
 
 SolveResult trueResidualResult(const CrsMatrix& a, const Scalars& b, const Scalars& x,
-                               const Scalars& r, double b_norm, double tolerance, int iterations) {
+                               const Scalars& r, double b_norm, double tolerance, int iterations,
+                               const GhostExchange* halo) {
   Kokkos::deep_copy(r, b);
   KokkosSparse::spmv("N", -1.0, a, x, 1.0, r);
   SolveResult result;
   result.iterations = iterations;
-  result.relative_residual = KokkosBlas::nrm2(r) / b_norm;
+  if (halo) { // ghost rows repeat other ranks' rows, unfinished
+    auto mine = Kokkos::subview(r, Kokkos::make_pair(0, halo->owned()));
+    result.relative_residual = std::sqrt(halo->sum(KokkosBlas::dot(mine, mine))) / b_norm;
+  } else
+    result.relative_residual = KokkosBlas::nrm2(r) / b_norm;
   result.converged = result.relative_residual <= 10.0 * tolerance;
   return result;
 }
@@ -78,16 +83,9 @@ public:
       r_norm = norm(r);
       ++it;
     }
-    // The recursive residual drifts: report the true one.
-    if (!_halo)
-      return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, it);
     refresh(xs); // the ghosts' pressures, which the gradient reads
-    Kokkos::deep_copy(r, bs);
-    KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r);
-    result.iterations = it;
-    result.relative_residual = norm(r) / b_norm;
-    result.converged = result.relative_residual <= 10.0 * _tolerance;
-    return result;
+    // The recursive residual drifts: report the true one.
+    return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, it, _halo);
   }
 
 private:

@@ -38,9 +38,11 @@ protected:
 namespace detail {
 // What every solver reports: the true residual ||b - A x|| / ||b|| (computed in the work vector r,
 // n entries), converged when it is within 10x the tolerance (round-off lets the true residual sit
-// slightly above a recursive one that met the target; NaN never converges).
+// slightly above a recursive one that met the target; NaN never converges). With a halo the norm
+// runs over every rank's owned rows (x's ghost entries must hold their owners' values).
 SolveResult trueResidualResult(const CrsMatrix& a, const Scalars& b, const Scalars& x,
-                               const Scalars& r, double b_norm, double tolerance, int iterations);
+                               const Scalars& r, double b_norm, double tolerance, int iterations,
+                               const GhostExchange* halo = nullptr);
 } // namespace detail
 
 std::unique_ptr<PressureSolver> makeCgSolver(const PreconditionerSettings& preconditioner,

@@ -99,22 +99,35 @@ TEST(Neighbours, ReportsParticleOutsideDomain) {
   EXPECT_EQ(search.build(x, 3), 2);
 }
 
-TEST(Neighbours, ListsAreDeterministic) {
-  // Same input twice gives the same order (atomics in binning are sorted away).
-  const int n = 2000;
-  Vectors<3> x("x", n);
-  auto hx = Kokkos::create_mirror_view(x);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d)
-      hx(i, d) = uni(rng);
-  Kokkos::deep_copy(x, hx);
+Box<3> unitCube() {
   Box<3> box;
   for (int d = 0; d < 3; ++d) {
     box.lo[d] = 0.0;
     box.hi[d] = 1.0;
   }
+  return box;
+}
+
+// n random particles in the unit cube, x restricted to [x_lo, x_hi).
+Vectors<3> randomParticles(int n, unsigned seed, double x_lo = 0.0, double x_hi = 1.0) {
+  Vectors<3> x("x", n);
+  auto hx = Kokkos::create_mirror_view(x);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> along(x_lo, x_hi), uni(0.0, 1.0);
+  for (int i = 0; i < n; ++i) {
+    hx(i, 0) = along(rng);
+    hx(i, 1) = uni(rng);
+    hx(i, 2) = uni(rng);
+  }
+  Kokkos::deep_copy(x, hx);
+  return x;
+}
+
+TEST(Neighbours, ListsAreDeterministic) {
+  // Same input twice gives the same order (atomics in binning are sorted away).
+  const int n = 2000;
+  const Vectors<3> x = randomParticles(n, 7);
+  const Box<3> box = unitCube();
   NeighbourSearch<3> a(box, 0.15), b(box, 0.15);
   a.build(x, n);
   b.build(x, n);
@@ -130,21 +143,8 @@ TEST(Neighbours, ListsAreDeterministic) {
 // fifth of the cells; a periodic axis is never narrowed.
 TEST(Neighbours, NarrowedGridGivesTheWholeGridsLists) {
   const int n = 3000;
-  Vectors<3> x("x", n);
-  auto hx = Kokkos::create_mirror_view(x);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> slab(0.4, 0.6), uni(0.0, 1.0);
-  for (int i = 0; i < n; ++i) {
-    hx(i, 0) = slab(rng);
-    hx(i, 1) = uni(rng);
-    hx(i, 2) = uni(rng);
-  }
-  Kokkos::deep_copy(x, hx);
-  Box<3> box;
-  for (int d = 0; d < 3; ++d) {
-    box.lo[d] = 0.0;
-    box.hi[d] = 1.0;
-  }
+  const Vectors<3> x = randomParticles(n, 11, 0.4, 0.6);
+  const Box<3> box = unitCube();
   NeighbourSearch<3> whole(box, 0.1), narrow(box, 0.1);
   narrow.binOnly(0, 0.4, 0.6);
   EXPECT_EQ(whole.cells(), 1000);
