@@ -5,9 +5,6 @@
 #include <HYPRE.h>
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
-#include <KokkosBlas1_dot.hpp>
-#include <KokkosBlas1_nrm2.hpp>
-#include <KokkosSparse_spmv.hpp>
 #include <mpi.h>
 
 #include <cmath>
@@ -26,7 +23,6 @@ public:
 
   std::string name() const override { return "hypre-pcg+boomeramg"; }
   int spmvPerIteration() const override { return 1; } // the V-cycle is not counted
-  bool distributed() const override { return true; }
 
   void compute(const CrsMatrix& a) override {
     release();
@@ -123,7 +119,7 @@ public:
     auto bs = Kokkos::subview(b, Kokkos::make_pair(0, n));
     auto xs = Kokkos::subview(x, Kokkos::make_pair(0, n));
     SolveResult result;
-    const double b_norm = norm(bs);
+    const double b_norm = norm(bs, _halo);
     if (b_norm == 0.0) {
       Kokkos::deep_copy(xs, 0.0);
       result.converged = true;
@@ -174,14 +170,6 @@ private:
     int column;   // decoupled original column
     double value; // its entry
   };
-
-  // The 2-norm over the owned entries of every rank.
-  double norm(const Scalars& v) const {
-    if (!_halo)
-      return KokkosBlas::nrm2(v);
-    auto mine = Kokkos::subview(v, Kokkos::make_pair(0, _owned));
-    return std::sqrt(_halo->sum(KokkosBlas::dot(mine, mine)));
-  }
 
   template <class H> void refreshGhosts(H& hx) const {
     if (_halo)

@@ -241,7 +241,7 @@ int check(const Deck& deck) {
 }
 
 int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
-        const std::string& halo_transfer) {
+        HaloTransfer halo_transfer) {
   if (!restart)
     for (const auto& w : timeStepWarnings(deck, initialSpeed(deck)))
       std::fprintf(stderr, "mpsk: warning: %s\n", w.c_str());
@@ -327,6 +327,7 @@ int main(int argc, char* argv[]) {
         ->excludes(deck_opt);
     run_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
     std::string halo_transfer = "auto";
+    HaloTransfer transfer = HaloTransfer::Host; // what halo_transfer names (MPI builds)
 #ifdef MPSK_ENABLE_MPI
     run_cmd
         ->add_option("--halo-transfer", halo_transfer,
@@ -350,7 +351,7 @@ int main(int argc, char* argv[]) {
         throw CLI::RequiredError("deck (or --restart FILE)");
 #ifdef MPSK_ENABLE_MPI
       try { // before any work: "direct" under an MPI that cannot read the device's memory
-        chooseHaloTransfer(halo_transfer);
+        transfer = chooseHaloTransfer(halo_transfer);
       } catch (const std::invalid_argument& e) {
         throw CLI::ValidationError("--halo-transfer", e.what());
       }
@@ -367,10 +368,10 @@ int main(int argc, char* argv[]) {
         const Deck deck = parseDeck(c.deck_text, c.deck_source, all);
         const std::string dir =
             out_dir.empty() ? std::filesystem::path(restart_path).parent_path().string() : out_dir;
-        code = run(deck, dir.empty() ? "." : dir, &c, halo_transfer);
+        code = run(deck, dir.empty() ? "." : dir, &c, transfer);
       } else {
         const Deck deck = loadDeck(deck_path, overrides);
-        code = run_cmd->parsed() ? run(deck, out_dir, nullptr, halo_transfer) : check(deck);
+        code = run_cmd->parsed() ? run(deck, out_dir, nullptr, transfer) : check(deck);
       }
     } catch (const DeckError& e) {
       if (Runtime::rank() == 0) // every rank read the same deck

@@ -92,7 +92,6 @@ public:
   using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
                                                                   MemSpace, MemSpace>;
   std::string name() const override { return "sgs"; }
-  bool distributed() const override { return false; } // sweeps one rank's rows in order
   void compute(const CrsMatrix& a) override {
     // The neighbour graph changes every step: colour it afresh.
     release();

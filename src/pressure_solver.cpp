@@ -13,6 +13,17 @@ namespace mpsk {
 
 namespace detail {
 
+double dot(const Scalars& u, const Scalars& v, const GhostExchange* halo) {
+  if (!halo)
+    return KokkosBlas::dot(u, v);
+  const auto mine = Kokkos::make_pair(0, halo->owned());
+  return halo->sum(KokkosBlas::dot(Kokkos::subview(u, mine), Kokkos::subview(v, mine)));
+}
+
+double norm(const Scalars& v, const GhostExchange* halo) {
+  return halo ? std::sqrt(dot(v, v, halo)) : KokkosBlas::nrm2(v);
+}
+
 SolveResult trueResidualResult(const CrsMatrix& a, const Scalars& b, const Scalars& x,
                                const Scalars& r, double b_norm, double tolerance, int iterations,
                                const GhostExchange* halo) {
@@ -20,11 +31,7 @@ SolveResult trueResidualResult(const CrsMatrix& a, const Scalars& b, const Scala
   KokkosSparse::spmv("N", -1.0, a, x, 1.0, r);
   SolveResult result;
   result.iterations = iterations;
-  if (halo) { // ghost rows repeat other ranks' rows, unfinished
-    auto mine = Kokkos::subview(r, Kokkos::make_pair(0, halo->owned()));
-    result.relative_residual = std::sqrt(halo->sum(KokkosBlas::dot(mine, mine))) / b_norm;
-  } else
-    result.relative_residual = KokkosBlas::nrm2(r) / b_norm;
+  result.relative_residual = norm(r, halo) / b_norm; // ghost rows are other ranks', unfinished
   result.converged = result.relative_residual <= 10.0 * tolerance;
   return result;
 }
@@ -36,7 +43,6 @@ public:
 
   std::string name() const override { return "cg+" + _m->name(); }
   int spmvPerIteration() const override { return 1 + _m->spmvPerApply(); }
-  bool distributed() const override { return _m->distributed(); }
 
   void compute(const CrsMatrix& a) override {
     resize(a.numRows());
@@ -92,14 +98,8 @@ private:
   static Scalars sub(const Scalars& v, int n) {
     return Kokkos::subview(v, Kokkos::make_pair(0, n));
   }
-  // Over the owned entries of every rank (all entries on one rank).
-  double dot(const Scalars& u, const Scalars& v) const {
-    if (!_halo)
-      return KokkosBlas::dot(u, v);
-    const int owned = _halo->owned();
-    return _halo->sum(KokkosBlas::dot(sub(u, owned), sub(v, owned)));
-  }
-  double norm(const Scalars& v) const { return _halo ? std::sqrt(dot(v, v)) : KokkosBlas::nrm2(v); }
+  double dot(const Scalars& u, const Scalars& v) const { return detail::dot(u, v, _halo); }
+  double norm(const Scalars& v) const { return detail::norm(v, _halo); }
   void refresh(const Scalars& v) const {
     if (_halo)
       _halo->refresh(v);

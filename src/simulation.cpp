@@ -1070,7 +1070,7 @@ template <int Dim> RunSummary runDecomposed(const Deck& deck, const RunOptions& 
   const ParticleSeed mine = slabSeed(seed, layout, Runtime::rank(), ids);
   Simulation<Dim> sim(d, mine,
                       std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks(),
-                                                      chooseHaloTransfer(options.halo_transfer)),
+                                                      options.halo_transfer),
                       ids);
   if (options.restart)
     sim.restoreState(*options.restart);

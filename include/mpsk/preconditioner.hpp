@@ -30,9 +30,7 @@ public:
   virtual void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) = 0;
   // Matrix-vector products one application costs (for the performance model).
   virtual int spmvPerApply() const { return 0; }
-  // Whether it applies the global operator when the rows are split over ranks (pointwise, or
-  // refreshing ghost entries before each product).
-  virtual bool distributed() const { return true; }
+  // On several ranks: ghost entries to refresh before each product with A.
   void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
 
 protected:

@@ -26,9 +26,7 @@ public:
   virtual SolveResult solve(const CrsMatrix& a, const Scalars& b, Scalars& x) = 0;
   // Matrix-vector products per iteration, the preconditioner's included.
   virtual int spmvPerIteration() const = 0;
-  // Solves one global system over every rank, each owning its first rows (the rest are ghosts of
-  // other ranks' rows); only solvers that say so accept a decomposition.
-  virtual bool distributed() const { return false; }
+  // On several ranks every rank owns its first rows; the rest are ghosts of other ranks' rows.
   void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
 
 protected:
@@ -36,6 +34,10 @@ protected:
 };
 
 namespace detail {
+// Dot product and 2-norm over the owned entries of every rank (all entries without a halo).
+double dot(const Scalars& u, const Scalars& v, const GhostExchange* halo);
+double norm(const Scalars& v, const GhostExchange* halo);
+
 // What every solver reports: the true residual ||b - A x|| / ||b|| (computed in the work vector r,
 // n entries), converged when it is within 10x the tolerance (round-off lets the true residual sit
 // slightly above a recursive one that met the target; NaN never converges). With a halo the norm

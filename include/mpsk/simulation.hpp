@@ -60,7 +60,7 @@ struct RunOptions {
   std::string output_directory; // overrides the deck's when non-empty
   bool progress = true;
   const Checkpoint* restart = nullptr; // continue from this state (the simulation restored it)
-  std::string halo_transfer = "auto";  // on several ranks: chooseHaloTransfer's choice
+  HaloTransfer halo_transfer = HaloTransfer::Host; // on several ranks (chooseHaloTransfer)
 };
 
 template <int Dim> class Simulation {
