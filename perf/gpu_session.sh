@@ -89,7 +89,8 @@ mpi | scaling)
     nvidia-smi -L
     python3 perf/scaling.py --mpsk "$M/bin/mpsk" --ranks "${SCALING_RANKS:-1,2,4,8}" \
       --deck "${SCALING_DECK:-inputs/droplet_impact.toml}" --end-time "${SCALING_END:-0.0005}" \
-      --cg jacobi,polynomial --cg-threads 1 --out "$OUT/scaling_gpu.csv" "$@"
+      --cg jacobi,polynomial --cg-threads 1 --solvers "${SCALING_SOLVERS:-hypre-amg,jacobi}" \
+      --out "$OUT/scaling_gpu.csv" "$@"
     exit
   fi
   deck=${MPI_DECK:-inputs/droplet_impact_coarse.toml}

@@ -76,7 +76,7 @@ def main():
     ap.add_argument("--cg", default="", help="single-rank CG baselines, e.g. jacobi,sgs")
     ap.add_argument("--solvers", default="hypre-amg",
                     help="solvers of the runs on every rank count: hypre-amg and CG "
-                         "preconditioners (jacobi, polynomial, none), e.g. hypre-amg,jacobi")
+                         "preconditioners (jacobi, polynomial, sgs, none), e.g. hypre-amg,jacobi")
     ap.add_argument("--cg-threads", type=int, default=0,
                     help="OpenMP threads of the CG baselines (default: ranks x threads of the largest run)")
     ap.add_argument("--out", default="perf/results/scaling.csv")

@@ -161,7 +161,6 @@ int check(const Deck& deck) {
               estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));
 #ifdef MPSK_ENABLE_MPI
   if (Runtime::ranks() > 1) {
-    checkDecomposable(deck);
     const SlabLayout s =
         chooseSlabs(seed, Runtime::ranks(), dom, deck.periodic, deck.largestRadius() * deck.l0);
     std::string cuts;

@@ -87,6 +87,46 @@ private:
   Scalars _t;
 };
 
+// The rows and columns of the owned unknowns (the first `owned` of each): on several ranks every
+// rank sweeps its own block, and the ghost columns (other ranks' unknowns) are left out.
+CrsMatrix ownedBlock(const CrsMatrix& a, int owned) {
+  auto rows = a.graph.row_map;
+  auto cols = a.graph.entries;
+  auto vals = a.values;
+  CrsMatrix::row_map_type::non_const_type map("mpsk::Preconditioner::block_rows", owned + 1);
+  Kokkos::parallel_scan(
+      "mpsk::Preconditioner::ownedBlockCount", Kokkos::RangePolicy<ExecSpace>(0, owned),
+      KOKKOS_LAMBDA(int i, int& offset, bool last) {
+        int k = 0;
+        for (int j = rows(i); j < rows(i + 1); ++j)
+          k += cols(j) < owned;
+        if (last)
+          map(i + 1) = offset + k;
+        offset += k;
+      });
+  int nnz = 0;
+  Kokkos::deep_copy(nnz, Kokkos::subview(map, owned));
+  CrsMatrix::index_type::non_const_type block_cols(
+      Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Preconditioner::block_cols"), nnz);
+  CrsMatrix::values_type::non_const_type block_vals(
+      Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Preconditioner::block_values"), nnz);
+  Kokkos::parallel_for(
+      "mpsk::Preconditioner::ownedBlockFill", Kokkos::RangePolicy<ExecSpace>(0, owned),
+      KOKKOS_LAMBDA(int i) {
+        int k = map(i);
+        for (int j = rows(i); j < rows(i + 1); ++j)
+          if (cols(j) < owned) {
+            block_cols(k) = cols(j);
+            block_vals(k++) = vals(j);
+          }
+      });
+  return CrsMatrix("mpsk::Preconditioner::owned_block", owned, owned, nnz, block_vals, map,
+                   block_cols);
+}
+
+// On several ranks one sweep over each rank's owned block (block Jacobi between ranks, Gauss-Seidel
+// within): still symmetric positive definite, so CG stays CG, but the preconditioner, and with it
+// the iteration count, changes with the rank count.
 class SymmetricGaussSeidel final : public Preconditioner {
 public:
   using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
@@ -95,18 +135,23 @@ public:
   void compute(const CrsMatrix& a) override {
     // The neighbour graph changes every step: colour it afresh.
     release();
+    const bool ghosts = _halo && _halo->owned() < a.numRows();
+    _block = ghosts ? ownedBlock(a, _halo->owned()) : a;
     _handle = std::make_unique<Handle>();
     _handle->create_gs_handle(KokkosSparse::GS_DEFAULT);
-    const int n = a.numRows();
-    KokkosSparse::Experimental::gauss_seidel_symbolic(_handle.get(), n, n, a.graph.row_map,
-                                                      a.graph.entries, true);
-    KokkosSparse::Experimental::gauss_seidel_numeric(_handle.get(), n, n, a.graph.row_map,
-                                                     a.graph.entries, a.values, true);
+    const int n = _block.numRows();
+    KokkosSparse::Experimental::gauss_seidel_symbolic(_handle.get(), n, n, _block.graph.row_map,
+                                                      _block.graph.entries, true);
+    KokkosSparse::Experimental::gauss_seidel_numeric(_handle.get(), n, n, _block.graph.row_map,
+                                                     _block.graph.entries, _block.values, true);
   }
   void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) override {
-    const int n = a.numRows();
+    const int n = _block.numRows();
+    if (n < a.numRows()) // ghost entries: other ranks' sweeps, refreshed before each product
+      Kokkos::deep_copy(Kokkos::subview(z, Kokkos::make_pair(n, a.numRows())), 0.0);
     KokkosSparse::Experimental::symmetric_gauss_seidel_apply(
-        _handle.get(), n, n, a.graph.row_map, a.graph.entries, a.values, z, r, true, true, 1.0, 1);
+        _handle.get(), n, n, _block.graph.row_map, _block.graph.entries, _block.values, head(z, n),
+        head(r, n), true, true, 1.0, 1);
   }
   ~SymmetricGaussSeidel() override { release(); }
 
@@ -117,6 +162,7 @@ private:
     _handle.reset();
   }
 
+  CrsMatrix _block; // the matrix itself on one rank
   std::unique_ptr<Handle> _handle;
 };
 

@@ -1028,14 +1028,6 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   return bytes;
 }
 
-void checkDecomposable(const Deck& d) {
-  const std::string ranks = std::to_string(Runtime::ranks());
-  if (d.solver == "cg" && d.preconditioner == "sgs") // its sweeps run one rank's rows in order
-    throw DeckError("pressure.preconditioner = \"sgs\" sweeps the rows of one rank; on " + ranks +
-                    " MPI ranks use \"jacobi\", \"polynomial\" or \"none\", or "
-                    "pressure.solver = \"hypre-amg\"");
-}
-
 namespace detail {
 
 // A run's particles as a checkpoint holds them, and the deck with the checkpoint's domain.
@@ -1055,7 +1047,6 @@ ParticleSeed seedOf(const Checkpoint& c, Deck& d) {
 // (written on any number of ranks).
 template <int Dim> RunSummary runDecomposed(const Deck& deck, const RunOptions& options) {
 #ifdef MPSK_ENABLE_MPI
-  checkDecomposable(deck);
   Deck d = deck;
   ParticleSeed seed;
   if (options.restart) {

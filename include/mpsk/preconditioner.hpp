@@ -5,7 +5,8 @@
 //               `degree` in D^-1 A, positive definite for even degrees since the spectrum of
 //               D^-1 A lies in (0, 2] for the diagonally dominant PPE
 //   sgs         one symmetric (forward, then backward) multicolour Gauss-Seidel sweep from
-//               z = 0 (Kokkos Kernels); the colouring is redone for every new matrix graph
+//               z = 0 (Kokkos Kernels); the colouring is redone for every new matrix graph;
+//               on several ranks each rank sweeps the block of its owned rows and columns
 //   none        z = r
 #include "mpsk/types.hpp"
 

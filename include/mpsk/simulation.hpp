@@ -192,9 +192,6 @@ private:
 double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
                            const std::array<Vec3, 2>& domain);
 
-// Refuses, before any work, what a run on several MPI ranks cannot do yet (DeckError).
-void checkDecomposable(const Deck& deck);
-
 // Runs a deck of either dimension.
 RunSummary runDeck(const Deck& deck, const RunOptions& options);
 // Continues the run saved in `c`; `deck` is the checkpoint's deck (with any new overrides).

@@ -261,17 +261,37 @@ TEST(Decomposition, CgSolverGivesOneRanksResultOn2And3Ranks) {
   }
 }
 
-// The SGS preconditioner sweeps one rank's rows in order: a decomposed run says so before any
-// work.
-TEST(Decomposition, SgsPreconditionerIsRefusedOnSeveralRanks) {
-  const fs::path dir = workDir("refuse_sgs");
-  const RunResult r = runOnRanks(2,
-                                 "run \"" + sourcePath("inputs/hydrostatic_2d.toml") + "\" -o \"" +
-                                     dir.string() + "\" --set pressure.preconditioner=\"sgs\"",
-                                 dir);
-  EXPECT_EQ(r.exit_code, 2) << logOf(r);
-  EXPECT_NE(logOf(r).find("pressure.preconditioner = \"sgs\""), std::string::npos) << logOf(r);
-  EXPECT_TRUE(r.frames.empty());
+// SGS on several ranks sweeps each rank's owned block (block Jacobi between ranks): a different
+// preconditioner, so the frames agree to the solver tolerance (1e-8) rather than round-off and
+// the iterations grow a little (dam break, 122 steps, measured 3.9e-8 / 8.7e-8 of the largest
+// pressure on 2 / 3 ranks, CG mean 29.4 / 34.0 / 35.1 on 1 / 2 / 3 ranks).
+TEST(Decomposition, SgsPreconditionerSweepsEachRanksBlockWithinTheTolerance) {
+  const std::string args = "run \"" + sourcePath("inputs/dam_break_2d.toml") +
+                           "\" --set simulation.reorder_interval=0 --set simulation.end_time=0.1 "
+                           "--set pressure.preconditioner=\"sgs\"";
+  std::vector<RunResult> runs;
+  std::vector<double> mean;
+  for (int n : {1, 2, 3}) {
+    const fs::path dir = workDir("sgs_" + std::to_string(n) + "ranks");
+    runs.push_back(runOnRanks(n, args + " -o \"" + dir.string() + "\"", dir));
+    ASSERT_EQ(runs.back().exit_code, 0) << logOf(runs.back());
+    const std::string log = logOf(runs.back());
+    const auto at = log.find("CG iterations mean ");
+    ASSERT_NE(at, std::string::npos) << log;
+    mean.push_back(std::stod(log.substr(at + 19)));
+  }
+  const FrameData one = readFrameHdf5(runs[0].frames.back().string());
+  for (int k : {1, 2}) {
+    ASSERT_EQ(runs[k].frames.size(), runs[0].frames.size());
+    const Difference d = compare(one, readFrameHdf5(runs[k].frames.back().string()));
+    std::printf("cg + sgs on %d ranks against 1: pressure %.3g of max, positions %.3g l0, CG "
+                "mean %.1f against %.1f\n",
+                k + 1, d.pressure, d.position, mean[k], mean[0]);
+    EXPECT_LT(d.pressure, 1e-6);
+    EXPECT_LT(d.position, 1e-6);
+    EXPECT_GE(mean[k], mean[0]);       // the blocks see less of the matrix
+    EXPECT_LT(mean[k], 1.4 * mean[0]); // but most of it: a halo is thin
+  }
 }
 
 } // namespace

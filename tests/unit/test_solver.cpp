@@ -5,6 +5,7 @@
 #include "mpsk/deck_parser.hpp"
 #include "mpsk/errors.hpp"
 #include "mpsk/geometry.hpp"
+#include "mpsk/halo.hpp"
 #include "mpsk/operators.hpp"
 #include "mpsk/simulation.hpp"
 #include "ppe_fixture.hpp"
@@ -179,6 +180,90 @@ TEST(PressureSolver, ReportsNonConvergence) {
   const Deck deck = parseDeck(tank_deck, "tank", {"pressure.max_iterations=2"});
   Simulation<2> sim(deck, buildParticles(deck));
   EXPECT_THROW(sim.step(), RunError);
+}
+
+// A rank that owns the first `owned` rows of a matrix and has no neighbours to ask.
+class LoneRank final : public GhostExchange {
+public:
+  explicit LoneRank(int owned) : _owned(owned) {}
+  int owned() const override { return _owned; }
+  void refresh(const Indices&) const override {}
+  void refresh(const Scalars&) const override {}
+  void refresh(const Vectors<2>&) const override {}
+  void refresh(const Vectors<3>&) const override {}
+  void refreshHost(double*) const override {}
+  long sum(long v) const override { return v; }
+  double sum(double v) const override { return v; }
+  double min(double v) const override { return v; }
+
+private:
+  int _owned;
+};
+
+// SGS on a rank that owns half the rows sweeps only its block of owned rows and columns: the
+// preconditioner stays symmetric positive definite, reads neither the ghost entries of r nor the
+// ghost columns of A, and leaves zero in the ghost entries of z (other ranks' sweeps).
+TEST(PressureSolver, SgsOnSeveralRanksSweepsTheOwnedBlockSymmetrically) {
+  const Deck deck = parseDeck(tank_deck, "tank");
+  Simulation<2> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const CrsMatrix& a = sim.ppe().matrix();
+  const int n = a.numRows(), owned = n / 2;
+  const LoneRank rank(owned);
+  auto sgs = makePreconditioner({"sgs"});
+  sgs->setGhostExchange(&rank);
+  sgs->compute(a);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const auto random = [&](const char* label) {
+    Scalars v(std::string(label), n);
+    auto h = Kokkos::create_mirror_view(v);
+    for (int i = 0; i < n; ++i)
+      h(i) = uniform(gen);
+    Kokkos::deep_copy(v, h);
+    return v;
+  };
+  const auto apply = [&](const CrsMatrix& m, const Scalars& r) {
+    Scalars z("z", n);
+    Kokkos::deep_copy(z, 1.0); // what the sweep must overwrite
+    sgs->apply(m, r, z);
+    return toHost(z, n);
+  };
+  const auto dot = [owned](const std::vector<double>& u, const Scalars& v) {
+    const auto h = toHost(v, owned);
+    double s = 0.0;
+    for (int i = 0; i < owned; ++i)
+      s += u[i] * h[i];
+    return s;
+  };
+  const Scalars u = random("u"), v = random("v");
+  const auto mu = apply(a, u), mv = apply(a, v);
+  for (int i = owned; i < n; ++i)
+    ASSERT_EQ(mu[i], 0.0) << i;
+  const double uv = dot(mu, v), vu = dot(mv, u);
+  EXPECT_NEAR(uv, vu, 1e-10 * std::abs(uv)); // symmetric
+  EXPECT_GT(dot(mu, u), 0.0);                // positive
+  EXPECT_GT(dot(mv, v), 0.0);
+
+  // Other ranks' entries changed: r's ghost entries and the values of A's ghost columns.
+  Scalars w("w", n);
+  Kokkos::deep_copy(w, u);
+  Kokkos::deep_copy(Kokkos::subview(w, Kokkos::make_pair(owned, n)), 3.0);
+  CrsMatrix b("b", a);
+  b.values = CrsMatrix::values_type::non_const_type("values", a.nnz());
+  Kokkos::deep_copy(b.values, a.values);
+  {
+    const HostCrs host(a);
+    auto vals = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.values);
+    for (int k = 0; k < a.nnz(); ++k)
+      if (host.cols[k] >= owned)
+        vals(k) *= 2.0;
+    Kokkos::deep_copy(b.values, vals);
+  }
+  sgs->compute(b);
+  const auto mw = apply(b, w);
+  for (int i = 0; i < owned; ++i)
+    ASSERT_EQ(mw[i], mu[i]) << i;
 }
 
 } // namespace
