@@ -98,10 +98,27 @@ EOF
   fi
 }
 
+# Kokkos Kernels 3.4.1 buckets a reverse map (the Gauss-Seidel colouring) with a shift of
+# ceil(log2(n / 1024)), negative below 512 rows: undefined behaviour (UBSan), hit by small SGS
+# blocks. Clamp it at 0, what the bucketing means there. DIR: the sources or an installed include/.
+patch_kokkos_kernels() {
+  local dir=$1 f
+  for f in $(grep -rl 'lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2)));' "$dir" \
+    --include='KokkosKernels_*Utils.hpp' || true); do
+    sed -i 's|lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2)));|double (num_forward_elements) > scale_size ? lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2))) : 0; // mpsk: never negative|' "$f"
+  done
+  ! grep -rq 'lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2)));' "$dir" \
+    --include='KokkosKernels_*Utils.hpp' || { log "could not patch the reverse map in $dir"; exit 1; }
+}
+
 build_flavour() {
   local flavour=$1 src=$2
   local prefix="$DEPS_DIR/kokkos-$KOKKOS_VERSION-$flavour"
-  if [ -f "$prefix/.complete" ]; then log "$flavour: cached at $prefix"; return; fi
+  if [ -f "$prefix/.complete" ]; then
+    patch_kokkos_kernels "$prefix/include" # header-only kernels: a cache from before the fix
+    log "$flavour: cached at $prefix"
+    return
+  fi
   local work="$DEPS_DIR/build/$flavour"
   rm -rf "$work" "$prefix" && mkdir -p "$work"
   cp -r "$src/packages/kokkos" "$work/kokkos-src"
@@ -132,6 +149,7 @@ build_flavour() {
   # The installed wrapper is the patched copy; later builds use it as their compiler.
   [ "$cxx" != g++ ] && cxx="$prefix/bin/nvcc_wrapper"
   log "$flavour: building Kokkos Kernels $KOKKOS_VERSION (no ETI: header-instantiated kernels)"
+  patch_kokkos_kernels "$src/packages/kokkos-kernels/src"
   local kkopts=()
   for opt in $(grep -ho 'KokkosKernels_INST_[A-Z0-9_]*' "$src/packages/kokkos-kernels/cmake/kokkoskernels_eti"*.cmake \
     "$src/packages/kokkos-kernels/CMakeLists.txt" 2>/dev/null | sort -u); do
