@@ -103,12 +103,12 @@ EOF
 # blocks. Clamp it at 0, what the bucketing means there. DIR: the sources or an installed include/.
 patch_kokkos_kernels() {
   local dir=$1 f
-  for f in $(grep -rl 'lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2)));' "$dir" \
-    --include='KokkosKernels_*Utils.hpp' || true); do
-    sed -i 's|lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2)));|double (num_forward_elements) > scale_size ? lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2))) : 0; // mpsk: never negative|' "$f"
+  local unpatched='lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2)))'
+  for f in $(grep -rlF "$unpatched;" "$dir" --include='KokkosKernels_*Utils.hpp' || true); do
+    sed -i "s|$unpatched;|double (num_forward_elements) > scale_size ? $unpatched : 0; // mpsk: never negative|" "$f"
   done
-  ! grep -rq 'lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2)));' "$dir" \
-    --include='KokkosKernels_*Utils.hpp' || { log "could not patch the reverse map in $dir"; exit 1; }
+  ! grep -rqF "$unpatched;" "$dir" --include='KokkosKernels_*Utils.hpp' ||
+    { log "could not patch the reverse map in $dir"; exit 1; }
 }
 
 build_flavour() {
