@@ -62,12 +62,14 @@ const char* describe(HaloTransfer t) {
 
 namespace detail {
 
-// Cuts `axis` at the particle-count quantiles, between two lattice planes.
+// Cuts `axis` at the particle-count quantiles, between two lattice planes; a periodic axis
+// becomes a ring whose outer cuts are the domain's faces.
 SlabLayout cutAxis(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain, int axis,
-                   double halo) {
+                   double halo, bool periodic) {
   SlabLayout s;
   s.halo = halo;
   s.axis = axis;
+  s.ring = periodic;
   s.lo = domain[0][axis];
   s.hi = domain[1][axis];
   const std::size_t n = seed.count();
@@ -76,8 +78,8 @@ SlabLayout cutAxis(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2
     x[i] = seed.position[i * seed.dim + axis];
   std::sort(x.begin(), x.end());
   const double inf = std::numeric_limits<double>::infinity();
-  s.cuts.assign(ranks + 1, -inf);
-  s.cuts[ranks] = inf;
+  s.cuts.assign(ranks + 1, periodic ? s.lo : -inf);
+  s.cuts[ranks] = periodic ? s.hi : inf;
   for (int r = 1; r < ranks; ++r) {
     // The first distinct coordinate at or after the quantile.
     std::size_t q = std::min(n - 1, n * r / ranks);
@@ -88,33 +90,45 @@ SlabLayout cutAxis(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2
   return s;
 }
 
-// The thinnest inner slab (the outer ones are open).
-double thinnest(const SlabLayout& s) {
+// The thinnest slab that has two faces (a row's outer slabs are open).
+double thinnest(const std::vector<double>& cuts, bool ring) {
   double t = std::numeric_limits<double>::infinity();
-  for (std::size_t r = 1; r + 2 < s.cuts.size(); ++r)
-    t = std::min(t, s.cuts[r + 1] - s.cuts[r]);
+  for (std::size_t r = ring ? 0 : 1; r + (ring ? 1 : 2) < cuts.size(); ++r)
+    t = std::min(t, cuts[r + 1] - cuts[r]);
   return t;
+}
+
+// How thick every slab must be: one halo, so that ghosts come from the neighbours only; two on a
+// ring of two, whose neighbours are one rank.
+double thinnestAllowed(const SlabLayout& s) {
+  return s.ring && s.cuts.size() == 3 ? 2.0 * s.halo : s.halo;
+}
+
+// The slab holding coordinate x (outer slabs take what lies beyond them).
+int slabHolding(const std::vector<double>& cuts, double x) {
+  return int(std::upper_bound(cuts.begin() + 1, cuts.end() - 1, x) - cuts.begin()) - 1;
 }
 
 } // namespace detail
 
 SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
-                       const std::array<bool, 3>& periodic, double halo) {
-  // Of the axes that are not periodic, the cut that copies the fewest ghosts.
+                       const std::array<bool, 3>& periodic, double halo, int axis) {
+  // Of the axes allowed, the cut that copies the fewest ghosts.
   std::optional<SlabLayout> best;
   long best_ghosts = 0;
-  double thinnest = 0.0;
+  double thinnest = 0.0, needed = 0.0;
   int tried = -1;
   for (int d = 0; d < seed.dim; ++d) {
-    if (periodic[d])
+    if (axis >= 0 && d != axis)
       continue;
-    SlabLayout s = detail::cutAxis(seed, ranks, domain, d, halo);
-    const double t = detail::thinnest(s);
+    SlabLayout s = detail::cutAxis(seed, ranks, domain, d, halo, periodic[d]);
+    const double t = detail::thinnest(s.cuts, s.ring);
     if (tried < 0 || t > thinnest) {
       thinnest = t;
+      needed = detail::thinnestAllowed(s);
       tried = d;
     }
-    if (!(t >= halo))
+    if (!(t >= detail::thinnestAllowed(s)))
       continue;
     long ghosts = 0;
     for (const auto& c : slabCounts(seed, s))
@@ -124,17 +138,43 @@ SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec
       best_ghosts = ghosts;
     }
   }
-  if (tried < 0)
-    throw DeckError("simulation.periodic: every axis is periodic; a domain decomposition over " +
-                    std::to_string(ranks) + " ranks needs one that is not");
   if (!best) {
     std::ostringstream m;
-    m << "a domain decomposition over " << ranks << " ranks cuts every axis into slabs thinner "
-      << "than the neighbour cutoff (" << halo << " m; the thickest cut, along "
-      << "xyz"[tried] << ", leaves one of " << thinnest << " m): run on fewer ranks";
+    m << "a domain decomposition over " << ranks << " ranks cuts "
+      << (axis >= 0 ? std::string("xyz").substr(axis, 1) : std::string("every axis"))
+      << " into slabs thinner than " << (needed > halo ? "twice " : "") << "the neighbour cutoff ("
+      << halo << " m; the thickest cut, along "
+      << "xyz"[tried] << ", leaves one of " << thinnest << " m): run on fewer ranks"
+      << (axis >= 0 ? " or cut another axis (--slab-axis)" : "");
     throw DeckError(m.str());
   }
   return *best;
+}
+
+int slabAxisNamed(const std::string& name, int dim) {
+  if (name == "auto")
+    return -1;
+  const std::string axes = std::string("xyz").substr(0, dim);
+  if (name.size() == 1 && axes.find(name[0]) != std::string::npos)
+    return int(axes.find(name[0]));
+  std::string expected;
+  for (char a : axes)
+    expected += std::string("\"") + a + "\", ";
+  throw std::invalid_argument("slab axis \"" + name + "\": expected " + expected + "or \"auto\"");
+}
+
+std::string describe(const SlabLayout& s) {
+  const int ranks = int(s.cuts.size()) - 1;
+  std::ostringstream m;
+  m << ranks << " slabs along "
+    << "xyz"[s.axis] << ", cut at ";
+  for (int r = 1; r < ranks; ++r)
+    m << (r > 1 ? ", " : "") << s.cuts[r];
+  m << " m";
+  if (s.ring)
+    m << ", a ring ("
+      << "xyz"[s.axis] << " is periodic)";
+  return m.str();
 }
 
 std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s) {
@@ -142,13 +182,14 @@ std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const Slab
   std::vector<std::array<long, 2>> counts(ranks, {0, 0});
   for (std::size_t i = 0; i < seed.count(); ++i) {
     const double x = seed.position[i * seed.dim + s.axis];
-    const int r =
-        int(std::upper_bound(s.cuts.begin() + 1, s.cuts.end() - 1, x) - s.cuts.begin()) - 1;
+    const int r = detail::slabHolding(s.cuts, x);
     ++counts[r][0];
-    if (r > 0 && x < s.cuts[r] + s.halo)
-      ++counts[r - 1][1];
-    if (r + 1 < ranks && x >= s.cuts[r + 1] - s.halo)
-      ++counts[r + 1][1];
+    // A ring's end slabs border each other (a row's outer faces are at infinity).
+    const int left = r > 0 ? r - 1 : ranks - 1, right = r + 1 < ranks ? r + 1 : 0;
+    if ((r > 0 || s.ring) && x < s.cuts[r] + s.halo)
+      ++counts[left][1];
+    if ((r + 1 < ranks || s.ring) && x >= s.cuts[r + 1] - s.halo)
+      ++counts[right][1];
   }
   return counts;
 }
@@ -159,8 +200,7 @@ ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
   out.dim = seed.dim;
   ids.clear();
   for (std::size_t i = 0; i < seed.count(); ++i) {
-    const double x = seed.position[i * seed.dim + s.axis];
-    if (!(x >= s.cuts[rank] && x < s.cuts[rank + 1]))
+    if (detail::slabHolding(s.cuts, seed.position[i * seed.dim + s.axis]) != rank)
       continue;
     ids.push_back(static_cast<int>(i));
     out.type.push_back(seed.type[i]);
@@ -368,15 +408,17 @@ int tradeRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
   return from_left + from_right;
 }
 
+// Per owned particle (on the host): bit 1 below lo, bit 2 at or above hi; both in a slab
+// thinner than two halos.
+constexpr int near_left = 1, near_right = 2;
 template <int Dim>
 std::vector<int> slabSide(const Particles<Dim>& p, int axis, double lo, double hi) {
-  // -1 below lo, +1 at or above hi, 0 between, per owned particle (on the host).
   Indices side(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Halo::side"), p.owned);
   auto x = p.position;
   Kokkos::parallel_for(
       "mpsk::Halo::classify", Policy(0, p.owned), KOKKOS_LAMBDA(int i) {
         const double c = x(i, axis);
-        side(i) = c < lo ? -1 : (c >= hi ? 1 : 0);
+        side(i) = (c < lo ? near_left : 0) | (c >= hi ? near_right : 0);
       });
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), side);
   return std::vector<int>(h.data(), h.data() + p.owned);
@@ -441,8 +483,9 @@ template <class V> void unpackValues(const V& v, int at, int count, const Scalar
 template <int Dim>
 SlabHalo<Dim>::SlabHalo(SlabLayout layout, int rank, int ranks, HaloTransfer transfer)
     : _layout(std::move(layout)), _rank(rank), _ranks(ranks),
-      _left(rank > 0 ? rank - 1 : MPI_PROC_NULL),
-      _right(rank + 1 < ranks ? rank + 1 : MPI_PROC_NULL), _transfer(transfer) {}
+      _left(rank > 0 ? rank - 1 : (_layout.ring ? ranks - 1 : MPI_PROC_NULL)),
+      _right(rank + 1 < ranks ? rank + 1 : (_layout.ring ? 0 : MPI_PROC_NULL)),
+      _transfer(transfer) {}
 
 template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried& carried) {
   const detail::Stopwatch clock{_seconds};
@@ -527,9 +570,8 @@ template <int Dim> bool SlabHalo<Dim>::rebalance(Particles<Dim>& p, const Carrie
   }
   for (; r < _ranks; ++r)
     cuts[r] = hi;
-  for (int k = 1; k + 1 < _ranks; ++k)
-    if (!(cuts[k + 1] - cuts[k] >= _layout.halo))
-      return false; // a slab thinner than the halo: keep the old cuts
+  if (!(detail::thinnest(cuts, _layout.ring) >= detail::thinnestAllowed(_layout)))
+    return false; // a slab thinner than the halo: keep the old cuts
   _layout.cuts = cuts;
   migrate(p, carried);
   return true;
@@ -542,14 +584,14 @@ template <int Dim> void SlabHalo<Dim>::buildGhosts(Particles<Dim>& p, const Carr
   const double lo = _layout.cuts[_rank], hi = _layout.cuts[_rank + 1];
   const auto side = detail::slabSide(p, _layout.axis, lo + _layout.halo, hi - _layout.halo);
   std::vector<int> send;
-  if (_rank > 0)
+  if (_left != MPI_PROC_NULL)
     for (int i = 0; i < p.owned; ++i)
-      if (side[i] < 0)
+      if (side[i] & detail::near_left)
         send.push_back(i);
   _send_left = int(send.size());
-  if (_rank + 1 < _ranks)
+  if (_right != MPI_PROC_NULL)
     for (int i = 0; i < p.owned; ++i)
-      if (side[i] > 0)
+      if (side[i] & detail::near_right)
         send.push_back(i);
   _send_right = int(send.size()) - _send_left;
   const int got = detail::tradeRecords(p, carried, send, _send_left, _left, _right, p.owned,

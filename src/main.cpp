@@ -103,7 +103,7 @@ std::string duration(double seconds) {
   return b;
 }
 
-int check(const Deck& deck) {
+int check(const Deck& deck, int slab_axis) {
   const ParticleSeed seed = buildParticles(deck);
   const SceneCounts c = countParticles(seed);
   const auto dom = sceneDomain(deck, seed);
@@ -161,20 +161,16 @@ int check(const Deck& deck) {
               estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));
 #ifdef MPSK_ENABLE_MPI
   if (Runtime::ranks() > 1) {
-    const SlabLayout s =
-        chooseSlabs(seed, Runtime::ranks(), dom, deck.periodic, deck.largestRadius() * deck.l0);
-    std::string cuts;
-    for (int r = 1; r < Runtime::ranks(); ++r)
-      cuts += (r > 1 ? ", " : "") + std::to_string(s.cuts[r]);
+    const SlabLayout s = chooseSlabs(seed, Runtime::ranks(), dom, deck.periodic,
+                                     deck.largestRadius() * deck.l0, slab_axis);
     long lo = c.total(), hi = 0, ghosts = 0;
     for (const auto& [owned, ghost] : slabCounts(seed, s)) {
       lo = std::min(lo, owned);
       hi = std::max(hi, owned);
       ghosts = std::max(ghosts, ghost);
     }
-    std::printf("ranks       %d slabs along %c cut at %s m; %ld - %ld particles a rank, up to %ld "
-                "ghosts (halo %g m)\n",
-                Runtime::ranks(), "xyz"[s.axis], cuts.c_str(), lo, hi, ghosts, s.halo);
+    std::printf("ranks       %s; %ld - %ld particles a rank, up to %ld ghosts (halo %g m)\n",
+                describe(s).c_str(), lo, hi, ghosts, s.halo);
   }
 #endif
   // The price of the run before paying it: adaptive steps at the Courant limit of the speed the
@@ -240,7 +236,7 @@ int check(const Deck& deck) {
 }
 
 int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
-        HaloTransfer halo_transfer) {
+        HaloTransfer halo_transfer, int slab_axis) {
   if (!restart)
     for (const auto& w : timeStepWarnings(deck, initialSpeed(deck)))
       std::fprintf(stderr, "mpsk: warning: %s\n", w.c_str());
@@ -255,6 +251,7 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
   RunOptions options;
   options.output_directory = out_dir;
   options.halo_transfer = halo_transfer;
+  options.slab_axis = slab_axis;
   // SIGINT/SIGTERM finish the step, write a checkpoint and stop (exit code 8).
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
@@ -292,6 +289,22 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
   return ExitOk;
 }
 
+// The axis --slab-axis names, checked against the deck's dimension (-1: auto).
+int axisOf(const std::string& name, const Deck& deck) {
+#ifdef MPSK_ENABLE_MPI
+  try {
+    return slabAxisNamed(name, deck.dim);
+  } catch (const std::invalid_argument& e) {
+    throw DeckError(std::string("--slab-axis: ") + e.what() +
+                    " (simulation.dim = " + std::to_string(deck.dim) + ")");
+  }
+#else
+  (void)name;
+  (void)deck;
+  return -1;
+#endif
+}
+
 // "rank R: " on a decomposed run, so that a failure says where it happened.
 std::string rankPrefix() {
   return Runtime::ranks() > 1 ? "rank " + std::to_string(Runtime::rank()) + ": " : "";
@@ -325,8 +338,11 @@ int main(int argc, char* argv[]) {
                      "e.g. simulation.end_time)")
         ->excludes(deck_opt);
     run_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
-    std::string halo_transfer = "auto";
+    std::string halo_transfer = "auto", slab_axis = "auto";
     HaloTransfer transfer = HaloTransfer::Host; // what halo_transfer names (MPI builds)
+    auto* check_cmd = app.add_subcommand("check", "validate a deck and print what a run would be");
+    check_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
+    check_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
 #ifdef MPSK_ENABLE_MPI
     run_cmd
         ->add_option("--halo-transfer", halo_transfer,
@@ -334,10 +350,13 @@ int main(int argc, char* argv[]) {
                      "the MPI library reads the build's memory, else through the host), direct, "
                      "host")
         ->capture_default_str();
+    for (auto* cmd : {run_cmd, check_cmd})
+      cmd->add_option("--slab-axis", slab_axis,
+                      "on several MPI ranks, the axis cut into slabs: x, y, z, or auto (the cut "
+                      "that copies the fewest ghosts; a periodic axis becomes a ring of slabs)")
+          ->check(CLI::IsMember({"auto", "x", "y", "z"}))
+          ->capture_default_str();
 #endif
-    auto* check_cmd = app.add_subcommand("check", "validate a deck and print what a run would be");
-    check_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
-    check_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -367,10 +386,11 @@ int main(int argc, char* argv[]) {
         const Deck deck = parseDeck(c.deck_text, c.deck_source, all);
         const std::string dir =
             out_dir.empty() ? std::filesystem::path(restart_path).parent_path().string() : out_dir;
-        code = run(deck, dir.empty() ? "." : dir, &c, transfer);
+        code = run(deck, dir.empty() ? "." : dir, &c, transfer, axisOf(slab_axis, deck));
       } else {
         const Deck deck = loadDeck(deck_path, overrides);
-        code = run_cmd->parsed() ? run(deck, out_dir, nullptr, transfer) : check(deck);
+        const int axis = axisOf(slab_axis, deck);
+        code = run_cmd->parsed() ? run(deck, out_dir, nullptr, transfer, axis) : check(deck, axis);
       }
     } catch (const DeckError& e) {
       if (Runtime::rank() == 0) // every rank read the same deck

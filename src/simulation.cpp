@@ -126,8 +126,10 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
     _solver->setGhostExchange(_halo.get());
     for (auto& f : _forces)
       f->setGhostExchange(_halo.get());
-    const auto [lo, hi] = _halo->binned(); // not the whole domain
-    _search.binOnly(_halo->layout().axis, lo, hi);
+    if (!_halo->layout().ring) {
+      const auto [lo, hi] = _halo->binned(); // not the whole domain
+      _search.binOnly(_halo->layout().axis, lo, hi);
+    }
     _halo->buildGhosts(_p, _source->carried());
     ensureCapacity();
   }
@@ -191,8 +193,10 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
       _deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0;
   if (sort_now && _halo->rebalance(_p, _source->carried())) {
     ++_rebalances;
-    const auto [lo, hi] = _halo->binned(); // the slab moved
-    _search.binOnly(_halo->layout().axis, lo, hi);
+    if (!_halo->layout().ring) {
+      const auto [lo, hi] = _halo->binned(); // the slab moved
+      _search.binOnly(_halo->layout().axis, lo, hi);
+    }
   } else
     _halo->migrate(_p, _source->carried());
   if (_deck.remove_escaped)
@@ -1055,8 +1059,9 @@ template <int Dim> RunSummary runDecomposed(const Deck& deck, const RunOptions& 
     seed = buildParticles(deck);
     d.domain = sceneDomain(deck, seed); // every rank bins the whole scene's domain
   }
-  const SlabLayout layout =
-      chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic, d.largestRadius() * d.l0);
+  const SlabLayout layout = chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic,
+                                        d.largestRadius() * d.l0, options.slab_axis);
+  std::printf("mpsk: %s\n", describe(layout).c_str()); // other ranks' stdout is closed
   std::vector<int> ids;
   const ParticleSeed mine = slabSeed(seed, layout, Runtime::rank(), ids);
   Simulation<Dim> sim(d, mine,

@@ -43,9 +43,11 @@ public:
   virtual double min(double v) const = 0;
 };
 
-// Slab bounds along `axis`: rank r owns cuts[r] <= x < cuts[r + 1] (the outer bounds are open).
+// Slab bounds along `axis`: rank r owns cuts[r] <= x < cuts[r + 1]. The outer bounds are open,
+// or, on a periodic axis (a ring), the domain's faces, and the last slab borders the first.
 struct SlabLayout {
   int axis = 0;
+  bool ring = false;
   std::vector<double> cuts;
   double halo = 0.0;      // ghost width: the neighbour cutoff
   double lo = 0.0;        // the domain along the axis
@@ -53,10 +55,16 @@ struct SlabLayout {
   double tolerance = 0.1; // re-cut when the fullest rank holds this much more than the mean
 };
 
-// Cuts the longest axis that is not periodic so that every rank holds about as many particles of
-// the seed; throws DeckError when a slab would be thinner than the halo.
+// Cuts `axis` (-1: the axis whose cut copies the fewest ghosts; a periodic one into a ring) so
+// that every rank holds about as many particles of the seed; throws DeckError when a slab would
+// be thinner than the halo (two slabs of a ring: than twice the halo, or a particle near both
+// faces would reach the other rank twice).
 SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
-                       const std::array<bool, 3>& periodic, double halo);
+                       const std::array<bool, 3>& periodic, double halo, int axis = -1);
+// "x", "y", "z" or "auto" (-1) as an axis for chooseSlabs; throws std::invalid_argument.
+int slabAxisNamed(const std::string& name, int dim);
+// "3 slabs along x, cut at 0.1, 0.2 m" (", a ring: x is periodic"), for run summaries.
+std::string describe(const SlabLayout& s);
 // Owned and ghost particles of every slab for the seed (what `mpsk check` shows).
 std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s);
 // The seed's particles inside slab `rank`, with their seed indices.
@@ -97,7 +105,8 @@ public:
                                         const Indices& ids) const;
   const SlabLayout& layout() const { return _layout; }
   // The stretch of the cut axis this rank's particles and ghosts lie in (its slab, a halo each
-  // side and a neighbour cell to spare): all that its neighbour search bins.
+  // side and a neighbour cell to spare): all that its neighbour search bins. A ring's ghosts lie
+  // at both ends of the axis: it is binned whole.
   std::array<double, 2> binned() const {
     return {_layout.cuts[_rank] - 2.0 * _layout.halo, _layout.cuts[_rank + 1] + 2.0 * _layout.halo};
   }
@@ -108,7 +117,7 @@ public:
 private:
   template <class V> void exchange(const V& v) const;
   SlabLayout _layout;
-  int _rank, _ranks, _left, _right; // neighbour ranks (MPI_PROC_NULL at the ends)
+  int _rank, _ranks, _left, _right; // neighbour ranks (MPI_PROC_NULL at the ends of a row)
   HaloTransfer _transfer;
   int _owned = 0;
   int _send_left = 0, _send_right = 0, _ghosts_left = 0, _ghosts_right = 0;

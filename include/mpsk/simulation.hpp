@@ -61,6 +61,7 @@ struct RunOptions {
   bool progress = true;
   const Checkpoint* restart = nullptr; // continue from this state (the simulation restored it)
   HaloTransfer halo_transfer = HaloTransfer::Host; // on several ranks (chooseHaloTransfer)
+  int slab_axis = -1;                              // the axis cut on several ranks (-1: auto)
 };
 
 template <int Dim> class Simulation {

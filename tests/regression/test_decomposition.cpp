@@ -24,6 +24,7 @@ RunResult runOnRanks(int ranks, const std::string& args, const fs::path& dir) {
 struct Difference {
   double pressure = 0.0; // largest |dp| over the largest |p|
   double position = 0.0; // largest |dx| in l0
+  double velocity = 0.0; // largest |du| over the largest |u|
 };
 
 Difference compare(const FrameData& a, const FrameData& b) {
@@ -31,15 +32,19 @@ Difference compare(const FrameData& a, const FrameData& b) {
   EXPECT_EQ(a.step, b.step);
   EXPECT_EQ(a.type, b.type);
   Difference d;
-  double p_max = 0.0;
+  double p_max = 0.0, u_max = 0.0;
   for (std::size_t i = 0; i < std::min(a.count(), b.count()); ++i) {
     p_max = std::max(p_max, std::abs(a.pressure[i]));
     d.pressure = std::max(d.pressure, std::abs(a.pressure[i] - b.pressure[i]));
-    for (int k = 0; k < a.dim; ++k)
-      d.position =
-          std::max(d.position, std::abs(a.position[i * a.dim + k] - b.position[i * a.dim + k]));
+    for (int k = 0; k < a.dim; ++k) {
+      const std::size_t j = i * a.dim + k;
+      d.position = std::max(d.position, std::abs(a.position[j] - b.position[j]));
+      u_max = std::max(u_max, std::abs(a.velocity[j]));
+      d.velocity = std::max(d.velocity, std::abs(a.velocity[j] - b.velocity[j]));
+    }
   }
   d.pressure /= p_max;
+  d.velocity /= u_max;
   d.position /= a.l0;
   return d;
 }
@@ -63,8 +68,9 @@ void expectSameOnRanks(const std::string& name, const std::string& deck, const s
   for (std::size_t k = 1; k < runs.size(); ++k) {
     ASSERT_EQ(runs[k].frames.size(), runs.front().frames.size());
     const Difference d = compare(reference, readFrameHdf5(runs[k].frames.back().string()));
-    std::printf("%s on %d ranks against %d: pressure %.3g of max, positions %.3g l0\n",
-                name.c_str(), ranks[k], ranks.front(), d.pressure, d.position);
+    std::printf("%s on %d ranks against %d: pressure %.3g of max, positions %.3g l0, velocities "
+                "%.3g of max\n",
+                name.c_str(), ranks[k], ranks.front(), d.pressure, d.position, d.velocity);
     EXPECT_LT(d.pressure, pressure_tolerance) << ranks[k] << " ranks";
     EXPECT_LT(d.position, position_tolerance) << ranks[k] << " ranks";
   }
@@ -102,19 +108,32 @@ TEST(Decomposition, StaticDropWithTheCurvatureModelIsTheSameOn1To3Ranks) {
                     "--set simulation.end_time=0.05", {1, 2, 3}, 1e-6, 1e-6);
 }
 
-// The slabs follow the flow: checked every 10 steps (the locality sorts' cadence), re-cut when a
-// rank holds 10 % more than the mean; the frames still match one rank's.
-TEST(Decomposition, DamBreakSlabsAreReCutAndStayTheSame) {
+// A periodic axis cut into a ring of slabs (--slab-axis x; across it otherwise): the dam break's
+// column collapsing on a floor periodic along x, to 0.1 s, half of it across the periodic face
+// into the last slab. On 3 and 4 ranks the slabs are between one and two halos thick, so their
+// middle particles are ghosts of both neighbours.
+TEST(Decomposition, PeriodicFloorCutIntoARingIsTheSameOn1To4Ranks) {
+  expectSameOnRanks("ring", "inputs/dam_break_2d.toml",
+                    "--set simulation.end_time=0.1 --set simulation.periodic=[true,false] "
+                    "--set simulation.domain_min=[0.0,-0.05] "
+                    "--set simulation.domain_max=[0.4,0.4] --slab-axis x",
+                    {1, 2, 3, 4}, 1e-5, 1e-5);
+}
+
+// The dam break to 0.1 s on one rank and on 3 whose slabs are re-cut as the flow moves (`extra`
+// on both, `cut` on the 3), last frames compared.
+void expectReCutSame(const std::string& name, const std::string& extra, const std::string& cut) {
   const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
-  const std::string common = " --set pressure.solver=\"hypre-amg\" --set simulation.end_time=0.1";
-  const fs::path one_dir = workDir("recut_1rank"), three_dir = workDir("recut_3ranks");
+  const std::string common =
+      " --set pressure.solver=\"hypre-amg\" --set simulation.end_time=0.1 " + extra;
+  const fs::path one_dir = workDir(name + "_1rank"), three_dir = workDir(name + "_3ranks");
   const RunResult one = runOnRanks(1,
                                    "run " + deck + " -o \"" + one_dir.string() + "\"" + common +
                                        " --set simulation.reorder_interval=0",
                                    one_dir);
   const RunResult three = runOnRanks(3,
                                      "run " + deck + " -o \"" + three_dir.string() + "\"" + common +
-                                         " --set simulation.reorder_interval=10",
+                                         " --set simulation.reorder_interval=10 " + cut,
                                      three_dir);
   ASSERT_EQ(one.exit_code, 0) << logOf(one);
   ASSERT_EQ(three.exit_code, 0) << logOf(three);
@@ -122,10 +141,26 @@ TEST(Decomposition, DamBreakSlabsAreReCutAndStayTheSame) {
   ASSERT_EQ(three.frames.size(), one.frames.size());
   const Difference d = compare(readFrameHdf5(one.frames.back().string()),
                                readFrameHdf5(three.frames.back().string()));
-  std::printf("re-cut slabs on 3 ranks: pressure %.3g of max, positions %.3g l0\n", d.pressure,
-              d.position);
+  std::printf("%s: re-cut slabs on 3 ranks: pressure %.3g of max, positions %.3g l0\n",
+              name.c_str(), d.pressure, d.position);
   EXPECT_LT(d.pressure, 1e-5);
   EXPECT_LT(d.position, 1e-5);
+}
+
+// The slabs follow the flow: checked every 10 steps (the locality sorts' cadence), re-cut when a
+// rank holds 10 % more than the mean; the frames still match one rank's.
+TEST(Decomposition, DamBreakSlabsAreReCutAndStayTheSame) {
+  expectReCutSame("recut", "", "");
+}
+
+// A ring is re-cut the same way (its outer cuts stay the periodic faces): the periodic floor of
+// PeriodicFloorCutIntoARingIsTheSameOn1To4Ranks, measured 6.5e-8 of the largest pressure, 4.4e-8
+// l0 after 2 re-cuts.
+TEST(Decomposition, RingOfSlabsIsReCutAndStaysTheSame) {
+  expectReCutSame("recut_ring",
+                  "--set simulation.periodic=[true,false] --set simulation.domain_min=[0.0,-0.05] "
+                  "--set simulation.domain_max=[0.4,0.4]",
+                  "--slab-axis x");
 }
 
 // A checkpoint holds the whole scene in seed order, whatever the ranks that wrote it: 51 steps on

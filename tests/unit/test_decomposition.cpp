@@ -58,8 +58,10 @@ TEST(Decomposition, SlabsCutTheAxisWithTheFewestGhostsAtQuantiles) {
   EXPECT_EQ(seen.size(), seed.count());
 }
 
-// The same strip standing upright is cut along y; a periodic x is never cut.
-TEST(Decomposition, SlabsFollowTheLongSideAndAvoidPeriodicAxes) {
+// The same strip standing upright is cut along y. A periodic axis is cut into a ring only where
+// that copies fewer ghosts (its end slabs have two faces), or when asked; a scene periodic along
+// every axis is still cut.
+TEST(Decomposition, SlabsFollowTheLongSideAndPreferOpenAxes) {
   const ParticleSeed upright = [] {
     ParticleSeed s = lattice(40, 10);
     for (std::size_t i = 0; i < s.count(); ++i)
@@ -67,8 +69,78 @@ TEST(Decomposition, SlabsFollowTheLongSideAndAvoidPeriodicAxes) {
     return s;
   }();
   EXPECT_EQ(chooseSlabs(upright, 4, box(10, 40), {false, false, false}, 3.0).axis, 1);
-  EXPECT_EQ(chooseSlabs(lattice(40, 40), 2, box(40, 40), {true, false, false}, 3.0).axis, 1);
-  EXPECT_THROW(chooseSlabs(lattice(40, 40), 2, box(40, 40), {true, true, false}, 3.0), DeckError);
+  const SlabLayout square = chooseSlabs(lattice(40, 40), 2, box(40, 40), {true, false, false}, 3.0);
+  EXPECT_EQ(square.axis, 1);
+  EXPECT_FALSE(square.ring);
+  const SlabLayout asked =
+      chooseSlabs(lattice(40, 40), 2, box(40, 40), {true, false, false}, 3.0, 0);
+  EXPECT_EQ(asked.axis, 0);
+  EXPECT_TRUE(asked.ring);
+  const SlabLayout all = chooseSlabs(lattice(40, 10), 4, box(40, 10), {true, true, false}, 3.0);
+  EXPECT_EQ(all.axis, 0);
+  EXPECT_TRUE(all.ring);
+}
+
+// A periodic strip cut into a ring of 4: the outer cuts are the domain's faces, every slab has
+// ghosts from both neighbours (the first and the last border each other), and every particle is
+// in exactly one slab.
+TEST(Decomposition, RingOfSlabsWrapsTheGhostsAroundAPeriodicAxis) {
+  const ParticleSeed seed = lattice(40, 10);
+  const SlabLayout s = chooseSlabs(seed, 4, box(40, 10), {true, false, false}, 3.0, 0);
+  EXPECT_TRUE(s.ring);
+  ASSERT_EQ(s.cuts.size(), 5u);
+  EXPECT_DOUBLE_EQ(s.cuts[0], 0.0);
+  EXPECT_DOUBLE_EQ(s.cuts[2], 20.0);
+  EXPECT_DOUBLE_EQ(s.cuts[4], 40.0);
+  const auto counts = slabCounts(seed, s);
+  for (int r = 0; r < 4; ++r) {
+    EXPECT_EQ(counts[r][0], 100) << r;
+    EXPECT_EQ(counts[r][1], 60) << r; // 3 columns of 10 from each side
+  }
+  std::set<int> seen;
+  for (int r = 0; r < 4; ++r) {
+    std::vector<int> ids;
+    EXPECT_EQ(slabSeed(seed, s, r, ids).count(), 100u);
+    for (int id : ids)
+      EXPECT_TRUE(seen.insert(id).second) << id;
+  }
+  EXPECT_EQ(seen.size(), seed.count());
+  EXPECT_EQ(describe(s), "4 slabs along x, cut at 10, 20, 30 m, a ring (x is periodic)");
+}
+
+// Between one and two halos thick, a slab's middle particles are ghosts of both neighbours; a
+// ring of two must be two halos thick, or such a particle would reach its one neighbour twice.
+TEST(Decomposition, ThinSlabsSendTheirMiddleBothWaysAndRingsOfTwoNeedTwoHalos) {
+  const ParticleSeed seed = lattice(20, 10);
+  const SlabLayout row = chooseSlabs(seed, 4, box(20, 10), {false, false, false}, 3.0, 0);
+  const auto counts = slabCounts(seed, row); // slabs of 5: columns 2 of each inner one go twice
+  EXPECT_EQ(counts[1][1], 30 + 30);
+  EXPECT_EQ(counts[0][1], 30);
+  try {
+    chooseSlabs(lattice(10, 10), 2, box(10, 10), {true, false, false}, 3.0, 0);
+    FAIL() << "expected a DeckError";
+  } catch (const DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("thinner than twice the neighbour cutoff"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("--slab-axis"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(chooseSlabs(lattice(12, 10), 2, box(12, 10), {true, false, false}, 3.0, 0).ring);
+}
+
+// --slab-axis names an axis of the deck's dimension, or auto.
+TEST(Decomposition, SlabAxisNamesAnAxisOfTheScene) {
+  EXPECT_EQ(slabAxisNamed("auto", 2), -1);
+  EXPECT_EQ(slabAxisNamed("y", 2), 1);
+  EXPECT_EQ(slabAxisNamed("z", 3), 2);
+  try {
+    slabAxisNamed("z", 2);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("\"z\": expected \"x\", \"y\", or \"auto\""),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Slabs thinner than the halo would need ghosts from beyond the neighbour: refused, with the
