@@ -177,21 +177,48 @@ std::string describe(const SlabLayout& s) {
   return m.str();
 }
 
-std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s) {
+namespace detail {
+
+// Calls hold(i, rank, owned) for the slab owning seed particle i and each slab it is a ghost of
+// (a ring's end slabs border each other; a row's outer faces are at infinity).
+template <class F> void forEachHolder(const ParticleSeed& seed, const SlabLayout& s, F&& hold) {
   const int ranks = int(s.cuts.size()) - 1;
-  std::vector<std::array<long, 2>> counts(ranks, {0, 0});
   for (std::size_t i = 0; i < seed.count(); ++i) {
     const double x = seed.position[i * seed.dim + s.axis];
-    const int r = detail::slabHolding(s.cuts, x);
-    ++counts[r][0];
-    // A ring's end slabs border each other (a row's outer faces are at infinity).
-    const int left = r > 0 ? r - 1 : ranks - 1, right = r + 1 < ranks ? r + 1 : 0;
+    const int r = slabHolding(s.cuts, x);
+    hold(i, r, true);
     if ((r > 0 || s.ring) && x < s.cuts[r] + s.halo)
-      ++counts[left][1];
+      hold(i, r > 0 ? r - 1 : ranks - 1, false);
     if ((r + 1 < ranks || s.ring) && x >= s.cuts[r + 1] - s.halo)
-      ++counts[right][1];
+      hold(i, r + 1 < ranks ? r + 1 : 0, false);
   }
+}
+
+} // namespace detail
+
+std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s) {
+  std::vector<std::array<long, 2>> counts(s.cuts.size() - 1, {0, 0});
+  detail::forEachHolder(seed, s,
+                        [&](std::size_t, int r, bool owned) { ++counts[r][owned ? 0 : 1]; });
   return counts;
+}
+
+std::vector<SceneCounts> slabScenes(const ParticleSeed& seed, const SlabLayout& s) {
+  std::vector<SceneCounts> held(s.cuts.size() - 1);
+  detail::forEachHolder(seed, s, [&](std::size_t i, int r, bool) {
+    const int t = seed.type[i];
+    ++(t == Fluid ? held[r].fluid : (t == Wall ? held[r].wall : held[r].dummy));
+  });
+  return held;
+}
+
+std::array<Vec3, 2> slabBinned(const SlabLayout& s, int rank, const std::array<Vec3, 2>& domain) {
+  std::array<Vec3, 2> b = domain;
+  if (!s.ring) { // the stretch SlabHalo::binned names
+    b[0][s.axis] = std::max(domain[0][s.axis], s.cuts[rank] - 2.0 * s.halo);
+    b[1][s.axis] = std::min(domain[1][s.axis], s.cuts[rank + 1] + 2.0 * s.halo);
+  }
+  return b;
 }
 
 ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,

@@ -164,13 +164,26 @@ int check(const Deck& deck, int slab_axis) {
     const SlabLayout s = chooseSlabs(seed, Runtime::ranks(), dom, deck.periodic,
                                      deck.largestRadius() * deck.l0, slab_axis);
     long lo = c.total(), hi = 0, ghosts = 0;
-    for (const auto& [owned, ghost] : slabCounts(seed, s)) {
+    const auto counts = slabCounts(seed, s);
+    const auto held = slabScenes(seed, s);
+    double most = 0.0; // bytes on the busiest rank
+    int busiest = 0;
+    for (int r = 0; r < int(counts.size()); ++r) {
+      const auto [owned, ghost] = counts[r];
       lo = std::min(lo, owned);
       hi = std::max(hi, owned);
       ghosts = std::max(ghosts, ghost);
+      const double bytes = estimateMemoryBytes(deck, held[r], slabBinned(s, r, dom), ghost);
+      if (bytes > most) {
+        most = bytes;
+        busiest = r;
+      }
     }
     std::printf("ranks       %s; %ld - %ld particles a rank, up to %ld ghosts (halo %g m)\n",
                 describe(s).c_str(), lo, hi, ghosts, s.halo);
+    std::printf("memory      %.1f MiB on the busiest rank (rank %d: %ld owned + %ld ghost "
+                "particles)\n",
+                most / (1024.0 * 1024.0), busiest, counts[busiest][0], counts[busiest][1]);
   }
 #endif
   // The price of the run before paying it: adaptive steps at the Courant limit of the speed the

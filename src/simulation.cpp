@@ -989,7 +989,7 @@ void requestStop(int signal) {
 }
 
 double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
-                           const std::array<Vec3, 2>& domain) {
+                           const std::array<Vec3, 2>& domain, long ghosts) {
   const int d = deck.dim;
   const double n = double(c.total());
   const double slack = 1.125; // capacity growth of the lists and CG vectors
@@ -1014,8 +1014,11 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
     bytes += n * 4 * 8 * slack; // CG vectors r, z, p, Ap
     if (deck.preconditioner == "jacobi" || deck.preconditioner == "polynomial")
       bytes += n * 8 * slack * (deck.preconditioner == "polynomial" ? 2 : 1);
+    // SGS sweeps the owned rows and columns only: on a rank of a decomposed run a block of them
+    // is cut out, and Kokkos Kernels keeps a permuted copy of what it sweeps, and colours.
+    const double swept = ghosts >= 0 ? (n - double(ghosts)) / std::max(n, 1.0) : 1.0;
     if (deck.preconditioner == "sgs")
-      bytes += nnz * 12 * slack + n * 16; // permuted copy of the matrix, colours
+      bytes += (nnz * 12 * slack + n * 16) * swept + (ghosts >= 0 ? nnz * 12 * swept : 0.0);
   } else
     bytes += n * 8; // the true residual; HYPRE's own copy and hierarchy live in host memory
   if (deck.collision)
@@ -1029,6 +1032,13 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   for (int k = 0; k < d; ++k)
     cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));
   bytes += cells * 8; // cell starts and fill counters
+  if (ghosts >= 0) {
+    bytes += n * 4; // seed indices
+    // Ghost records sent and received (position, velocity, pressure, number density, type,
+    // surface flag, index, the source's history) and the send list.
+    const int carried = deck.source_model == SourceModel::Kondo2011 ? 2 : 0;
+    bytes += double(ghosts) * (2 * (2 * d + 5 + carried) * 8 + 4) * slack;
+  }
   return bytes;
 }
 

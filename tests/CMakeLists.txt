@@ -36,6 +36,13 @@ else()
   add_test(NAME unit.serial COMMAND mpsk_unit_tests)
   set_tests_properties(unit.serial PROPERTIES LABELS "unit")
 endif()
+if(MPSK_ENABLE_MPI) # the unit tests that need two ranks (the others skip them as singletons)
+  add_test(NAME unit.mpi.2ranks
+           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2
+                   $<TARGET_FILE:mpsk_unit_tests> --gtest_filter=*OnTwoRanks*)
+  set_tests_properties(unit.mpi.2ranks PROPERTIES LABELS "unit" TIMEOUT 300
+                       ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()
 
 # A GoogleTest executable that runs the mpsk binary on decks; its tests carry LABEL.
 function(mpsk_binary_tests target label)

@@ -5,6 +5,7 @@
 // kernel reads from neighbours are refreshed on the ghosts from their owners
 // (docs/decomposition.md).
 #include "mpsk/deck.hpp"
+#include "mpsk/geometry.hpp"
 #include "mpsk/output.hpp"
 #include "mpsk/particles.hpp"
 
@@ -67,6 +68,11 @@ int slabAxisNamed(const std::string& name, int dim);
 std::string describe(const SlabLayout& s);
 // Owned and ghost particles of every slab for the seed (what `mpsk check` shows).
 std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s);
+// What each rank holds of the seed, owned and ghost particles together, by type.
+std::vector<SceneCounts> slabScenes(const ParticleSeed& seed, const SlabLayout& s);
+// The part of `domain` that slab `rank`'s neighbour search bins (SlabHalo::binned; a ring's
+// whole axis).
+std::array<Vec3, 2> slabBinned(const SlabLayout& s, int rank, const std::array<Vec3, 2>& domain);
 // The seed's particles inside slab `rank`, with their seed indices.
 ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
                       std::vector<int>& ids);

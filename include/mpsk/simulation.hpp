@@ -189,9 +189,10 @@ private:
 };
 
 // Estimated device memory of a scene in bytes (what `mpsk check` reports), from its particle
-// counts by type and its domain; tests hold it against what a run allocates.
+// counts by type and its domain; tests hold it against what a run allocates. `ghosts` >= 0: one
+// rank of a decomposed run, whose counts include that many ghosts and whose domain is what it bins.
 double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
-                           const std::array<Vec3, 2>& domain);
+                           const std::array<Vec3, 2>& domain, long ghosts = -1);
 
 // Runs a deck of either dimension.
 RunSummary runDeck(const Deck& deck, const RunOptions& options);

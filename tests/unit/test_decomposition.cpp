@@ -106,6 +106,19 @@ TEST(Decomposition, RingOfSlabsWrapsTheGhostsAroundAPeriodicAxis) {
   }
   EXPECT_EQ(seen.size(), seed.count());
   EXPECT_EQ(describe(s), "4 slabs along x, cut at 10, 20, 30 m, a ring (x is periodic)");
+  // What `mpsk check` sizes each rank's memory by: its owned and ghost particles (all fluid
+  // here), and a ring's whole axis binned, where a row's slab bins its stretch and two halos.
+  const auto held = slabScenes(seed, s);
+  for (int r = 0; r < 4; ++r) {
+    EXPECT_EQ(held[r].fluid, counts[r][0] + counts[r][1]) << r;
+    EXPECT_EQ(held[r].total(), held[r].fluid) << r;
+    EXPECT_DOUBLE_EQ(slabBinned(s, r, box(40, 10))[0][0], 0.0);
+    EXPECT_DOUBLE_EQ(slabBinned(s, r, box(40, 10))[1][0], 40.0);
+  }
+  const SlabLayout row = chooseSlabs(seed, 4, box(40, 10), {false, false, false}, 3.0, 0);
+  EXPECT_DOUBLE_EQ(slabBinned(row, 1, box(40, 10))[0][0], 4.0);
+  EXPECT_DOUBLE_EQ(slabBinned(row, 1, box(40, 10))[1][0], 26.0);
+  EXPECT_DOUBLE_EQ(slabBinned(row, 0, box(40, 10))[0][0], 0.0);
 }
 
 // Between one and two halos thick, a slab's middle particles are ghosts of both neighbours; a

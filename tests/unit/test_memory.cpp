@@ -3,7 +3,11 @@
 #include "mpsk/deck_parser.hpp"
 #include "mpsk/geometry.hpp"
 #include "mpsk/memory_meter.hpp"
+#include "mpsk/runtime.hpp"
 #include "mpsk/simulation.hpp"
+#ifdef MPSK_ENABLE_MPI
+#include "mpsk/halo.hpp"
+#endif
 
 #include <gtest/gtest.h>
 
@@ -91,6 +95,43 @@ TEST(Memory, EstimateHoldsFor3dDropImpactScene) {
 TEST(Memory, EstimateHoldsFor2dTank) {
   expectEstimateHolds<2>(scene2d, {});
 }
+
+#ifdef MPSK_ENABLE_MPI
+// On several ranks `mpsk check` estimates the busiest rank's share (its owned and ghost particles,
+// the stretch it bins, the halo's buffers, SGS's owned block): each of two ranks' estimate holds
+// against what that rank allocates, within the margin of one rank's. Runs under `mpirun -np 2`
+// (ctest unit.mpi.2ranks); a singleton skips it.
+TEST(Memory, EstimateHoldsForEachRanksShareOnTwoRanks) {
+  if (Runtime::ranks() != 2)
+    GTEST_SKIP() << "needs 2 MPI ranks (ctest unit.mpi.2ranks)";
+  for (const char* m : {"jacobi", "sgs", "polynomial"}) {
+    Deck deck =
+        parseDeck(scene3d, "memory.toml", {std::string("pressure.preconditioner=\"") + m + "\""});
+    const ParticleSeed seed = buildParticles(deck);
+    deck.domain = sceneDomain(deck, seed); // as a decomposed run: every rank bins the scene's
+    const SlabLayout s =
+        chooseSlabs(seed, 2, *deck.domain, deck.periodic, deck.largestRadius() * deck.l0);
+    const int rank = Runtime::rank();
+    const double estimate =
+        estimateMemoryBytes(deck, slabScenes(seed, s)[rank], slabBinned(s, rank, *deck.domain),
+                            slabCounts(seed, s)[rank][1]);
+    std::vector<int> ids;
+    const ParticleSeed mine = slabSeed(seed, s, rank, ids);
+    double peak = 0.0;
+    {
+      DeviceMemoryMeter meter;
+      Simulation<3> sim(deck, mine, std::make_unique<SlabHalo<3>>(s, rank, 2), ids);
+      for (int k = 0; k < 3; ++k)
+        sim.step();
+      peak = meter.peakBytes();
+    }
+    std::printf("rank %d of 2, %s: measured %.2f MiB, estimated %.2f MiB (%.2f)\n", rank, m,
+                peak / 1048576, estimate / 1048576, estimate / peak);
+    EXPECT_GE(estimate, peak) << m;
+    EXPECT_LE(estimate, 1.3 * peak) << m;
+  }
+}
+#endif
 
 TEST(Memory, StudySceneFitsTitanX) {
   const char* dir = std::getenv("MPSK_SOURCE_DIR");
