@@ -107,9 +107,21 @@ mpi | scaling)
       echo "exit $?"
       grep -E "MPI ranks|done:|phase|halo|crater:|rebalanc" "$log"
       last=$(ls /tmp/mpi_${solver}_$n/frame_*.h5 | tail -1)
-      [ $n != 1 ] && python3 perf/compare_frames.py "$(ls /tmp/mpi_${solver}_1/frame_*.h5 | tail -1)" "$last"
+      [ $n != 1 ] && "$M/bin/mpsk" compare "$(ls /tmp/mpi_${solver}_1/frame_*.h5 | tail -1)" "$last"
     done
   done
+  echo "== a ring of slabs: the dam break on a floor periodic along x, cut along x, 1 and 3 ranks"
+  ring="--set simulation.periodic=[true,false] --set simulation.domain_min=[0.0,-0.05]
+    --set simulation.domain_max=[0.4,0.4] --set simulation.end_time=0.1
+    --set simulation.reorder_interval=0 --set output.progress_interval=0 --slab-axis x"
+  for n in 1 3; do
+    timeout 60 mpirun -np $n --oversubscribe --bind-to none "$M/bin/mpsk" run \
+      inputs/dam_break_2d.toml -o /tmp/mpi_ring_$n $ring > "$OUT/mpi_ring_${n}ranks.log" 2>&1
+    echo "exit $?"
+    grep -E "slabs|done:" "$OUT/mpi_ring_${n}ranks.log"
+  done
+  "$M/bin/mpsk" compare "$(ls /tmp/mpi_ring_1/frame_*.h5 | tail -1)" \
+    "$(ls /tmp/mpi_ring_3/frame_*.h5 | tail -1)"
   echo "== --halo-transfer direct (refused unless this OpenMPI reads CUDA memory)"
   timeout 60 mpirun -np 2 --oversubscribe --bind-to none "$M/bin/mpsk" run $deck -o /tmp/mpi_d \
     --set pressure.solver='"hypre-amg"' --set simulation.end_time=$end --halo-transfer direct 2>&1 |

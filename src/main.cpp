@@ -302,6 +302,38 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
   return ExitOk;
 }
 
+// Two frames of one scene, particle by particle (both backends and every rank count keep the
+// seed's order): the largest differences, against l0, the largest speed and pressure of `a`.
+int compareFrames(const std::string& a_path, const std::string& b_path) {
+  FrameData a, b;
+  try {
+    a = readFrameHdf5(a_path);
+    b = readFrameHdf5(b_path);
+  } catch (const OutputError& e) { // not a frame of the output contract
+    std::fprintf(stderr, "mpsk: error: compare: %s\n", e.what());
+    return ExitUsage;
+  }
+  if (a.dim != b.dim || a.type != b.type) {
+    std::fprintf(stderr,
+                 "mpsk: error: %s and %s hold different particles (%zu of dimension %d against "
+                 "%zu of dimension %d, or their types differ): frames of one scene are compared\n",
+                 a_path.c_str(), b_path.c_str(), a.count(), a.dim, b.count(), b.dim);
+    return ExitUsage;
+  }
+  const auto largest = [](const std::vector<double>& u, const std::vector<double>& v) {
+    double m = 0.0;
+    for (std::size_t i = 0; i < u.size(); ++i)
+      m = std::max(m, std::abs(u[i] - (v.empty() ? 0.0 : v[i])));
+    return m;
+  };
+  std::printf("t = %g / %g s, step %d / %d\n", a.time, b.time, a.step, b.step);
+  std::printf("max |dx| = %.3g l0, max |du| = %.3g (of %.3g m/s), max |dp| = %.3g Pa (of %.3g "
+              "Pa)\n",
+              largest(a.position, b.position) / a.l0, largest(a.velocity, b.velocity),
+              largest(a.velocity, {}), largest(a.pressure, b.pressure), largest(a.pressure, {}));
+  return ExitOk;
+}
+
 // The axis --slab-axis names, checked against the deck's dimension (-1: auto).
 int axisOf(const std::string& name, const Deck& deck) {
 #ifdef MPSK_ENABLE_MPI
@@ -354,6 +386,14 @@ int main(int argc, char* argv[]) {
     std::string halo_transfer = "auto", slab_axis = "auto";
     HaloTransfer transfer = HaloTransfer::Host; // what halo_transfer names (MPI builds)
     auto* check_cmd = app.add_subcommand("check", "validate a deck and print what a run would be");
+    auto* compare_cmd = app.add_subcommand(
+        "compare", "compare two frames of one scene particle by particle (CUDA against OpenMP, "
+                   "N ranks against one)");
+    std::vector<std::string> frame_paths;
+    compare_cmd->add_option("frames", frame_paths, "two frame_NNNNNN.h5 files")
+        ->required()
+        ->expected(2)
+        ->check(CLI::ExistingFile);
     check_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
     check_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
 #ifdef MPSK_ENABLE_MPI
@@ -392,7 +432,9 @@ int main(int argc, char* argv[]) {
       return status == 0 ? ExitOk : ExitUsage;
     }
     try {
-      if (!restart_path.empty()) {
+      if (compare_cmd->parsed()) {
+        code = compareFrames(frame_paths[0], frame_paths[1]);
+      } else if (!restart_path.empty()) {
         const Checkpoint c = readCheckpoint(restart_path);
         std::vector<std::string> all = c.overrides;
         all.insert(all.end(), overrides.begin(), overrides.end());
