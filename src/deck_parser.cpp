@@ -521,6 +521,8 @@ void readOutput(Section s, Deck& d) {
       d.extra_fields.push_back(*name);
     }
   }
+  // On several MPI ranks: frames gathered to rank 0 (one file) or a file a rank (no gather).
+  d.per_rank_frames = s.choice("frames", "gathered", {"gathered", "per_rank"}) == "per_rank";
   d.progress_interval = s.real("progress_interval", 5.0, 0.0, 1e6, false,
                                "wall-clock seconds between progress lines, >= 0 (0: off)");
   // One checkpoint.h5, replaced atomically: a killed run restarts from the latest.

@@ -690,6 +690,12 @@ template <int Dim> double SlabHalo<Dim>::min(double v) const {
   return all;
 }
 
+template <int Dim> std::vector<long> SlabHalo<Dim>::gatherCounts(long n) const {
+  std::vector<long> all(_rank == 0 ? _ranks : 0);
+  MPI_Gather(&n, 1, MPI_LONG, all.data(), 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  return all;
+}
+
 template <int Dim>
 std::vector<double> SlabHalo<Dim>::gatherInSeedOrder(const std::vector<double>& local, int width,
                                                      const Indices& ids) const {

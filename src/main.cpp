@@ -307,8 +307,8 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
 int compareFrames(const std::string& a_path, const std::string& b_path) {
   FrameData a, b;
   try {
-    a = readFrameHdf5(a_path);
-    b = readFrameHdf5(b_path);
+    a = readFrame(a_path);
+    b = readFrame(b_path);
   } catch (const OutputError& e) { // not a frame of the output contract
     std::fprintf(stderr, "mpsk: error: compare: %s\n", e.what());
     return ExitUsage;
@@ -390,10 +390,12 @@ int main(int argc, char* argv[]) {
         "compare", "compare two frames of one scene particle by particle (CUDA against OpenMP, "
                    "N ranks against one)");
     std::vector<std::string> frame_paths;
-    compare_cmd->add_option("frames", frame_paths, "two frame_NNNNNN.h5 files")
+    compare_cmd
+        ->add_option("frames", frame_paths,
+                     "two frames DIR/frame_NNNNNN.h5 (one written in pieces a rank: their name "
+                     "without _rankRRRR)")
         ->required()
-        ->expected(2)
-        ->check(CLI::ExistingFile);
+        ->expected(2);
     check_cmd->add_option("deck", deck_path, "input deck (TOML)")->required();
     check_cmd->add_option("--set", overrides, "override a deck value: key=value (TOML syntax)");
 #ifdef MPSK_ENABLE_MPI

@@ -182,14 +182,108 @@ FrameData readFrameHdf5(const std::string& path, const std::vector<std::string>&
   return f;
 }
 
+std::string framePieceName(int frame, int rank) {
+  char name[48];
+  std::snprintf(name, sizeof name, "frame_%06d_rank%04d.h5", frame, rank);
+  return name;
+}
+
+namespace {
+
+// The per-rank pieces of frame `stem` (DIR/frame_NNNNNN) in rank order; none for a one-file frame.
+std::vector<fs::path> piecesOf(const fs::path& stem) {
+  std::vector<fs::path> pieces;
+  const fs::path dir = stem.has_parent_path() ? stem.parent_path() : fs::path(".");
+  const std::string prefix = stem.filename().string() + "_rank";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) == 0 && e.path().extension() == ".h5")
+      pieces.push_back(e.path());
+  }
+  std::sort(pieces.begin(), pieces.end());
+  return pieces;
+}
+
+std::size_t particlesIn(const fs::path& file) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0)
+    throw OutputError("HDF5: cannot open " + file.string());
+  std::size_t n = 0;
+  try {
+    n = std::size_t(datasetShape(f, "type").at(0));
+  } catch (...) {
+    H5Fclose(f);
+    throw;
+  }
+  H5Fclose(f);
+  return n;
+}
+
+} // namespace
+
+FrameData readFrame(const std::string& path, const std::vector<std::string>& extras) {
+  if (fs::exists(path))
+    return readFrameHdf5(path, extras);
+  const fs::path stem = fs::path(path).replace_extension();
+  const auto pieces = piecesOf(stem);
+  if (pieces.empty())
+    throw OutputError("HDF5: cannot open " + path + " (nor per-rank pieces of it)");
+  std::vector<std::string> wanted = extras;
+  wanted.push_back("seed_index");
+  std::vector<FrameData> parts;
+  for (const auto& p : pieces)
+    parts.push_back(readFrameHdf5(p.string(), wanted));
+  FrameData f = parts.front();
+  std::vector<std::pair<double, std::pair<int, std::size_t>>> order; // seed index, piece, row
+  for (int k = 0; k < int(parts.size()); ++k)
+    for (std::size_t i = 0; i < parts[k].count(); ++i)
+      order.push_back({parts[k].extras.back().values[i], {k, i}});
+  std::sort(order.begin(), order.end());
+  const int d = f.dim;
+  f.position.clear(), f.velocity.clear(), f.pressure.clear(), f.number_density.clear();
+  f.type.clear();
+  f.extras.pop_back();
+  for (auto& e : f.extras)
+    e.values.clear();
+  for (const auto& [id, at] : order) {
+    const FrameData& p = parts[at.first];
+    const std::size_t i = at.second;
+    f.position.insert(f.position.end(), p.position.begin() + i * d, p.position.begin() + i * d + d);
+    f.velocity.insert(f.velocity.end(), p.velocity.begin() + i * d, p.velocity.begin() + i * d + d);
+    f.pressure.push_back(p.pressure[i]);
+    f.number_density.push_back(p.number_density[i]);
+    f.type.push_back(p.type[i]);
+    for (std::size_t e = 0; e < f.extras.size(); ++e)
+      f.extras[e].values.push_back(p.extras[e].values[i]);
+  }
+  return f;
+}
+
+std::size_t FrameSeries::Entry::count() const {
+  std::size_t n = 0;
+  for (const auto& p : pieces)
+    n += p.count;
+  return n;
+}
+
 FrameSeries::FrameSeries(std::string directory, const Resume* resume) : _dir(std::move(directory)) {
   ensureDirectory(_dir);
   if (resume) {
     // A restart keeps the frames up to its checkpoint and rewrites any written after it.
     for (std::size_t k = 0; k < resume->times.size(); ++k) {
       char name[32];
-      std::snprintf(name, sizeof name, "frame_%06zu.h5", k);
-      _entries.push_back({name, resume->times[k], std::size_t(resume->counts[k]), resume->extras});
+      std::snprintf(name, sizeof name, "frame_%06zu", k);
+      Entry e{{}, resume->times[k], resume->extras};
+      const auto pieces = piecesOf(fs::path(_dir) / name); // written on several ranks
+      for (const auto& p : pieces)
+        e.pieces.push_back({p.filename().string(), particlesIn(p)});
+      if (pieces.empty())
+        e.pieces.push_back({std::string(name) + ".h5", std::size_t(resume->counts[k])});
+      else
+        e.extras.push_back("seed_index");
+      _entries.push_back(e);
     }
     for (const auto& entry : fs::directory_iterator(_dir)) {
       const std::string name = entry.path().filename().string();
@@ -211,8 +305,11 @@ FrameSeries::Resume FrameSeries::resumeState() const {
   Resume r;
   for (const auto& e : _entries) {
     r.times.push_back(e.time);
-    r.counts.push_back(double(e.count));
-    r.extras = e.extras;
+    r.counts.push_back(double(e.count()));
+    r.extras.clear();
+    for (const auto& x : e.extras)
+      if (x != "seed_index") // written with the pieces of a frame, not a field the deck asked for
+        r.extras.push_back(x);
   }
   return r;
 }
@@ -222,12 +319,18 @@ std::string FrameSeries::write(const FrameData& f) {
   std::snprintf(name, sizeof name, "frame_%06d.h5", frames());
   const std::string path = (fs::path(_dir) / name).string();
   writeFrameHdf5(path, f);
-  Entry e{name, f.time, f.count(), {}};
+  Entry e{{{name, f.count()}}, f.time, {}};
   for (const auto& x : f.extras)
     e.extras.push_back(x.name);
   _entries.push_back(e);
   writeXdmf(f.dim);
   return path;
+}
+
+void FrameSeries::addPieces(double time, int dim, const std::vector<Piece>& pieces,
+                            const std::vector<std::string>& extras) {
+  _entries.push_back({pieces, time, extras});
+  writeXdmf(dim);
 }
 
 void FrameSeries::writeXdmf(int dim) const {
@@ -237,31 +340,46 @@ void FrameSeries::writeXdmf(int dim) const {
     << "<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& e : _entries) {
-    const std::string n = std::to_string(e.count);
-    auto item = [&](const std::string& set, const std::string& dims, const char* type,
-                    int precision) {
-      std::ostringstream s;
-      s << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\""
-        << precision << "\" Format=\"HDF\">" << e.file << ":/" << set << "</DataItem>";
-      return s.str();
+    // One file's particles; a frame in pieces nests one such grid a rank in a spatial collection.
+    const auto uniform = [&](const Piece& piece, const std::string& indent, bool timed) {
+      const std::string n = std::to_string(piece.count);
+      auto item = [&](const std::string& set, const std::string& dims, const char* type,
+                      int precision) {
+        std::ostringstream s;
+        s << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\""
+          << precision << "\" Format=\"HDF\">" << piece.file << ":/" << set << "</DataItem>";
+        return s.str();
+      };
+      auto scalar = [&](const std::string& set, const char* type, int precision) {
+        return indent + " <Attribute Name=\"" + set +
+               "\" AttributeType=\"Scalar\" Center=\"Node\">" + item(set, n, type, precision) +
+               "</Attribute>\n";
+      };
+      const std::string vdims = n + " " + std::to_string(dim);
+      x << indent << "<Grid Name=\"" << piece.file << "\" GridType=\"Uniform\">\n";
+      if (timed)
+        x << indent << " <Time Value=\"" << e.time << "\"/>\n";
+      x << indent << " <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
+        << "\" NodesPerElement=\"1\"/>\n"
+        << indent << " <Geometry GeometryType=\"" << (dim == 3 ? "XYZ" : "XY") << "\">"
+        << item("position", vdims, "Float", 8) << "</Geometry>\n"
+        << indent << " <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
+        << item("velocity", vdims, "Float", 8) << "</Attribute>\n"
+        << scalar("pressure", "Float", 8) << scalar("number_density", "Float", 8)
+        << scalar("type", "Int", 4);
+      for (const auto& extra : e.extras)
+        x << scalar(extra, "Float", 8);
+      x << indent << "</Grid>\n";
     };
-    auto scalar = [&](const std::string& set, const char* type, int precision) {
-      return "    <Attribute Name=\"" + set + "\" AttributeType=\"Scalar\" Center=\"Node\">" +
-             item(set, n, type, precision) + "</Attribute>\n";
-    };
-    const std::string vdims = n + " " + std::to_string(dim);
-    x << "   <Grid Name=\"" << e.file << "\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << e.time << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
-      << "\" NodesPerElement=\"1\"/>\n"
-      << "    <Geometry GeometryType=\"" << (dim == 3 ? "XYZ" : "XY") << "\">"
-      << item("position", vdims, "Float", 8) << "</Geometry>\n"
-      << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
-      << item("velocity", vdims, "Float", 8) << "</Attribute>\n"
-      << scalar("pressure", "Float", 8) << scalar("number_density", "Float", 8)
-      << scalar("type", "Int", 4);
-    for (const auto& extra : e.extras)
-      x << scalar(extra, "Float", 8);
+    if (e.pieces.size() == 1) {
+      uniform(e.pieces.front(), "   ", true);
+      continue;
+    }
+    x << "   <Grid Name=\"frame_" << &e - _entries.data()
+      << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+      << "    <Time Value=\"" << e.time << "\"/>\n";
+    for (const auto& piece : e.pieces)
+      uniform(piece, "    ", false);
     x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";

@@ -719,10 +719,35 @@ template <int Dim> FrameData Simulation<Dim>::frame() {
     f.extras.push_back(std::move(e));
   }
 #ifdef MPSK_ENABLE_MPI
+  if (_halo && _deck.per_rank_frames) { // this rank's piece, with what orders the pieces
+    f.extras.push_back({"seed_index", hostCopy(_p.id, n)});
+    return f;
+  }
   if (_halo)
     return _halo->gather(f, _p.id); // rank 0 writes the whole scene, in seed order
 #endif
   return f;
+}
+
+template <int Dim>
+void Simulation<Dim>::writePiece(const FrameData& f, int index, const std::string& directory,
+                                 FrameSeries* series) {
+#ifdef MPSK_ENABLE_MPI
+  const int rank = Runtime::rank();
+  writeFrameHdf5((std::filesystem::path(directory) / framePieceName(index, rank)).string(), f);
+  const std::vector<long> counts = _halo->gatherCounts(long(f.count())); // after every write
+  if (!series)
+    return;
+  std::vector<FrameSeries::Piece> pieces;
+  for (int r = 0; r < int(counts.size()); ++r)
+    pieces.push_back({framePieceName(index, r), std::size_t(counts[r])});
+  std::vector<std::string> extras;
+  for (const auto& e : f.extras)
+    extras.push_back(e.name);
+  series->addPieces(f.time, Dim, pieces, extras);
+#else
+  (void)f, (void)index, (void)directory, (void)series;
+#endif
 }
 
 namespace detail {
@@ -777,6 +802,11 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   std::optional<FrameSeries> frames;
   if (writer)
     frames.emplace(sum.directory, restart ? &*resume : nullptr);
+  // output.frames = "per_rank": every rank writes its particles, rank 0 the series that joins them.
+  const bool in_pieces = _halo && _deck.per_rank_frames;
+  int frame_index = restart ? int(restart->array("frame_times").size()) : 0;
+  if (in_pieces)
+    _halo->sum(0L); // no rank writes before rank 0 has cleared an earlier run's frames
   const bool iribe = _deck.gradient == GradientModel::Iribe;
   std::vector<std::string> step_columns = {"step",
                                            "time",
@@ -837,8 +867,11 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
   auto writeOutput = [&]() {
     auto t = _times.scope(Phase::Output);
     const FrameData f = frame(); // collective on a decomposed run, as are the energies
-    if (frames)
+    if (in_pieces)
+      writePiece(f, frame_index, sum.directory, frames ? &*frames : nullptr);
+    else if (frames)
       frames->write(f);
+    ++frame_index;
     const auto [ke, pe] = energies();
     std::vector<double> row = {_time, double(_step), ke, pe, _max_speed};
     if (auto es = surfaceEnergy())

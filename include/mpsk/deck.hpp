@@ -133,6 +133,7 @@ struct Deck {
   double checkpoint_interval = 0.0; // simulated s between checkpoints; 0 = none
   std::string output_directory = "results";
   std::vector<std::string> extra_fields;
+  bool per_rank_frames = false;   // several ranks each write their particles (output.frames)
   double progress_interval = 5.0; // wall seconds between progress lines; 0 = off
 
   // [probes]

@@ -105,6 +105,8 @@ public:
   // Rank 0 receives every rank's owned particles of a frame, in seed order; other ranks get an
   // empty frame.
   FrameData gather(const FrameData& local, const Indices& ids) const;
+  // Rank 0 receives every rank's `n` (a frame's pieces); the others get nothing.
+  std::vector<long> gatherCounts(long n) const;
   // Rank 0 receives every rank's values (`width` per owned particle) in seed order; the others
   // get nothing.
   std::vector<double> gatherInSeedOrder(const std::vector<double>& local, int width,

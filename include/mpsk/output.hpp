@@ -33,6 +33,13 @@ void writeFrameHdf5(const std::string& path, const FrameData& f);
 // Reads a frame written by writeFrameHdf5 (contract datasets and attributes; extras by name).
 FrameData readFrameHdf5(const std::string& path, const std::vector<std::string>& extras = {});
 
+// A frame written by every rank of a decomposed run (output.frames = "per_rank"): rank r's
+// particles in frame_NNNNNN_rankRRRR.h5, with their seed indices in `seed_index`.
+std::string framePieceName(int frame, int rank);
+// The frame at `path` (DIR/frame_NNNNNN.h5) in either layout: that file, or its per-rank pieces
+// joined in seed order.
+FrameData readFrame(const std::string& path, const std::vector<std::string>& extras = {});
+
 class FrameSeries {
 public:
   // The frames of a series so far, as a checkpoint keeps them.
@@ -46,15 +53,24 @@ public:
   Resume resumeState() const;
   // Writes frame_NNNNNN.h5 and rewrites series.xdmf; returns the frame's path.
   std::string write(const FrameData& f);
+  // One rank's file of a frame written in pieces, and how many particles it holds.
+  struct Piece {
+    std::string file;
+    std::size_t count;
+  };
+  // Lists a frame whose pieces every rank has written (their files in the directory) and
+  // rewrites series.xdmf, where its pieces form one spatial collection.
+  void addPieces(double time, int dim, const std::vector<Piece>& pieces,
+                 const std::vector<std::string>& extras);
   const std::string& directory() const { return _dir; }
   int frames() const { return static_cast<int>(_entries.size()); }
 
 private:
   struct Entry {
-    std::string file;
+    std::vector<Piece> pieces; // one file, or one a rank
     double time;
-    std::size_t count;
     std::vector<std::string> extras;
+    std::size_t count() const;
   };
   void writeXdmf(int dim) const;
   std::string _dir;

@@ -126,6 +126,8 @@ public:
 
   // Rebuilds neighbours and number density at the current positions and copies a frame out.
   FrameData frame();
+  // This rank's piece of frame `index` (output.frames = "per_rank"); rank 0 lists the frame.
+  void writePiece(const FrameData& f, int index, const std::string& directory, FrameSeries* series);
   // Kinetic and potential energy of the fluid (potential only with gravity).
   std::pair<double, double> energies() const;
   // Surface energy of the surface-tension model (only with surface tension).

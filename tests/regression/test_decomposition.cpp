@@ -329,5 +329,58 @@ TEST(Decomposition, SgsPreconditionerSweepsEachRanksBlockWithinTheTolerance) {
   }
 }
 
+// output.frames = "per_rank": no gather, every rank writes its particles (with their seed
+// indices) and rank 0 a series.xdmf whose frames are spatial collections of the pieces. 3 ranks
+// to 0.05 s, continued from the checkpoint on 2 to 0.1 s: the pieces joined in seed order are one
+// rank's frames (measured 1.6e-8 of the largest pressure, positions 9.7e-9 l0), and the series
+// lists the first run's frames in 3 pieces, the second's in 2.
+TEST(Decomposition, FramesWrittenAPieceARankJoinToOneRanksAndRestartOnOtherRanks) {
+  const std::string common = " --set pressure.solver=\"hypre-amg\" "
+                             "--set simulation.reorder_interval=0";
+  const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
+  const fs::path whole = workDir("pieces_whole"), part = workDir("pieces_part");
+  const RunResult one = runOnRanks(1,
+                                   "run " + deck + " -o \"" + whole.string() + "\"" + common +
+                                       " --set simulation.end_time=0.1",
+                                   whole);
+  ASSERT_EQ(one.exit_code, 0) << logOf(one);
+  const RunResult first = runOnRanks(3,
+                                     "run " + deck + " -o \"" + part.string() + "\"" + common +
+                                         " --set simulation.end_time=0.05 "
+                                         "--set output.frames=\"per_rank\"",
+                                     part);
+  ASSERT_EQ(first.exit_code, 0) << logOf(first);
+  const RunResult rest = runOnRanks(2,
+                                    "run --restart \"" + (part / "checkpoint.h5").string() +
+                                        "\" --set simulation.end_time=0.1",
+                                    part);
+  ASSERT_EQ(rest.exit_code, 0) << logOf(rest);
+  const std::size_t frames = one.frames.size(), early = 6; // frames to 0.05 s
+  ASSERT_EQ(frames, 11u);
+  EXPECT_EQ(rest.frames.size(), early * 3 + (frames - early) * 2); // files: one a rank a frame
+  for (std::size_t k : {std::size_t(3), frames - 1}) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06zu.h5", k);
+    EXPECT_FALSE(fs::exists(part / name)); // only the pieces
+    const Difference d =
+        compare(readFrameHdf5(one.frames[k].string()), readFrame((part / name).string()));
+    std::printf("frame %zu in pieces against one rank's: pressure %.3g of max, positions %.3g "
+                "l0\n",
+                k, d.pressure, d.position);
+    EXPECT_LT(d.pressure, 1e-5);
+    EXPECT_LT(d.position, 1e-5);
+  }
+  const std::string xdmf = fileText(part / "series.xdmf");
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = xdmf.find(what); at != std::string::npos; at = xdmf.find(what, at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(count("CollectionType=\"Spatial\""), frames) << xdmf;
+  EXPECT_EQ(count("_rank0001.h5\" GridType=\"Uniform\""), frames) << xdmf;
+  EXPECT_EQ(count("_rank0002.h5\" GridType=\"Uniform\""), early) << xdmf;
+}
+
 } // namespace
 } // namespace mpsk::test
