@@ -163,28 +163,41 @@ TEST(Decomposition, RingOfSlabsIsReCutAndStaysTheSame) {
                   "--slab-axis x");
 }
 
+// The dam break to 0.1 s on one rank (`one`), and to 0.05 s on `first_ranks` (`first`, with
+// `first_extra`) continued from its checkpoint on `rest_ranks` to 0.1 s (`rest`, in `first`'s
+// directory).
+struct InterruptedRun {
+  RunResult one, first, rest;
+};
+InterruptedRun runInterrupted(const std::string& name, int first_ranks, int rest_ranks,
+                              const std::string& first_extra = "") {
+  const std::string common = " --set pressure.solver=\"hypre-amg\" "
+                             "--set simulation.reorder_interval=0";
+  const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
+  const fs::path whole = workDir(name + "_whole"), part = workDir(name + "_part");
+  InterruptedRun r;
+  r.one = runOnRanks(1,
+                     "run " + deck + " -o \"" + whole.string() + "\"" + common +
+                         " --set simulation.end_time=0.1",
+                     whole);
+  r.first = runOnRanks(first_ranks,
+                       "run " + deck + " -o \"" + part.string() + "\"" + common +
+                           " --set simulation.end_time=0.05 " + first_extra,
+                       part);
+  r.rest = runOnRanks(rest_ranks,
+                      "run --restart \"" + (part / "checkpoint.h5").string() +
+                          "\" --set simulation.end_time=0.1",
+                      part);
+  return r;
+}
+
 // A checkpoint holds the whole scene in seed order, whatever the ranks that wrote it: 51 steps on
 // 2 ranks, continued on 3 to 0.1 s, against one rank's uninterrupted run (measured 2.1e-8 of the
 // largest pressure, positions within 1.3e-8 l0).
 TEST(Decomposition, CheckpointOf2RanksContinuesOn3) {
-  const std::string common = " --set pressure.solver=\"hypre-amg\" "
-                             "--set simulation.reorder_interval=0";
-  const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
-  const fs::path whole = workDir("checkpoint_whole"), part = workDir("checkpoint_part");
-  const RunResult one = runOnRanks(1,
-                                   "run " + deck + " -o \"" + whole.string() + "\"" + common +
-                                       " --set simulation.end_time=0.1",
-                                   whole);
+  const auto [one, first, rest] = runInterrupted("checkpoint", 2, 3);
   ASSERT_EQ(one.exit_code, 0) << logOf(one);
-  const RunResult first = runOnRanks(2,
-                                     "run " + deck + " -o \"" + part.string() + "\"" + common +
-                                         " --set simulation.end_time=0.05",
-                                     part);
   ASSERT_EQ(first.exit_code, 0) << logOf(first);
-  const RunResult rest = runOnRanks(3,
-                                    "run --restart \"" + (part / "checkpoint.h5").string() +
-                                        "\" --set simulation.end_time=0.1",
-                                    part);
   ASSERT_EQ(rest.exit_code, 0) << logOf(rest);
   ASSERT_EQ(rest.frames.size(), one.frames.size());
   const Difference d = compare(readFrameHdf5(one.frames.back().string()),
@@ -335,26 +348,12 @@ TEST(Decomposition, SgsPreconditionerSweepsEachRanksBlockWithinTheTolerance) {
 // rank's frames (measured 1.6e-8 of the largest pressure, positions 9.7e-9 l0), and the series
 // lists the first run's frames in 3 pieces, the second's in 2.
 TEST(Decomposition, FramesWrittenAPieceARankJoinToOneRanksAndRestartOnOtherRanks) {
-  const std::string common = " --set pressure.solver=\"hypre-amg\" "
-                             "--set simulation.reorder_interval=0";
-  const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
-  const fs::path whole = workDir("pieces_whole"), part = workDir("pieces_part");
-  const RunResult one = runOnRanks(1,
-                                   "run " + deck + " -o \"" + whole.string() + "\"" + common +
-                                       " --set simulation.end_time=0.1",
-                                   whole);
+  const auto [one, first, rest] =
+      runInterrupted("pieces", 3, 2, "--set output.frames=\"per_rank\"");
   ASSERT_EQ(one.exit_code, 0) << logOf(one);
-  const RunResult first = runOnRanks(3,
-                                     "run " + deck + " -o \"" + part.string() + "\"" + common +
-                                         " --set simulation.end_time=0.05 "
-                                         "--set output.frames=\"per_rank\"",
-                                     part);
   ASSERT_EQ(first.exit_code, 0) << logOf(first);
-  const RunResult rest = runOnRanks(2,
-                                    "run --restart \"" + (part / "checkpoint.h5").string() +
-                                        "\" --set simulation.end_time=0.1",
-                                    part);
   ASSERT_EQ(rest.exit_code, 0) << logOf(rest);
+  const fs::path part = rest.directory;
   const std::size_t frames = one.frames.size(), early = 6; // frames to 0.05 s
   ASSERT_EQ(frames, 11u);
   EXPECT_EQ(rest.frames.size(), early * 3 + (frames - early) * 2); // files: one a rank a frame

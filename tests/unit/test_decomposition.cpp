@@ -31,6 +31,18 @@ std::array<Vec3, 2> box(double x, double y) {
   return {Vec3{0.0, 0.0, 0.0}, Vec3{x, y, 0.0}};
 }
 
+// Every particle of the seed lies in exactly one slab, and each slab holds `each`.
+void expectEveryParticleInOneSlab(const ParticleSeed& seed, const SlabLayout& s, std::size_t each) {
+  std::set<int> seen;
+  for (int r = 0; r + 1 < int(s.cuts.size()); ++r) {
+    std::vector<int> ids;
+    EXPECT_EQ(slabSeed(seed, s, r, ids).count(), each) << r;
+    for (int id : ids)
+      EXPECT_TRUE(seen.insert(id).second) << id;
+  }
+  EXPECT_EQ(seen.size(), seed.count());
+}
+
 // A 40 x 10 strip on 4 ranks: cut across its length (fewest ghosts), 100 particles each, cuts
 // between lattice planes, each particle in exactly one slab.
 TEST(Decomposition, SlabsCutTheAxisWithTheFewestGhostsAtQuantiles) {
@@ -47,15 +59,7 @@ TEST(Decomposition, SlabsCutTheAxisWithTheFewestGhostsAtQuantiles) {
     // Ghosts: 3 columns of 10 from each neighbour.
     EXPECT_EQ(counts[r][1], (r == 0 || r == 3) ? 30 : 60) << r;
   }
-  std::set<int> seen;
-  for (int r = 0; r < 4; ++r) {
-    std::vector<int> ids;
-    const ParticleSeed part = slabSeed(seed, s, r, ids);
-    EXPECT_EQ(part.count(), 100u);
-    for (int id : ids)
-      EXPECT_TRUE(seen.insert(id).second) << id;
-  }
-  EXPECT_EQ(seen.size(), seed.count());
+  expectEveryParticleInOneSlab(seed, s, 100);
 }
 
 // The same strip standing upright is cut along y. A periodic axis is cut into a ring only where
@@ -97,14 +101,7 @@ TEST(Decomposition, RingOfSlabsWrapsTheGhostsAroundAPeriodicAxis) {
     EXPECT_EQ(counts[r][0], 100) << r;
     EXPECT_EQ(counts[r][1], 60) << r; // 3 columns of 10 from each side
   }
-  std::set<int> seen;
-  for (int r = 0; r < 4; ++r) {
-    std::vector<int> ids;
-    EXPECT_EQ(slabSeed(seed, s, r, ids).count(), 100u);
-    for (int id : ids)
-      EXPECT_TRUE(seen.insert(id).second) << id;
-  }
-  EXPECT_EQ(seen.size(), seed.count());
+  expectEveryParticleInOneSlab(seed, s, 100);
   EXPECT_EQ(describe(s), "4 slabs along x, cut at 10, 20, 30 m, a ring (x is periodic)");
   // What `mpsk check` sizes each rank's memory by: its owned and ghost particles (all fluid
   // here), and a ring's whole axis binned, where a row's slab bins its stretch and two halos.
