@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -212,12 +213,19 @@ std::vector<SceneCounts> slabScenes(const ParticleSeed& seed, const SlabLayout& 
   return held;
 }
 
+std::array<double, 2> slabBinned(const SlabLayout& s, int rank) {
+  const double lo = s.cuts[rank] - 2.0 * s.halo, hi = s.cuts[rank + 1] + 2.0 * s.halo;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (s.ring && !(lo > s.lo && hi < s.hi))
+    return {-inf, inf}; // a stretch that reaches a periodic face would have to wrap
+  return {lo, hi};
+}
+
 std::array<Vec3, 2> slabBinned(const SlabLayout& s, int rank, const std::array<Vec3, 2>& domain) {
   std::array<Vec3, 2> b = domain;
-  if (!s.ring) { // the stretch SlabHalo::binned names
-    b[0][s.axis] = std::max(domain[0][s.axis], s.cuts[rank] - 2.0 * s.halo);
-    b[1][s.axis] = std::min(domain[1][s.axis], s.cuts[rank + 1] + 2.0 * s.halo);
-  }
+  const auto [lo, hi] = slabBinned(s, rank);
+  b[0][s.axis] = std::max(domain[0][s.axis], lo);
+  b[1][s.axis] = std::min(domain[1][s.axis], hi);
   return b;
 }
 

@@ -10,7 +10,7 @@ namespace mpsk {
 template <int Dim>
 NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
                                       const Periodic<Dim>& periodic)
-    : _domain(domain), _cutoff(cutoff), _periodic(periodic) {
+    : _domain(domain), _cutoff(cutoff), _periodic(periodic), _binning(periodic) {
   long total = 1;
   for (int d = 0; d < Dim; ++d) {
     const double extent = domain.hi[d] - domain.lo[d];
@@ -39,11 +39,17 @@ NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
 }
 
 template <int Dim> void NeighbourSearch<Dim>::binOnly(int axis, double lo, double hi) {
-  if (_periodic.length[axis] > 0.0)
-    throw std::invalid_argument("neighbour search: a periodic axis is binned whole");
+  const bool periodic = _periodic.length[axis] > 0.0;
+  const bool all = lo <= _domain.lo[axis] && hi >= _domain.hi[axis];
+  if (periodic && !all && !(lo > _domain.lo[axis] && hi < _domain.hi[axis]))
+    throw std::invalid_argument("neighbour search: a periodic axis is binned whole or narrowed "
+                                "clear of its faces");
   // Whole cells of the domain's grid, so that a particle falls in the cell it would there.
-  const int whole =
-      std::max(1, static_cast<int>(std::ceil((_domain.hi[axis] - _domain.lo[axis]) / _cutoff)));
+  const double extent = _domain.hi[axis] - _domain.lo[axis];
+  const int whole = periodic ? static_cast<int>(std::lround(extent * _inv_cell[axis]))
+                             : std::max(1, static_cast<int>(std::ceil(extent / _cutoff)));
+  // Narrowed, nothing in the stretch is a periodic image of anything else: no wrapping.
+  _binning.length[axis] = all ? _periodic.length[axis] : 0.0;
   const double from = (std::max(lo, _domain.lo[axis]) - _domain.lo[axis]) * _inv_cell[axis];
   const double to = (std::min(hi, _domain.hi[axis]) - _domain.lo[axis]) * _inv_cell[axis];
   _first_cell[axis] = std::clamp(static_cast<int>(std::floor(from)), 0, whole - 1);
@@ -109,7 +115,7 @@ template <int Dim> struct CellGrid {
 
 template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _first_cell, _periodic};
+  detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _first_cell, _binning};
   const Box<Dim> dom = _domain;
 
   if (static_cast<int>(_cell_of.extent(0)) < n) {

@@ -126,10 +126,8 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
     _solver->setGhostExchange(_halo.get());
     for (auto& f : _forces)
       f->setGhostExchange(_halo.get());
-    if (!_halo->layout().ring) {
-      const auto [lo, hi] = _halo->binned(); // not the whole domain
-      _search.binOnly(_halo->layout().axis, lo, hi);
-    }
+    const auto [lo, hi] = _halo->binned(); // not the whole domain (a ring's end slabs: all of it)
+    _search.binOnly(_halo->layout().axis, lo, hi);
     _halo->buildGhosts(_p, _source->carried());
     ensureCapacity();
   }
@@ -193,10 +191,8 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
       _deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0;
   if (sort_now && _halo->rebalance(_p, _source->carried())) {
     ++_rebalances;
-    if (!_halo->layout().ring) {
-      const auto [lo, hi] = _halo->binned(); // the slab moved
-      _search.binOnly(_halo->layout().axis, lo, hi);
-    }
+    const auto [lo, hi] = _halo->binned(); // the slab moved
+    _search.binOnly(_halo->layout().axis, lo, hi);
   } else
     _halo->migrate(_p, _source->carried());
   if (_deck.remove_escaped)

@@ -70,8 +70,9 @@ std::string describe(const SlabLayout& s);
 std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s);
 // What each rank holds of the seed, owned and ghost particles together, by type.
 std::vector<SceneCounts> slabScenes(const ParticleSeed& seed, const SlabLayout& s);
-// The part of `domain` that slab `rank`'s neighbour search bins (SlabHalo::binned; a ring's
-// whole axis).
+// The stretch of the cut axis that slab `rank`'s neighbour search bins (SlabHalo::binned), and
+// that part of `domain`.
+std::array<double, 2> slabBinned(const SlabLayout& s, int rank);
 std::array<Vec3, 2> slabBinned(const SlabLayout& s, int rank, const std::array<Vec3, 2>& domain);
 // The seed's particles inside slab `rank`, with their seed indices.
 ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
@@ -113,11 +114,9 @@ public:
                                         const Indices& ids) const;
   const SlabLayout& layout() const { return _layout; }
   // The stretch of the cut axis this rank's particles and ghosts lie in (its slab, a halo each
-  // side and a neighbour cell to spare): all that its neighbour search bins. A ring's ghosts lie
-  // at both ends of the axis: it is binned whole.
-  std::array<double, 2> binned() const {
-    return {_layout.cuts[_rank] - 2.0 * _layout.halo, _layout.cuts[_rank + 1] + 2.0 * _layout.halo};
-  }
+  // side and a neighbour cell to spare): all that its neighbour search bins. The end slabs of a
+  // ring hold ghosts from both ends of the axis: they bin it whole (-inf, inf).
+  std::array<double, 2> binned() const { return slabBinned(_layout, _rank); }
   HaloTransfer transfer() const { return _transfer; }
   // Wall time spent moving particles and refreshing ghosts (packing, host staging, MPI).
   double seconds() const { return _seconds; }

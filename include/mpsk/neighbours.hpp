@@ -20,9 +20,10 @@ public:
   // Periodic axes bin into whole cells of at least the cutoff (at least 3 of them) and wrap.
   NeighbourSearch(const Box<Dim>& domain, double cutoff, const Periodic<Dim>& periodic = {});
 
-  // Bins only lo <= x < hi along a non-periodic `axis` (clipped to the domain): a rank of a
-  // decomposed run bins its slab and halo, not the whole domain. Every particle built must lie
-  // there (those beyond fall into the outermost cells).
+  // Bins only lo <= x < hi along `axis` (clipped to the domain): a rank of a decomposed run bins
+  // its slab and halo, not the whole domain. Every particle built must lie there (those beyond
+  // fall into the outermost cells). On a periodic axis the stretch must stay clear of the faces
+  // (an inner slab of a ring): it is binned, and its pairs found, without wrapping.
   void binOnly(int axis, double lo, double hi);
 
   // Bins the first n positions and lists all pairs closer than the cutoff. Returns the index
@@ -41,6 +42,7 @@ private:
   Box<Dim> _domain;
   double _cutoff;
   Periodic<Dim> _periodic;
+  Periodic<Dim> _binning; // the axes the grid wraps: the periodic ones but a narrowed one
   Kokkos::Array<double, Dim> _inv_cell; // cells per metre along each axis
   Kokkos::Array<int, Dim> _first_cell;  // the domain's cell that is the grid's first (binOnly)
   Kokkos::Array<int, Dim> _cells_per_axis;

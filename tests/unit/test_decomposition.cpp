@@ -104,13 +104,15 @@ TEST(Decomposition, RingOfSlabsWrapsTheGhostsAroundAPeriodicAxis) {
   expectEveryParticleInOneSlab(seed, s, 100);
   EXPECT_EQ(describe(s), "4 slabs along x, cut at 10, 20, 30 m, a ring (x is periodic)");
   // What `mpsk check` sizes each rank's memory by: its owned and ghost particles (all fluid
-  // here), and a ring's whole axis binned, where a row's slab bins its stretch and two halos.
+  // here), and the stretch it bins: its slab and two halos each side, the whole axis for the
+  // ring's end slabs, whose ghosts lie at both ends of it.
   const auto held = slabScenes(seed, s);
   for (int r = 0; r < 4; ++r) {
     EXPECT_EQ(held[r].fluid, counts[r][0] + counts[r][1]) << r;
     EXPECT_EQ(held[r].total(), held[r].fluid) << r;
-    EXPECT_DOUBLE_EQ(slabBinned(s, r, box(40, 10))[0][0], 0.0);
-    EXPECT_DOUBLE_EQ(slabBinned(s, r, box(40, 10))[1][0], 40.0);
+    const double lo = r == 0 || r == 3 ? 0.0 : 10.0 * r - 6.0;
+    EXPECT_DOUBLE_EQ(slabBinned(s, r, box(40, 10))[0][0], lo) << r;
+    EXPECT_DOUBLE_EQ(slabBinned(s, r, box(40, 10))[1][0], r == 0 || r == 3 ? 40.0 : lo + 22.0) << r;
   }
   const SlabLayout row = chooseSlabs(seed, 4, box(40, 10), {false, false, false}, 3.0, 0);
   EXPECT_DOUBLE_EQ(slabBinned(row, 1, box(40, 10))[0][0], 4.0);

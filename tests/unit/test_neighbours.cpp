@@ -140,7 +140,9 @@ TEST(Neighbours, ListsAreDeterministic) {
 
 // A rank's search bins only its slab and halo (binOnly): particles in 0.4 <= x < 0.6 of a unit
 // cube give the same lists, in the same order, as the whole domain's grid gives them, from a
-// fifth of the cells; a periodic axis is never narrowed.
+// fifth of the cells. A periodic axis narrowed clear of its faces (an inner slab of a ring) gives
+// the periodic grid's lists there without wrapping; one that reaches a face is refused, and the
+// whole axis restores the wrap.
 TEST(Neighbours, NarrowedGridGivesTheWholeGridsLists) {
   const int n = 3000;
   const Vectors<3> x = randomParticles(n, 11, 0.4, 0.6);
@@ -159,8 +161,24 @@ TEST(Neighbours, NarrowedGridGivesTheWholeGridsLists) {
     ASSERT_EQ(in(k), iw(k)) << "pair " << k;
   Periodic<3> per;
   per.length[0] = 1.0;
-  NeighbourSearch<3> periodic(box, 0.1, per);
-  EXPECT_THROW(periodic.binOnly(0, 0.4, 0.6), std::invalid_argument);
+  NeighbourSearch<3> periodic(box, 0.1, per), ring(box, 0.1, per);
+  ring.binOnly(0, 0.3, 0.7);
+  EXPECT_EQ(ring.cells(), 400);
+  ASSERT_EQ(periodic.build(x, n), -1);
+  ASSERT_EQ(ring.build(x, n), -1);
+  ASSERT_EQ(ring.list().pairs, periodic.list().pairs);
+  auto ip = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), periodic.list().indices);
+  auto ir = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ring.list().indices);
+  for (int k = 0; k < periodic.list().pairs; ++k)
+    ASSERT_EQ(ir(k), ip(k)) << "pair " << k;
+  EXPECT_THROW(ring.binOnly(0, -0.1, 0.3), std::invalid_argument);
+  // Particles across the periodic face are neighbours again once the whole axis is binned.
+  const Vectors<3> seam = randomParticles(n, 13, 0.0, 1.0);
+  ring.binOnly(0, -1e300, 1e300);
+  EXPECT_EQ(ring.cells(), 1000);
+  ASSERT_EQ(ring.build(seam, n), -1);
+  ASSERT_EQ(periodic.build(seam, n), -1);
+  EXPECT_EQ(ring.list().pairs, periodic.list().pairs);
 }
 
 } // namespace
