@@ -27,12 +27,14 @@ constexpr double thread_speedup = 1.48; // 1 -> 2 threads, 2.3e4-particle tank
 constexpr double cuda_explicit = 3.1e-8;
 constexpr double cuda_iteration = 7.0e-10;
 
-// HYPRE PCG + BoomerAMG (MPI builds; one rank, one thread, on the host whatever the backend):
-// hydrostatic 3D 1.2e5-7.0e5 particles on the 2-core machine (perf/README.md, 2026-12-16):
-// 9.8-11.5 iterations, set-up 3.4-3.5 us per particle, one iteration 0.96-1.08 us per particle;
-// 2D tanks 5-7 iterations.
-constexpr double amg_setup = 3.5e-6;
-constexpr double amg_iteration = 1.0e-6;
+// HYPRE PCG + BoomerAMG (MPI builds; one rank, one thread, on the host whatever the backend),
+// per fluid particle (free-surface and dummy rows are solved directly, outside the AMG; per
+// particle of any type the coarse drop, 36 % fluid, cost half what the tanks, 55-73 %, did):
+// hydrostatic 3D 1.2e5-7.0e5 particles and the coarse drop on the 2-core machine (perf/README.md,
+// 2026-12-16): 7.6-11.5 iterations, set-up 4.7-6.6 us, one iteration 1.05-1.64 us per fluid
+// particle; 2D tanks 5-7 iterations.
+constexpr double amg_setup = 5.7e-6;
+constexpr double amg_iteration = 1.5e-6;
 
 struct Preconditioner {
   double iterations, cost;
@@ -81,14 +83,15 @@ CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double
     // HYPRE runs one host thread a rank; the rest of the step as the backend runs it.
     const double others =
         backend == "Cuda" ? cuda_explicit : openmp_explicit * parallel(threads * ranks);
-    const double amg =
-        (amg_setup + e.cg_iterations * amg_iteration) * parallel(2 * ranks) / parallel(2);
+    const double fluid_share = double(counts.fluid) / double(std::max(1L, counts.total()));
+    const double amg = fluid_share * (amg_setup + e.cg_iterations * amg_iteration) *
+                       parallel(2 * ranks) / parallel(2);
     e.seconds = e.particle_steps * (others + amg);
     std::ostringstream s;
     s << "HYPRE PCG + BoomerAMG on one host thread a rank, measured on the 2-core machine "
          "(perf/README.md): "
-      << amg_setup * 1e6 << " us per particle-step of set-up, " << amg_iteration * 1e6
-      << " us per particle per iteration, about " << e.cg_iterations
+      << amg_setup * 1e6 << " us per fluid particle a step of set-up, " << amg_iteration * 1e6
+      << " us per fluid particle per iteration, about " << e.cg_iterations
       << " iterations whatever the size; the rest of the step as measured for " << backend
       << on_ranks << "; expect a factor 2 either way";
     e.basis = s.str();

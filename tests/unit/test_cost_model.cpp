@@ -121,6 +121,34 @@ max = [0.2, 0.2, 0.2]
   EXPECT_LT(*two.seconds, *e.seconds);
   EXPECT_GT(*two.seconds, *e.seconds / 1.48 - 1e-9);
 }
+
+// AMG works on the fluid rows: the drop-impact scenes (36 % and 61 % fluid) within 1.3x of the
+// seconds per step measured on one rank of one thread (docs/decomposition.md: coarse 0.955 s,
+// full 13.3 s; priced per particle of any type, the coarse one came out 1.9x high).
+TEST(CostModel, HypreAmgPricesTheFluidRowsOfTheDropScenes) {
+  const std::string text = R"(
+[simulation]
+dim = 3
+l0 = 0.0005
+dt = 5e-5
+end_time = 0.0005
+[pressure]
+solver = "hypre-amg"
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0, 0.0]
+max = [0.01, 0.01, 0.01]
+)";
+  const Deck d = parseDeck(text, "drop.toml");
+  const SceneCounts coarse{35027, 22472, 39528}, full{547360, 134882, 216243};
+  for (const auto& [counts, measured] : {std::pair{coarse, 0.955}, std::pair{full, 13.3}}) {
+    const CostEstimate e = estimateRunCost(d, counts, 1.0, "OpenMP", 1);
+    ASSERT_TRUE(e.seconds);
+    const double per_step = *e.seconds / e.steps;
+    EXPECT_GT(per_step, measured / 1.3) << counts.total();
+    EXPECT_LT(per_step, measured * 1.3) << counts.total();
+  }
+}
 #endif
 
 } // namespace
