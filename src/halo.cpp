@@ -585,7 +585,11 @@ template <int Dim> bool SlabHalo<Dim>::rebalance(Particles<Dim>& p, const Carrie
   long most = 0, total = 0;
   MPI_Allreduce(&mine, &most, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD);
   MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
-  if (total == 0 || double(most) * _ranks <= (1.0 + _layout.tolerance) * double(total))
+  if (total == 0)
+    return false;
+  ++_balance_checks;
+  _worst_imbalance = std::max(_worst_imbalance, double(most) * _ranks / double(total));
+  if (double(most) * _ranks <= (1.0 + _layout.tolerance) * double(total))
     return false;
   // A histogram of the axis coordinates over every rank, in bins a quarter of the halo wide.
   const double lo = _layout.lo, hi = _layout.hi;
@@ -605,6 +609,15 @@ template <int Dim> bool SlabHalo<Dim>::rebalance(Particles<Dim>& p, const Carrie
   }
   for (; r < _ranks; ++r)
     cuts[r] = hi;
+  // Cuts at bin ends can leave a slab up to a bin short of the halo: push them apart, the last
+  // inner one first (a row's outer slabs may be as thin as they come).
+  const double need = detail::thinnestAllowed(_layout) * (1.0 + 1e-12);
+  for (int k = 1; k < _ranks; ++k)
+    if (k > 1 || _layout.ring)
+      cuts[k] = std::max(cuts[k], cuts[k - 1] + need);
+  for (int k = _ranks - 1; k >= 1; --k)
+    if (k < _ranks - 1 || _layout.ring)
+      cuts[k] = std::min(cuts[k], cuts[k + 1] - need);
   if (!(detail::thinnest(cuts, _layout.ring) >= detail::thinnestAllowed(_layout)))
     return false; // a slab thinner than the halo: keep the old cuts
   _layout.cuts = cuts;

@@ -36,12 +36,18 @@ else()
   add_test(NAME unit.serial COMMAND mpsk_unit_tests)
   set_tests_properties(unit.serial PROPERTIES LABELS "unit")
 endif()
-if(MPSK_ENABLE_MPI) # the unit tests that need two ranks (the others skip them as singletons)
-  add_test(NAME unit.mpi.2ranks
-           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2
-                   $<TARGET_FILE:mpsk_unit_tests> --gtest_filter=*OnTwoRanks*)
-  set_tests_properties(unit.mpi.2ranks PROPERTIES LABELS "unit" TIMEOUT 300
-                       ENVIRONMENT "OMP_NUM_THREADS=1")
+if(MPSK_ENABLE_MPI) # the unit tests that need several ranks (the others skip them as singletons)
+  foreach(ranks 2 3 4)
+    set(filter *OnSeveralRanks*)
+    if(ranks EQUAL 2)
+      set(filter *OnTwoRanks*:*OnSeveralRanks*)
+    endif()
+    add_test(NAME unit.mpi.${ranks}ranks
+             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np ${ranks}
+                     $<TARGET_FILE:mpsk_unit_tests> --gtest_filter=${filter})
+    set_tests_properties(unit.mpi.${ranks}ranks PROPERTIES LABELS "unit" TIMEOUT 300
+                         ENVIRONMENT "OMP_NUM_THREADS=1")
+  endforeach()
 endif()
 
 # A GoogleTest executable that runs the mpsk binary on decks; its tests carry LABEL.

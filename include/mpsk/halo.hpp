@@ -89,6 +89,10 @@ public:
   // Re-cuts the slabs so that every rank holds about as many particles, when the fullest rank
   // holds more than `tolerance` above the mean, and migrates; returns whether it did.
   bool rebalance(Particles<Dim>& p, const Carried& carried);
+  // The largest share of the fullest rank over the mean seen by rebalance's checks (1: none),
+  // and how many checks there were.
+  double worstImbalance() const { return _worst_imbalance; }
+  int balanceChecks() const { return _balance_checks; }
   // Appends the neighbours' particles within the halo of this slab's faces as ghosts.
   void buildGhosts(Particles<Dim>& p, const Carried& carried);
 
@@ -133,6 +137,8 @@ private:
   mutable Scalars _outgoing, _incoming;            // packed ghost values, sent and received
   mutable std::vector<double> _out_host, _in_host; // their host copies (HaloTransfer::Host)
   mutable double _seconds = 0.0;
+  double _worst_imbalance = 1.0;
+  int _balance_checks = 0;
 };
 
 } // namespace mpsk

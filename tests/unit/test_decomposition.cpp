@@ -1,6 +1,7 @@
 // Slab layouts of the domain decomposition (MPI builds), on seeds with known answers.
 #include "mpsk/deck_parser.hpp"
 #include "mpsk/halo.hpp"
+#include "mpsk/runtime.hpp"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -8,6 +9,9 @@
 #include <mpi-ext.h> // MPIX_CUDA_AWARE_SUPPORT
 #endif
 
+#include <algorithm>
+#include <cmath>
+#include <random>
 #include <set>
 #include <stdexcept>
 
@@ -165,6 +169,121 @@ TEST(Decomposition, SlabsThinnerThanTheHaloAreRefused) {
     EXPECT_NE(std::string(e.what()).find("thinner than the neighbour cutoff"), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("run on fewer ranks"), std::string::npos) << e.what();
+  }
+}
+
+// Uniformly random particles in a 20 x 10 box, the same on every rank (seeded alike).
+ParticleSeed scattered(int n, unsigned seed_value) {
+  std::mt19937 random(seed_value);
+  std::uniform_real_distribution<double> x(0.0, 20.0), y(0.0, 10.0);
+  ParticleSeed s;
+  s.dim = 2;
+  for (int i = 0; i < n; ++i) {
+    s.position.insert(s.position.end(), {x(random), y(random)});
+    s.velocity.insert(s.velocity.end(), {0.0, 0.0});
+    s.type.push_back(0);
+  }
+  return s;
+}
+
+// Distance along the cut axis from x to this rank's slab [lo, hi) (on a ring, to its nearest
+// periodic image); 0 inside.
+double distanceToSlab(double x, double lo, double hi, const SlabLayout& s) {
+  auto gap = [&](double c) { return c < lo ? lo - c : (c >= hi ? c - hi : 0.0); };
+  if (!s.ring)
+    return gap(x);
+  const double length = s.hi - s.lo;
+  return std::min({gap(x), gap(x - length), gap(x + length)});
+}
+
+// What this rank holds after buildGhosts, checked against the positions of every particle
+// (worked out here from all of them, not by the halo's selection): it owns exactly the particles
+// of its slab, and its ghosts are exactly the others within one halo of the slab, each once.
+void expectOwnedAndGhostsOfTheSlab(const Particles<2>& p, const SlabLayout& s,
+                                   const std::vector<double>& all_x, const char* what) {
+  const int rank = Runtime::rank();
+  const double lo = s.cuts[rank], hi = s.cuts[rank + 1];
+  const std::vector<double> id = hostCopy(p.id, p.count);
+  std::set<int> owned, ghosts;
+  for (int i = 0; i < p.count; ++i)
+    EXPECT_TRUE((i < p.owned ? owned : ghosts).insert(int(id[i])).second)
+        << what << ": particle " << id[i] << " twice on rank " << rank;
+  std::set<int> want_owned, want_ghosts;
+  for (std::size_t i = 0; i < all_x.size(); ++i) {
+    const double gap = distanceToSlab(all_x[i], lo, hi, s);
+    if (gap == 0.0)
+      want_owned.insert(int(i));
+    else if (gap < s.halo)
+      want_ghosts.insert(int(i));
+  }
+  EXPECT_EQ(owned, want_owned) << what << ", rank " << rank;
+  EXPECT_EQ(ghosts, want_ghosts) << what << ", rank " << rank;
+}
+
+// Each owned particle's cut-axis coordinate becomes x[its seed index].
+void moveOwnedTo(Particles<2>& p, const std::vector<double>& x) {
+  auto moved = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.position);
+  const std::vector<double> ids = hostCopy(p.id, p.owned);
+  for (int i = 0; i < p.owned; ++i)
+    moved(i, 0) = x[std::size_t(ids[i])];
+  Kokkos::deep_copy(p.position, moved);
+}
+
+// Every rank's ghosts are the particles within one halo of its slab, on the ranks that ctest
+// runs this under (unit.mpi.2ranks, .3ranks, .4ranks): slabs along an open axis and a ring of
+// them along a periodic one, two or more halos thick and (on 4 ranks, 5 wide with a halo of 3)
+// thinner, where a slab's middle is a ghost of both neighbours; then after every particle
+// moved (up to a halo, across faces and round the ring) and was migrated, and after a re-cut.
+// The positions are every rank's to compare with: nothing is taken from the halo's own
+// selection.
+TEST(Decomposition, GhostsAreEveryParticleWithinAHaloOfTheSlabOnSeveralRanks) {
+  const int ranks = Runtime::ranks();
+  if (ranks < 2)
+    GTEST_SKIP() << "needs 2 to 4 MPI ranks (ctest unit.mpi.*ranks)";
+  const ParticleSeed seed = scattered(4000, 7);
+  for (bool periodic : {false, true}) {
+    const SlabLayout s = chooseSlabs(seed, ranks, box(20, 10), {periodic, false, false}, 3.0, 0);
+    ASSERT_EQ(s.ring, periodic);
+    std::vector<int> ids;
+    Particles<2> p = Particles<2>::fromSeed(slabSeed(seed, s, Runtime::rank(), ids));
+    p.owned = p.count;
+    p.id = Indices("id", p.capacity());
+    deviceCopy(std::vector<double>(ids.begin(), ids.end()), p.id);
+    if (periodic)
+      p.periodic.length[0] = 20.0;
+    SlabHalo<2> halo(s, Runtime::rank(), ranks);
+    std::vector<double> x(seed.count());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = seed.position[2 * i];
+    halo.buildGhosts(p, {});
+    expectOwnedAndGhostsOfTheSlab(p, s, x, periodic ? "ring" : "row");
+
+    // Every particle moves by its own random shift of up to a halo (the same on every rank).
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> shift(-3.0, 3.0);
+    for (double& c : x) {
+      c += shift(random);
+      c = periodic ? std::fmod(c + 20.0, 20.0) : std::clamp(c, 0.0, 19.999);
+    }
+    moveOwnedTo(p, x);
+    halo.migrate(p, {});
+    halo.buildGhosts(p, {});
+    expectOwnedAndGhostsOfTheSlab(p, s, x, periodic ? "ring, moved" : "row, moved");
+    EXPECT_EQ(halo.sum(long(p.owned)), long(seed.count()));
+
+    // Crowd the particles into the first three quarters of the box: the slabs are re-cut.
+    for (double& c : x)
+      c = 0.75 * c;
+    moveOwnedTo(p, x);
+    halo.migrate(p, {});
+    const bool recut = halo.rebalance(p, {});
+    halo.buildGhosts(p, {});
+    EXPECT_TRUE(recut) << describe(halo.layout());
+    EXPECT_EQ(halo.balanceChecks(), 1);
+    EXPECT_GT(halo.worstImbalance(), 1.1); // what made it re-cut
+    if (Runtime::rank() == 0)
+      std::printf("%s re-cut: %s\n", periodic ? "ring" : "row", describe(halo.layout()).c_str());
+    expectOwnedAndGhostsOfTheSlab(p, halo.layout(), x, periodic ? "ring, re-cut" : "row, re-cut");
   }
 }
 
