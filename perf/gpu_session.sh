@@ -105,7 +105,7 @@ mpi | scaling)
         --set simulation.reorder_interval=0 --set simulation.end_time=$end \
         --set output.interval=$end --set output.progress_interval=0 "$@" > "$log" 2>&1
       echo "exit $?"
-      grep -E "MPI ranks|done:|phase|halo|crater:|rebalanc" "$log"
+      grep -E "MPI ranks|done:|phase|halo|crater:|balance:" "$log"
       last=$(ls /tmp/mpi_${solver}_$n/frame_*.h5 | tail -1)
       [ $n != 1 ] && "$M/bin/mpsk" compare "$(ls /tmp/mpi_${solver}_1/frame_*.h5 | tail -1)" "$last"
     done
@@ -122,6 +122,21 @@ mpi | scaling)
   done
   "$M/bin/mpsk" compare "$(ls /tmp/mpi_ring_1/frame_*.h5 | tail -1)" \
     "$(ls /tmp/mpi_ring_3/frame_*.h5 | tail -1)"
+  echo "== frames and checkpoints a piece a rank: the dam break on 2 ranks to 0.05 s, on 1 to 0.1 s"
+  pieces="--set simulation.reorder_interval=0 --set output.progress_interval=0"
+  timeout 60 mpirun -np 2 --oversubscribe --bind-to none "$M/bin/mpsk" run inputs/dam_break_2d.toml \
+    -o /tmp/mpi_pieces $pieces --set output.frames='"per_rank"' --set simulation.end_time=0.05 \
+    > "$OUT/mpi_pieces.log" 2>&1
+  echo "exit $?"
+  ls /tmp/mpi_pieces | grep -c rank
+  timeout 60 "$M/bin/mpsk" run --restart /tmp/mpi_pieces/checkpoint.h5 \
+    --set simulation.end_time=0.1 >> "$OUT/mpi_pieces.log" 2>&1
+  echo "exit $?"
+  timeout 60 "$M/bin/mpsk" run inputs/dam_break_2d.toml -o /tmp/mpi_whole $pieces \
+    --set simulation.end_time=0.1 > /dev/null 2>&1
+  grep -E "done:" "$OUT/mpi_pieces.log"
+  "$M/bin/mpsk" compare "$(ls /tmp/mpi_whole/frame_*.h5 | tail -1)" \
+    "$(ls /tmp/mpi_pieces/frame_0*.h5 | grep -v rank | tail -1)"
   echo "== --halo-transfer direct (refused unless this OpenMPI reads CUDA memory)"
   timeout 60 mpirun -np 2 --oversubscribe --bind-to none "$M/bin/mpsk" run $deck -o /tmp/mpi_d \
     --set pressure.solver='"hypre-amg"' --set simulation.end_time=$end --halo-transfer direct 2>&1 |

@@ -529,6 +529,9 @@ void readOutput(Section s, Deck& d) {
   d.checkpoint_interval =
       s.real("checkpoint_interval", d.output_interval, 0.0, 1e9, false,
              "the simulated time between checkpoints in seconds, >= 0 (0: none)");
+  // On several MPI ranks: the particles of a checkpoint gathered to rank 0 or a file a rank.
+  d.per_rank_checkpoints = s.choice("checkpoints", d.per_rank_frames ? "per_rank" : "gathered",
+                                    {"gathered", "per_rank"}) == "per_rank";
   s.finish();
 }
 

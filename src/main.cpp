@@ -248,7 +248,7 @@ int check(const Deck& deck, int slab_axis) {
   return ExitOk;
 }
 
-int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
+int run(const Deck& deck, const std::string& out_dir, Checkpoint* restart,
         HaloTransfer halo_transfer, int slab_axis) {
   if (!restart)
     for (const auto& w : timeStepWarnings(deck, initialSpeed(deck)))
@@ -268,7 +268,8 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
   // SIGINT/SIGTERM finish the step, write a checkpoint and stop (exit code 8).
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
-  const RunSummary s = restart ? restartRun(deck, *restart, options) : runDeck(deck, options);
+  const RunSummary s =
+      restart ? restartRun(deck, std::move(*restart), options) : runDeck(deck, options);
   std::printf("mpsk: done: %d steps to t = %.6g s in %.2f s wall (%.3g s per particle-step), CG "
               "iterations mean %.1f max %d, %d frames in %s\n",
               s.steps, s.time, s.wall_seconds, s.seconds_per_particle_step, s.mean_cg_iterations,
@@ -293,9 +294,10 @@ int run(const Deck& deck, const std::string& out_dir, const Checkpoint* restart,
                 "%.3g s on the busiest of %d ranks, %.1f%% of the run\n",
                 s.halo_transfer.c_str(), s.halo_seconds, Runtime::ranks(),
                 100.0 * s.halo_seconds / std::max(s.wall_seconds, 1e-12));
-  if (s.rebalances > 0)
-    std::printf("mpsk: slabs re-cut %d times to balance the %d ranks\n", s.rebalances,
-                Runtime::ranks());
+  if (s.balance_checks > 0) // before any re-cut at a check: how far the ranks' shares drifted
+    std::printf("mpsk: balance: the fullest rank held at most %.2fx the mean particle count at "
+                "%d checks; slabs re-cut %d times to balance the %d ranks\n",
+                s.worst_imbalance, s.balance_checks, s.rebalances, Runtime::ranks());
   if (s.solver_failures > 0)
     std::printf("mpsk: warning: %d pressure solves did not converge (pressure.on_failure = warn)\n",
                 s.solver_failures);
@@ -437,7 +439,9 @@ int main(int argc, char* argv[]) {
       if (compare_cmd->parsed()) {
         code = compareFrames(frame_paths[0], frame_paths[1]);
       } else if (!restart_path.empty()) {
-        const Checkpoint c = readCheckpoint(restart_path);
+        // On several ranks the pieces of a checkpoint written a piece a rank are read later:
+        // each rank's own where the rank count is the same.
+        Checkpoint c = readCheckpoint(restart_path, Runtime::ranks() == 1);
         std::vector<std::string> all = c.overrides;
         all.insert(all.end(), overrides.begin(), overrides.end());
         const Deck deck = parseDeck(c.deck_text, c.deck_source, all);

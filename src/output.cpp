@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -205,6 +206,37 @@ std::vector<fs::path> piecesOf(const fs::path& stem) {
   return pieces;
 }
 
+// Every frame's pieces in `dir` (frame_NNNNNN_rankRRRR.h5), by frame index, in rank order: one
+// listing for a whole series.
+std::map<int, std::vector<fs::path>> piecesByFrame(const fs::path& dir) {
+  std::map<int, std::vector<fs::path>> pieces;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string(); // frame_NNNNNN_rankRRRR.h5
+    if (name.size() == 24 && name.rfind("frame_", 0) == 0 && name.compare(12, 5, "_rank") == 0 &&
+        e.path().extension() == ".h5")
+      pieces[std::atoi(name.c_str() + 6)].push_back(e.path());
+  }
+  for (auto& [frame, files] : pieces)
+    std::sort(files.begin(), files.end());
+  return pieces;
+}
+
+// Where each particle of several pieces lies, (piece, row), in the order of their seed indices
+// (`seed_indices[k]`: piece k's).
+std::vector<std::pair<int, std::size_t>>
+seedOrder(const std::vector<const std::vector<double>*>& seed_indices) {
+  std::vector<std::pair<double, std::pair<int, std::size_t>>> order;
+  for (int k = 0; k < int(seed_indices.size()); ++k)
+    for (std::size_t i = 0; i < seed_indices[k]->size(); ++i)
+      order.push_back({(*seed_indices[k])[i], {k, i}});
+  std::sort(order.begin(), order.end());
+  std::vector<std::pair<int, std::size_t>> at(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    at[i] = order[i].second;
+  return at;
+}
+
 std::size_t particlesIn(const fs::path& file) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -236,20 +268,18 @@ FrameData readFrame(const std::string& path, const std::vector<std::string>& ext
   for (const auto& p : pieces)
     parts.push_back(readFrameHdf5(p.string(), wanted));
   FrameData f = parts.front();
-  std::vector<std::pair<double, std::pair<int, std::size_t>>> order; // seed index, piece, row
-  for (int k = 0; k < int(parts.size()); ++k)
-    for (std::size_t i = 0; i < parts[k].count(); ++i)
-      order.push_back({parts[k].extras.back().values[i], {k, i}});
-  std::sort(order.begin(), order.end());
+  std::vector<const std::vector<double>*> seed_indices;
+  for (const auto& part : parts)
+    seed_indices.push_back(&part.extras.back().values);
+  const auto order = seedOrder(seed_indices);
   const int d = f.dim;
   f.position.clear(), f.velocity.clear(), f.pressure.clear(), f.number_density.clear();
   f.type.clear();
   f.extras.pop_back();
   for (auto& e : f.extras)
     e.values.clear();
-  for (const auto& [id, at] : order) {
-    const FrameData& p = parts[at.first];
-    const std::size_t i = at.second;
+  for (const auto& [piece, i] : order) {
+    const FrameData& p = parts[piece];
     f.position.insert(f.position.end(), p.position.begin() + i * d, p.position.begin() + i * d + d);
     f.velocity.insert(f.velocity.end(), p.velocity.begin() + i * d, p.velocity.begin() + i * d + d);
     f.pressure.push_back(p.pressure[i]);
@@ -272,11 +302,14 @@ FrameSeries::FrameSeries(std::string directory, const Resume* resume) : _dir(std
   ensureDirectory(_dir);
   if (resume) {
     // A restart keeps the frames up to its checkpoint and rewrites any written after it.
+    const auto written_in_pieces = piecesByFrame(_dir); // frames written on several ranks
     for (std::size_t k = 0; k < resume->times.size(); ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06zu", k);
       Entry e{{}, resume->times[k], resume->extras};
-      const auto pieces = piecesOf(fs::path(_dir) / name); // written on several ranks
+      const auto found = written_in_pieces.find(int(k));
+      const std::vector<fs::path> pieces =
+          found == written_in_pieces.end() ? std::vector<fs::path>{} : found->second;
       for (const auto& p : pieces)
         e.pieces.push_back({p.filename().string(), particlesIn(p)});
       if (pieces.empty())
@@ -490,7 +523,82 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
   });
 }
 
-Checkpoint readCheckpoint(const std::string& path) {
+std::string checkpointPiecePath(const std::string& path, long step, int rank) {
+  const fs::path p(path);
+  char suffix[48];
+  std::snprintf(suffix, sizeof suffix, "_step%08ld_rank%04d.h5", step, rank);
+  return (p.parent_path() / (p.stem().string() + suffix)).string();
+}
+
+void removeCheckpointPieces(const std::string& path, long step, int from_rank, int to_rank) {
+  std::error_code ec;
+  for (int r = from_rank; r < to_rank; ++r)
+    fs::remove(checkpointPiecePath(path, step, r), ec);
+}
+
+namespace {
+Checkpoint readCheckpointFile(const std::string& path);
+} // namespace
+
+Checkpoint readCheckpointPiece(const Checkpoint& c, int rank) {
+  const int pieces = int(c.scalar("pieces"));
+  const long step = long(c.scalar("pieces_step"));
+  const std::string piece = checkpointPiecePath(c.path, step, rank);
+  if (!fs::exists(piece))
+    throw OutputError(c.path + " names " + std::to_string(pieces) + " pieces of step " +
+                      std::to_string(step) + ", but " + piece + " is missing");
+  Checkpoint part = readCheckpointFile(piece);
+  if (long(part.scalar("step")) != step)
+    throw OutputError(piece + " holds step " + std::to_string(long(part.scalar("step"))) + ", " +
+                      c.path + " names step " + std::to_string(step));
+  return part;
+}
+
+void joinCheckpointPieces(Checkpoint& c) {
+  const int pieces = int(c.scalar("pieces"));
+  std::vector<Checkpoint> parts;
+  for (int r = 0; r < pieces; ++r)
+    parts.push_back(readCheckpointPiece(c, r));
+  std::vector<const std::vector<double>*> seed_indices;
+  for (const auto& part : parts)
+    seed_indices.push_back(&part.array("seed_index"));
+  const auto order = seedOrder(seed_indices);
+  if (std::size_t(c.scalar("particles")) != order.size())
+    throw OutputError(c.path + " holds " + std::to_string(long(c.scalar("particles"))) +
+                      " particles, its pieces " + std::to_string(order.size()));
+  for (const auto& entry : parts.front().arrays) {
+    const std::string& key = entry.first;
+    if (key == "seed_index")
+      continue;
+    std::size_t width = 0; // values per particle, from any piece that holds particles
+    for (const auto& part : parts)
+      if (const std::size_t n = part.array("seed_index").size(); n > 0) {
+        width = part.array(key).size() / n;
+        break;
+      }
+    std::vector<double> all(order.size() * width);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const auto& from = parts[order[k].first].array(key);
+      const std::size_t row = order[k].second;
+      if (from.size() < (row + 1) * width)
+        throw OutputError(c.path + ": the pieces' array '" + key + "' differ in width");
+      std::copy_n(from.begin() + row * width, width, all.begin() + k * width);
+    }
+    c.arrays[key] = std::move(all);
+  }
+}
+
+Checkpoint readCheckpoint(const std::string& path, bool join) {
+  Checkpoint c = readCheckpointFile(path);
+  c.path = path;
+  if (join && c.has("pieces"))
+    joinCheckpointPieces(c);
+  return c;
+}
+
+namespace {
+
+Checkpoint readCheckpointFile(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0)
@@ -520,6 +628,8 @@ Checkpoint readCheckpoint(const std::string& path) {
   H5Fclose(file);
   return c;
 }
+
+} // namespace
 
 void truncateCsv(const std::string& path, int step_column, double last_step) {
   std::ifstream in(path);

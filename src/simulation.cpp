@@ -620,7 +620,10 @@ template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
   c.scalars["removed"] = double(globalSum(_removed)); // every rank's count
   _source->save(c, n);
 #ifdef MPSK_ENABLE_MPI
-  if (_halo) { // one checkpoint of the whole scene, in seed order (rank 0 writes it)
+  if (_halo && _deck.per_rank_checkpoints) { // this rank's piece, with what orders the pieces
+    c.arrays["seed_index"] = hostCopy(_p.id, n);
+    c.scalars["particles"] = double(globalSum(long(n)));
+  } else if (_halo) { // one checkpoint of the whole scene, in seed order (rank 0 writes it)
     for (const auto& [key, width] : particleArrays())
       if (c.arrays.count(key))
         c.arrays[key] = _halo->gatherInSeedOrder(c.arrays[key], width, _p.id);
@@ -640,11 +643,12 @@ std::vector<std::pair<std::string, int>> Simulation<Dim>::particleArrays() const
   return keys;
 }
 
-template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole) {
+template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole, bool own) {
   const int n = _p.owned;
   Checkpoint mine;
 #ifdef MPSK_ENABLE_MPI
-  if (_halo) { // this rank's particles of the whole scene's checkpoint, by their seed indices
+  // This rank's particles of the whole scene's checkpoint, by their seed indices.
+  if (_halo && !own) {
     mine = whole;
     const std::vector<double> ids = hostCopy(_p.id, n);
     for (const auto& [key, width] : particleArrays()) {
@@ -660,7 +664,7 @@ template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole) {
     mine.scalars["particles"] = n;
   }
 #endif
-  const Checkpoint& c = _halo ? mine : whole;
+  const Checkpoint& c = _halo && !own ? mine : whole;
   if (c.dim != Dim || int(c.scalar("particles")) != n)
     throw OutputError("checkpoint holds " + std::to_string(int(c.scalar("particles"))) +
                       " particles in " + std::to_string(c.dim) + "D, the scene " +
@@ -887,6 +891,16 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
 
   detail::Progress progress(options.progress ? _deck.progress_interval : 0.0);
   const std::string checkpoint_path = csvPath("checkpoint.h5");
+  // The pieces (step, count) that checkpoint.h5 names: the restart's, where it was in this
+  // directory, and later this run's.
+  std::optional<std::pair<long, int>> named_pieces;
+  std::error_code same_error;
+  if (restart && restart->has("pieces") &&
+      fs::equivalent(fs::path(restart->path).parent_path().empty()
+                         ? fs::path(".")
+                         : fs::path(restart->path).parent_path(),
+                     sum.directory, same_error))
+    named_pieces.emplace(long(restart->scalar("pieces_step")), int(restart->scalar("pieces")));
   auto writeCheckpointNow = [&]() {
     auto t = _times.scope(Phase::Output);
     if (writer) {
@@ -897,6 +911,35 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
     }
     Checkpoint c;
     saveState(c); // collective on a decomposed run
+    const bool in_pieces = _halo && _deck.per_rank_checkpoints;
+    if (in_pieces) { // this rank's particles to its piece, the rest to rank 0's checkpoint.h5
+      Checkpoint piece;
+      piece.dim = Dim;
+      auto keys = particleArrays();
+      keys.push_back({"seed_index", 1});
+      for (const auto& key : keys)
+        if (auto it = c.arrays.find(key.first); it != c.arrays.end()) {
+          piece.arrays[key.first] = std::move(it->second);
+          c.arrays.erase(it);
+        }
+      piece.scalars["step"] = _step;
+      piece.scalars["particles"] = _p.owned;
+      writeCheckpoint(checkpointPiecePath(checkpoint_path, _step, Runtime::rank()), piece);
+      globalSum(0L); // every piece is on disk before checkpoint.h5 names them
+      c.scalars["pieces"] = Runtime::ranks();
+      c.scalars["pieces_step"] = _step;
+#ifdef MPSK_ENABLE_MPI
+      // The slabs, so that a restart on as many ranks continues each from its own piece.
+      const SlabLayout& slabs = _halo->layout();
+      c.arrays["slab_cuts"] = slabs.cuts;
+      c.scalars["slab_axis"] = slabs.axis;
+      c.scalars["slab_ring"] = slabs.ring ? 1.0 : 0.0;
+      c.scalars["slab_halo"] = slabs.halo;
+      c.scalars["slab_lo"] = slabs.lo;
+      c.scalars["slab_hi"] = slabs.hi;
+      c.scalars["slab_tolerance"] = slabs.tolerance;
+#endif
+    }
     if (!writer)
       return;
     const FrameSeries::Resume series = frames->resumeState();
@@ -919,6 +962,16 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
       c.scalars["crater_found"] = last_crater->found ? 1.0 : 0.0;
     }
     writeCheckpoint(checkpoint_path, c);
+    // The pieces of the checkpoint it replaced, unless these are the same files.
+    if (named_pieces) {
+      const auto [step, count] = *named_pieces;
+      removeCheckpointPieces(checkpoint_path, step,
+                             in_pieces && step == _step ? std::min(count, Runtime::ranks()) : 0,
+                             count);
+    }
+    named_pieces.reset();
+    if (in_pieces)
+      named_pieces.emplace(long(_step), Runtime::ranks());
   };
 
   if (!restart)
@@ -1006,6 +1059,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
 #ifdef MPSK_ENABLE_MPI
   if (_halo) {
     sum.halo_seconds = globalMax(_halo->seconds());
+    sum.balance_checks = _halo->balanceChecks();
+    sum.worst_imbalance = _halo->worstImbalance();
     sum.halo_transfer = describe(_halo->transfer());
   }
 #endif
@@ -1086,69 +1141,140 @@ ParticleSeed seedOf(const Checkpoint& c, Deck& d) {
   return seed;
 }
 
+// A restarted run needs of its checkpoint only the scalars and the frame series from here on:
+// the particle arrays (the whole scene, on every rank) go.
+void keepRunState(Checkpoint& c) {
+  for (auto it = c.arrays.begin(); it != c.arrays.end();)
+    it = it->first == "frame_times" || it->first == "frame_counts" ? std::next(it)
+                                                                   : c.arrays.erase(it);
+}
+
+#ifdef MPSK_ENABLE_MPI
+// The slabs a checkpoint written a piece a rank was cut into, or none.
+std::optional<SlabLayout> checkpointedSlabs(const Checkpoint& c) {
+  if (!c.has("slab_cuts"))
+    return std::nullopt;
+  SlabLayout s;
+  s.axis = int(c.scalar("slab_axis"));
+  s.ring = c.scalar("slab_ring") != 0.0;
+  s.cuts = c.array("slab_cuts");
+  s.halo = c.scalar("slab_halo");
+  s.lo = c.scalar("slab_lo");
+  s.hi = c.scalar("slab_hi");
+  s.tolerance = c.scalar("slab_tolerance");
+  return s;
+}
+
+// A checkpoint in as many pieces as there are ranks, cut along the axis asked for: each rank
+// continues from its own piece, in the slabs and the order the run had (the run goes on as if
+// it had not stopped), reading nothing of the others'.
+template <int Dim>
+std::unique_ptr<Simulation<Dim>> continueOwnPiece(const Deck& deck, const Checkpoint& c,
+                                                  const RunOptions& options) {
+  const std::optional<SlabLayout> layout = checkpointedSlabs(c);
+  if (!layout || int(c.scalar("pieces")) != Runtime::ranks() ||
+      (options.slab_axis >= 0 && options.slab_axis != layout->axis))
+    return nullptr;
+  Checkpoint own = c; // the scalars and the frame series, then this rank's particles
+  {
+    Checkpoint piece = readCheckpointPiece(c, Runtime::rank());
+    for (auto& [key, values] : piece.arrays)
+      own.arrays[key] = std::move(values);
+    own.scalars["particles"] = piece.scalar("particles");
+  }
+  Deck d = deck;
+  ParticleSeed mine = seedOf(own, d);
+  std::vector<int> ids;
+  for (double i : own.array("seed_index"))
+    ids.push_back(int(i));
+  std::printf("mpsk: %s (as checkpointed)\n", describe(*layout).c_str());
+  auto sim = std::make_unique<Simulation<Dim>>(
+      d, mine,
+      std::make_unique<SlabHalo<Dim>>(*layout, Runtime::rank(), Runtime::ranks(),
+                                      options.halo_transfer),
+      ids);
+  sim->restoreState(own, true);
+  return sim;
+}
+#endif
+
 // One rank's part of a decomposed run, new or restarted from a checkpoint of the whole scene
 // (written on any number of ranks).
-template <int Dim> RunSummary runDecomposed(const Deck& deck, const RunOptions& options) {
+template <int Dim>
+RunSummary runDecomposed(const Deck& deck, Checkpoint* restart, RunOptions options) {
 #ifdef MPSK_ENABLE_MPI
   Deck d = deck;
-  ParticleSeed seed;
-  if (options.restart) {
-    seed = seedOf(*options.restart, d);
-  } else {
-    seed = buildParticles(deck);
-    d.domain = sceneDomain(deck, seed); // every rank bins the whole scene's domain
+  std::unique_ptr<Simulation<Dim>> continued;
+  if (restart && restart->has("pieces") && !restart->has("position")) {
+    continued = continueOwnPiece<Dim>(deck, *restart, options);
+    if (!continued) // another rank count or axis: every rank reads the whole scene
+      joinCheckpointPieces(*restart);
   }
-  const SlabLayout layout = chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic,
-                                        d.largestRadius() * d.l0, options.slab_axis);
-  std::printf("mpsk: %s\n", describe(layout).c_str()); // other ranks' stdout is closed
-  std::vector<int> ids;
-  const ParticleSeed mine = slabSeed(seed, layout, Runtime::rank(), ids);
-  Simulation<Dim> sim(d, mine,
-                      std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks(),
-                                                      options.halo_transfer),
-                      ids);
-  if (options.restart)
-    sim.restoreState(*options.restart);
-  RunOptions o = options;
-  o.progress = options.progress && Runtime::rank() == 0;
-  return sim.run(o);
+  // The whole seed lives only while this rank takes its slab.
+  auto sim = continued ? std::move(continued) : [&] {
+    ParticleSeed seed;
+    if (restart) {
+      seed = seedOf(*restart, d);
+    } else {
+      seed = buildParticles(deck);
+      d.domain = sceneDomain(deck, seed); // every rank bins the whole scene's domain
+    }
+    const SlabLayout layout = chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic,
+                                          d.largestRadius() * d.l0, options.slab_axis);
+    std::printf("mpsk: %s\n", describe(layout).c_str()); // other ranks' stdout is closed
+    std::vector<int> ids;
+    const ParticleSeed mine = slabSeed(seed, layout, Runtime::rank(), ids);
+    return std::make_unique<Simulation<Dim>>(
+        d, mine,
+        std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks(),
+                                        options.halo_transfer),
+        ids);
+  }();
+  if (restart) {
+    if (restart->has("position")) // not yet restored from the piece of its own
+      sim->restoreState(*restart);
+    keepRunState(*restart);
+    options.restart = restart;
+  }
+  options.progress = options.progress && Runtime::rank() == 0;
+  return sim->run(options);
 #else
-  (void)deck;
-  (void)options;
+  (void)deck, (void)restart, (void)options;
   throw std::logic_error("a decomposed run needs an MPI build");
 #endif
 }
 
+template <int Dim>
+RunSummary runOneRank(const Deck& deck, Checkpoint* restart, RunOptions options) {
+  Deck d = deck;
+  auto sim = [&] { // the seed lives only while the simulation copies it
+    const ParticleSeed seed = restart ? seedOf(*restart, d) : buildParticles(deck);
+    return std::make_unique<Simulation<Dim>>(d, seed);
+  }();
+  if (restart) {
+    sim->restoreState(*restart);
+    keepRunState(*restart);
+    options.restart = restart;
+  }
+  return sim->run(options);
+}
+
 } // namespace detail
 
-RunSummary restartRun(const Deck& deck, const Checkpoint& c, const RunOptions& options) {
-  RunOptions o = options;
-  o.restart = &c;
+RunSummary restartRun(const Deck& deck, Checkpoint c, const RunOptions& options) {
   if (Runtime::ranks() > 1)
-    return c.dim == 2 ? detail::runDecomposed<2>(deck, o) : detail::runDecomposed<3>(deck, o);
-  Deck d = deck;
-  const ParticleSeed seed = detail::seedOf(c, d);
-  if (c.dim == 2) {
-    Simulation<2> sim(d, seed);
-    sim.restoreState(c);
-    return sim.run(o);
-  }
-  Simulation<3> sim(d, seed);
-  sim.restoreState(c);
-  return sim.run(o);
+    return c.dim == 2 ? detail::runDecomposed<2>(deck, &c, options)
+                      : detail::runDecomposed<3>(deck, &c, options);
+  return c.dim == 2 ? detail::runOneRank<2>(deck, &c, options)
+                    : detail::runOneRank<3>(deck, &c, options);
 }
 
 RunSummary runDeck(const Deck& deck, const RunOptions& options) {
   if (Runtime::ranks() > 1)
-    return deck.dim == 2 ? detail::runDecomposed<2>(deck, options)
-                         : detail::runDecomposed<3>(deck, options);
-  const ParticleSeed seed = buildParticles(deck);
-  if (deck.dim == 2) {
-    Simulation<2> sim(deck, seed);
-    return sim.run(options);
-  }
-  Simulation<3> sim(deck, seed);
-  return sim.run(options);
+    return deck.dim == 2 ? detail::runDecomposed<2>(deck, nullptr, options)
+                         : detail::runDecomposed<3>(deck, nullptr, options);
+  return deck.dim == 2 ? detail::runOneRank<2>(deck, nullptr, options)
+                       : detail::runOneRank<3>(deck, nullptr, options);
 }
 
 template class Simulation<2>;

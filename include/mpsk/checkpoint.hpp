@@ -10,6 +10,7 @@
 namespace mpsk {
 
 struct Checkpoint {
+  std::string path; // where it was read from (its pieces lie beside it)
   int dim = 0;
   std::string deck_text, deck_source;
   std::vector<std::string> overrides;
@@ -23,7 +24,23 @@ struct Checkpoint {
 };
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c);
-Checkpoint readCheckpoint(const std::string& path);
+// Reads a checkpoint; one written a piece a rank comes back joined, its particles in seed order
+// (unless `join` is false: then without its particles, for readCheckpointPiece or
+// joinCheckpointPieces).
+Checkpoint readCheckpoint(const std::string& path, bool join = true);
+
+// A decomposed run's checkpoint a piece a rank (output.checkpoints = "per_rank"): rank r writes
+// its particles' arrays and seed indices ("seed_index") to checkpointPiecePath(path, step, r),
+// then rank 0 writes the rest to `path`, naming the pieces (scalars "pieces", "pieces_step"), so
+// that `path` only ever refers to pieces that are complete.
+std::string checkpointPiecePath(const std::string& path, long step, int rank);
+// Adds the particles of every piece that `c` (read with join = false) names, in seed order.
+void joinCheckpointPieces(Checkpoint& c);
+// Piece `rank` of the checkpoint `c` names: that rank's particle arrays and their seed indices.
+Checkpoint readCheckpointPiece(const Checkpoint& c, int rank);
+// Deletes pieces from_rank .. to_rank - 1 of the checkpoint of `step` beside `path` (superseded
+// once `path` names other pieces).
+void removeCheckpointPieces(const std::string& path, long step, int from_rank, int to_rank);
 
 // Keeps the header and the rows of a CSV file whose column `step_column` is at most `last_step`
 // (the rows a restarted run must not repeat are dropped); a missing file stays missing.

@@ -133,8 +133,9 @@ struct Deck {
   double checkpoint_interval = 0.0; // simulated s between checkpoints; 0 = none
   std::string output_directory = "results";
   std::vector<std::string> extra_fields;
-  bool per_rank_frames = false;   // several ranks each write their particles (output.frames)
-  double progress_interval = 5.0; // wall seconds between progress lines; 0 = off
+  bool per_rank_frames = false;      // several ranks each write their particles (output.frames)
+  bool per_rank_checkpoints = false; // ... of a checkpoint too (output.checkpoints)
+  double progress_interval = 5.0;    // wall seconds between progress lines; 0 = off
 
   // [probes]
   std::optional<CraterProbeSettings> crater;

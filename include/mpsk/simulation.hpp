@@ -46,11 +46,13 @@ struct RunSummary {
   double mean_cg_iterations = 0.0;
   int max_cg_iterations = 0;
   int frames = 0;
-  int solver_failures = 0;   // non-converged solves accepted under on_failure = "warn"
-  long removed = 0;          // fluid particles removed on leaving the domain
-  int rebalances = 0;        // re-cuts of the slabs of a decomposed run
-  double halo_seconds = 0;   // its particle moves and ghost refreshes, on the busiest rank
-  std::string halo_transfer; // how those reached MPI (describe(HaloTransfer))
+  int solver_failures = 0;      // non-converged solves accepted under on_failure = "warn"
+  long removed = 0;             // fluid particles removed on leaving the domain
+  int rebalances = 0;           // re-cuts of the slabs of a decomposed run
+  int balance_checks = 0;       // the checks that decide on a re-cut, and the fullest rank's
+  double worst_imbalance = 1.0; // largest share over the mean they saw
+  double halo_seconds = 0;      // its particle moves and ghost refreshes, on the busiest rank
+  std::string halo_transfer;    // how those reached MPI (describe(HaloTransfer))
   std::optional<double> max_crater_depth, max_crater_time;
   std::string directory;
   PhaseTimes phases; // wall time per phase over the whole run
@@ -120,9 +122,11 @@ public:
     return _times;
   }
 
-  // The state a restart needs, and putting it back (same deck, same particles).
+  // The state a restart needs, and putting it back (same deck, same particles; on several ranks
+  // this rank's of the whole scene's, or with `own` the arrays of this rank's particles as they
+  // are).
   void saveState(Checkpoint& c) const;
-  void restoreState(const Checkpoint& c);
+  void restoreState(const Checkpoint& c, bool own = false);
 
   // Rebuilds neighbours and number density at the current positions and copies a frame out.
   FrameData frame();
@@ -198,8 +202,9 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
 
 // Runs a deck of either dimension.
 RunSummary runDeck(const Deck& deck, const RunOptions& options);
-// Continues the run saved in `c`; `deck` is the checkpoint's deck (with any new overrides).
-RunSummary restartRun(const Deck& deck, const Checkpoint& c, const RunOptions& options);
+// Continues the run saved in `c`; `deck` is the checkpoint's deck (with any new overrides). The
+// particle arrays of `c` are dropped once restored.
+RunSummary restartRun(const Deck& deck, Checkpoint c, const RunOptions& options);
 
 // Set from SIGINT/SIGTERM: the run loop finishes its step, writes a checkpoint and stops.
 void requestStop(int signal);

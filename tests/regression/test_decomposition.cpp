@@ -137,7 +137,25 @@ void expectReCutSame(const std::string& name, const std::string& extra, const st
                                      three_dir);
   ASSERT_EQ(one.exit_code, 0) << logOf(one);
   ASSERT_EQ(three.exit_code, 0) << logOf(three);
-  EXPECT_NE(logOf(three).find("slabs re-cut"), std::string::npos) << logOf(three);
+  // The summary: a check every 10 steps, and a re-cut means one saw a rank over 1.1x.
+  const std::string log = logOf(three);
+  int steps = 0;
+  ASSERT_EQ(std::sscanf(log.c_str() + log.find("mpsk: done: "), "mpsk: done: %d steps", &steps), 1);
+  const auto at = log.find("mpsk: balance: the fullest rank held at most ");
+  ASSERT_NE(at, std::string::npos) << log;
+  double worst = 0.0;
+  int checks = 0, recuts = 0;
+  ASSERT_EQ(std::sscanf(log.c_str() + at,
+                        "mpsk: balance: the fullest rank held at most %lfx the mean particle count "
+                        "at %d checks; slabs re-cut %d times",
+                        &worst, &checks, &recuts),
+            3)
+      << log.substr(at, 160);
+  EXPECT_EQ(checks, (steps - 1) / 10); // before steps 10, 20, ... that ran
+  EXPECT_GE(recuts, 1);
+  EXPECT_GT(worst, 1.1);
+  std::printf("%s: %d checks, %d re-cuts, the fullest rank at most %.2fx the mean\n", name.c_str(),
+              checks, recuts, worst);
   ASSERT_EQ(three.frames.size(), one.frames.size());
   const Difference d = compare(readFrameHdf5(one.frames.back().string()),
                                readFrameHdf5(three.frames.back().string()));
@@ -194,19 +212,111 @@ InterruptedRun runInterrupted(const std::string& name, int first_ranks, int rest
 // A checkpoint holds the whole scene in seed order, whatever the ranks that wrote it: 51 steps on
 // 2 ranks, continued on 3 to 0.1 s, against one rank's uninterrupted run (measured 2.1e-8 of the
 // largest pressure, positions within 1.3e-8 l0).
+// Both runs of `r` succeeded and the continued one ends where one rank's uninterrupted run does,
+// within the solver's tolerance.
+void expectContinuedAsOneRank(const InterruptedRun& r, const std::string& what) {
+  ASSERT_EQ(r.one.exit_code, 0) << logOf(r.one);
+  ASSERT_EQ(r.first.exit_code, 0) << logOf(r.first);
+  ASSERT_EQ(r.rest.exit_code, 0) << logOf(r.rest);
+  ASSERT_EQ(r.rest.frames.size(), r.one.frames.size());
+  const Difference d = compare(readFrameHdf5(r.one.frames.back().string()),
+                               readFrameHdf5(r.rest.frames.back().string()));
+  std::printf("%s: pressure %.3g of max, positions %.3g l0\n", what.c_str(), d.pressure,
+              d.position);
+  EXPECT_LT(d.pressure, 1e-5) << what;
+  EXPECT_LT(d.position, 1e-5) << what;
+}
+
 TEST(Decomposition, CheckpointOf2RanksContinuesOn3) {
-  const auto [one, first, rest] = runInterrupted("checkpoint", 2, 3);
-  ASSERT_EQ(one.exit_code, 0) << logOf(one);
+  expectContinuedAsOneRank(runInterrupted("checkpoint", 2, 3),
+                           "restart on 3 ranks of a 2-rank checkpoint");
+}
+
+// The checkpoint pieces beside `dir`/checkpoint.h5, by name.
+std::vector<std::string> checkpointPieces(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (const std::string n = e.path().filename().string(); n.rfind("checkpoint_step", 0) == 0)
+      names.push_back(n);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// output.checkpoints = "per_rank": each rank writes its particles (nothing gathered), rank 0's
+// checkpoint.h5 names the pieces. Written on 3 ranks (every 0.01 s: the superseded pieces go)
+// and continued on 2, written on 2 and continued on 1: each against one rank's uninterrupted
+// run (measured 1.6e-8 / 1.4e-8 of the largest pressure, 9.7e-9 / 1.5e-8 l0). A missing piece
+// stops the restart before any work, naming it.
+TEST(Decomposition, CheckpointsWrittenAPieceARankContinueOnOtherRanks) {
+  const std::string pieces = "--set output.checkpoints=\"per_rank\" "
+                             "--set output.checkpoint_interval=0.01";
+  fs::path three_to_two;
+  for (const auto& [first_ranks, rest_ranks] : {std::pair{3, 2}, std::pair{2, 1}}) {
+    const std::string name = "ckpieces" + std::to_string(first_ranks);
+    const InterruptedRun r = runInterrupted(name, first_ranks, rest_ranks, pieces);
+    expectContinuedAsOneRank(r, "checkpoint in " + std::to_string(first_ranks) +
+                                    " pieces continued on " + std::to_string(rest_ranks) +
+                                    " ranks");
+    if (HasFatalFailure())
+      return;
+    const RunResult& rest = r.rest;
+    // Only the last checkpoint's pieces are left: one a rank (one rank writes a single file).
+    const std::vector<std::string> left = checkpointPieces(rest.directory);
+    ASSERT_EQ(left.size(), std::size_t(rest_ranks == 1 ? 0 : rest_ranks));
+    for (std::size_t r = 0; r < left.size(); ++r) {
+      const std::string step = left[0].substr(0, 23); // checkpoint_stepNNNNNNNN
+      EXPECT_EQ(left[r], step + "_rank000" + std::to_string(r) + ".h5");
+    }
+    if (first_ranks == 3)
+      three_to_two = rest.directory;
+  }
+  // The 3-rank run's directory: checkpoint.h5 names the 2 pieces of its continuation. One goes.
+  const std::vector<std::string> left = checkpointPieces(three_to_two);
+  ASSERT_EQ(left.size(), 2u);
+  fs::remove(three_to_two / left.back());
+  const fs::path elsewhere = workDir("ckpieces_broken");
+  const RunResult broken =
+      runOnRanks(2,
+                 "run --restart \"" + (three_to_two / "checkpoint.h5").string() + "\" -o \"" +
+                     elsewhere.string() + "\" --set simulation.end_time=0.2",
+                 elsewhere);
+  EXPECT_EQ(broken.exit_code, 6) << logOf(broken);
+  EXPECT_NE(logOf(broken).find(left.back() + " is missing"), std::string::npos) << logOf(broken);
+}
+
+// Restarted on as many ranks as wrote its pieces, each rank continues from its own piece in the
+// checkpointed slabs and particle order, reading none of the others': the run goes on as if it
+// had not stopped (2 ranks, the dam break to 0.05 s and on to 0.1 s with its locality sorts and
+// re-cuts, against 2 ranks uninterrupted: measured 0 difference, the same bits).
+TEST(Decomposition, CheckpointInPiecesContinuesOnAsManyRanksFromEachOwnPiece) {
+  const std::string deck = "\"" + sourcePath("inputs/dam_break_2d.toml") + "\"";
+  const std::string common = " --set pressure.solver=\"hypre-amg\" --set "
+                             "output.checkpoints=\"per_rank\"";
+  const fs::path whole = workDir("own_piece_whole"), part = workDir("own_piece_part");
+  const RunResult uninterrupted = runOnRanks(2,
+                                             "run " + deck + " -o \"" + whole.string() + "\"" +
+                                                 common + " --set simulation.end_time=0.1",
+                                             whole);
+  const RunResult first = runOnRanks(2,
+                                     "run " + deck + " -o \"" + part.string() + "\"" + common +
+                                         " --set simulation.end_time=0.05",
+                                     part);
+  const RunResult rest = runOnRanks(2,
+                                    "run --restart \"" + (part / "checkpoint.h5").string() +
+                                        "\" --set simulation.end_time=0.1",
+                                    part);
+  ASSERT_EQ(uninterrupted.exit_code, 0) << logOf(uninterrupted);
   ASSERT_EQ(first.exit_code, 0) << logOf(first);
   ASSERT_EQ(rest.exit_code, 0) << logOf(rest);
-  ASSERT_EQ(rest.frames.size(), one.frames.size());
-  const Difference d = compare(readFrameHdf5(one.frames.back().string()),
+  EXPECT_NE(logOf(rest).find("(as checkpointed)"), std::string::npos) << logOf(rest);
+  ASSERT_EQ(rest.frames.size(), uninterrupted.frames.size());
+  const Difference d = compare(readFrameHdf5(uninterrupted.frames.back().string()),
                                readFrameHdf5(rest.frames.back().string()));
-  std::printf("restart on 3 ranks of a 2-rank checkpoint: pressure %.3g of max, positions %.3g "
-              "l0\n",
+  std::printf("continued from each rank's own piece against 2 ranks uninterrupted: pressure %.3g "
+              "of max, positions %.3g l0\n",
               d.pressure, d.position);
-  EXPECT_LT(d.pressure, 1e-5);
-  EXPECT_LT(d.position, 1e-5);
+  EXPECT_LT(d.pressure, 1e-12);
+  EXPECT_LT(d.position, 1e-12);
 }
 
 // Particles leaving the domain: removed and counted over every rank (the same 120 as one rank),
