@@ -8,7 +8,8 @@
 #   perf/gpu_session.sh craters study at full resolution, sigma x10 and l0 = 0.25 mm
 #   perf/gpu_session.sh mpi     the CUDA + MPI build (cmake/bundle_mpi_for_device.sh, carried in
 #                               .device too) on 1, 2 and 4 ranks sharing the GPU: frames compared
-#                               with one rank's, the halo's share of the run (host-staged)
+#                               with one rank's, the halo's share of the run (host-staged);
+#                               MPI_EXTRAS=0 skips the ring, per-rank output and direct checks
 #   perf/gpu_session.sh scaling the MPI bundle on 1, 2, 4, 8 ranks of a machine with several
 #                               GPUs, one a rank: perf/scaling.py on the study scene
 #   perf/gpu_session.sh all     study, tests and a short bench in one call (< 600 s)
@@ -110,6 +111,7 @@ mpi | scaling)
       [ $n != 1 ] && "$M/bin/mpsk" compare "$(ls /tmp/mpi_${solver}_1/frame_*.h5 | tail -1)" "$last"
     done
   done
+  [ "${MPI_EXTRAS:-1}" = 0 ] && exit # the solver comparison only (a short call)
   echo "== a ring of slabs: the dam break on a floor periodic along x, cut along x, 1 and 3 ranks"
   ring="--set simulation.periodic=[true,false] --set simulation.domain_min=[0.0,-0.05]
     --set simulation.domain_max=[0.4,0.4] --set simulation.end_time=0.1
