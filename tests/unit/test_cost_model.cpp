@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace {
 
@@ -91,23 +92,19 @@ max = [0.025, 0.025, 0.007]
 }
 
 #ifdef MPSK_ENABLE_MPI
+// A 3D box of fluid solved by HYPRE's AMG; the tests give the particle counts themselves.
+Deck hypreDeck(double l0, double dt, double end_time, double side) {
+  std::ostringstream t;
+  t << "[simulation]\ndim = 3\nl0 = " << l0 << "\ndt = " << dt << "\nend_time = " << end_time
+    << "\n[pressure]\nsolver = \"hypre-amg\"\n[[geometry.fluid]]\nshape = \"box\"\n"
+    << "min = [0.0, 0.0, 0.0]\nmax = [" << side << ", " << side << ", " << side << "]\n";
+  return parseDeck(t.str(), "amg.toml");
+}
+
 // HYPRE's AMG: the same iterations at any size, and the hydrostatic 3D tank at l0 = 2.5 mm
 // (704,256 particles, 512,000 fluid) within a factor 2 of its measured 13.8 s per step.
 TEST(CostModel, HypreAmgFromTheMeasuredFigures) {
-  const std::string text = R"(
-[simulation]
-dim = 3
-l0 = 0.0025
-dt = 1e-3
-end_time = 0.01
-[pressure]
-solver = "hypre-amg"
-[[geometry.fluid]]
-shape = "box"
-min = [0.0, 0.0, 0.0]
-max = [0.2, 0.2, 0.2]
-)";
-  const Deck d = parseDeck(text, "tank.toml");
+  const Deck d = hypreDeck(0.0025, 1e-3, 0.01, 0.2);
   const SceneCounts big{512000, 96128, 96128}, small{64000, 25728, 25728};
   const CostEstimate e = estimateRunCost(d, big, 1.0, "OpenMP", 2);
   EXPECT_DOUBLE_EQ(e.cg_iterations, estimateRunCost(d, small, 1.0, "OpenMP", 2).cg_iterations);
@@ -126,20 +123,7 @@ max = [0.2, 0.2, 0.2]
 // seconds per step measured on one rank of one thread (docs/decomposition.md: coarse 0.955 s,
 // full 13.3 s; priced per particle of any type, the coarse one came out 1.9x high).
 TEST(CostModel, HypreAmgPricesTheFluidRowsOfTheDropScenes) {
-  const std::string text = R"(
-[simulation]
-dim = 3
-l0 = 0.0005
-dt = 5e-5
-end_time = 0.0005
-[pressure]
-solver = "hypre-amg"
-[[geometry.fluid]]
-shape = "box"
-min = [0.0, 0.0, 0.0]
-max = [0.01, 0.01, 0.01]
-)";
-  const Deck d = parseDeck(text, "drop.toml");
+  const Deck d = hypreDeck(0.0005, 5e-5, 0.0005, 0.01); // the counts below stand for the scene
   const SceneCounts coarse{35027, 22472, 39528}, full{547360, 134882, 216243};
   for (const auto& [counts, measured] : {std::pair{coarse, 0.955}, std::pair{full, 13.3}}) {
     const CostEstimate e = estimateRunCost(d, counts, 1.0, "OpenMP", 1);
