@@ -48,20 +48,17 @@ int cellsAlong(double extent, double l0, const std::string& what) {
 }
 
 struct SeedBuilder {
-  ParticleSeed& seed;
-  std::vector<int> owner; // shape index of each particle, for overlap messages
+  int dim;
+  const SeedSink& sink;
+  long added = 0;
   void add(const double* x, const Vec3& u, int type, int shape) {
-    for (int d = 0; d < seed.dim; ++d) {
-      seed.position.push_back(x[d]);
-      seed.velocity.push_back(u[d]);
-    }
-    seed.type.push_back(type);
-    owner.push_back(shape);
+    sink(x, u, type, shape);
+    ++added;
   }
 };
 
 void addBox(SeedBuilder& b, const FluidShape& s, double l0, int shape, const std::string& source) {
-  const int dim = b.seed.dim;
+  const int dim = b.dim;
   int n[3] = {1, 1, 1};
   for (int d = 0; d < dim; ++d)
     n[d] = cellsAlong(s.max[d] - s.min[d], l0, source + ": " + s.name);
@@ -78,7 +75,7 @@ void addBox(SeedBuilder& b, const FluidShape& s, double l0, int shape, const std
 
 // Lattice points c + l0*(i,j,k) inside the sphere (disc in 2D): the centre is a particle.
 void addSphere(SeedBuilder& b, const FluidShape& s, double l0, int shape) {
-  const int dim = b.seed.dim;
+  const int dim = b.dim;
   const int reach = static_cast<int>(std::ceil(s.radius / l0));
   const int kr = dim == 3 ? reach : 0;
   double x[3];
@@ -99,7 +96,7 @@ void addSphere(SeedBuilder& b, const FluidShape& s, double l0, int shape) {
 
 void addTank(SeedBuilder& b, const TankShape& t, double l0, int shape, const std::string& source,
              const std::array<bool, 3>& periodic) {
-  const int dim = b.seed.dim;
+  const int dim = b.dim;
   const int layers = t.wall_layers + t.dummy_layers;
   int n[3] = {1, 1, 1}, lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
   for (int d = 0; d < dim; ++d) {
@@ -126,17 +123,19 @@ void addTank(SeedBuilder& b, const TankShape& t, double l0, int shape, const std
       }
 }
 
-// Two particles closer than l0/2 mean overlapping shapes: hash grid, O(N).
-void checkOverlaps(const SeedBuilder& b, const Deck& deck, const std::vector<std::string>& names) {
-  const int dim = b.seed.dim;
+} // namespace
+
+std::optional<SeedFault> firstOverlap(const std::vector<double>& x, int dim,
+                                      const std::vector<int>& shape, const std::vector<long>& index,
+                                      const Deck& deck, const std::vector<std::string>& names) {
   const double h = 0.5 * deck.l0;
   auto key = [&](const long* c) {
     return (c[0] * 73856093L) ^ (c[1] * 19349663L) ^ (dim == 3 ? c[2] * 83492791L : 0L);
   };
   std::unordered_multimap<long, int> grid;
-  grid.reserve(b.seed.count() * 2);
-  const auto& x = b.seed.position;
-  for (std::size_t p = 0; p < b.seed.count(); ++p) {
+  const std::size_t n = shape.size();
+  grid.reserve(n * 2);
+  for (std::size_t p = 0; p < n; ++p) {
     long c[3] = {0, 0, 0};
     for (int d = 0; d < dim; ++d)
       c[d] = static_cast<long>(std::floor(x[p * dim + d] / h));
@@ -154,22 +153,23 @@ void checkOverlaps(const SeedBuilder& b, const Deck& deck, const std::vector<std
             for (int d = 0; d < dim; ++d)
               r2 += (x[p * dim + d] - x[q * dim + d]) * (x[p * dim + d] - x[q * dim + d]);
             if (r2 < h * h) {
-              const std::string& a = names[b.owner[q]];
-              const std::string& bname = names[b.owner[p]];
-              throw DeckError(deck.source + ": " + bname +
-                              (a == bname ? " contains coincident particles" : " overlaps " + a) +
-                              ": expected shapes that do not share space (particles closer than "
-                              "l0/2 at " +
-                              num(x[p * dim]) + ", " + num(x[p * dim + 1]) +
-                              (dim == 3 ? ", " + num(x[p * dim + 2]) : "") + ")");
+              const std::string& a = names[shape[q]];
+              const std::string& bname = names[shape[p]];
+              return SeedFault{
+                  index.empty() ? long(p) : index[p],
+                  deck.source + ": " + bname +
+                      (a == bname ? " contains coincident particles" : " overlaps " + a) +
+                      ": expected shapes that do not share space (particles closer "
+                      "than l0/2 at " +
+                      num(x[p * dim]) + ", " + num(x[p * dim + 1]) +
+                      (dim == 3 ? ", " + num(x[p * dim + 2]) : "") + ")"};
             }
           }
         }
     grid.emplace(key(c), static_cast<int>(p));
   }
+  return std::nullopt;
 }
-
-} // namespace
 
 long estimateParticles(const Deck& deck) {
   const double cell = std::pow(deck.l0, deck.dim);
@@ -193,25 +193,23 @@ long estimateParticles(const Deck& deck) {
   return total > 1e18 ? static_cast<long>(1e18) : static_cast<long>(total);
 }
 
-ParticleSeed buildParticles(const Deck& deck) {
+std::vector<std::string> generateParticles(const Deck& deck, const SeedSink& sink) {
   const long estimate = estimateParticles(deck);
   if (estimate > max_particles)
     throw DeckError(deck.source + ": the scene would hold about " + std::to_string(estimate) +
                     " particles at l0 = " + num(deck.l0) + " m: expected at most " +
                     std::to_string(max_particles) +
                     " (increase simulation.l0 or shrink the geometry)");
-  ParticleSeed seed;
-  seed.dim = deck.dim;
-  SeedBuilder b{seed, {}};
+  SeedBuilder b{deck.dim, sink};
   std::vector<std::string> names;
   for (const auto& s : deck.fluids) {
-    const std::size_t before = seed.count();
+    const long before = b.added;
     names.push_back(s.name);
     if (s.kind == FluidShape::Kind::Box)
       addBox(b, s, deck.l0, static_cast<int>(names.size() - 1), deck.source);
     else
       addSphere(b, s, deck.l0, static_cast<int>(names.size() - 1));
-    if (seed.count() == before)
+    if (b.added == before)
       throw DeckError(deck.source + ": " + s.name + " holds no particle at l0 = " + num(deck.l0) +
                       " m: expected a shape larger than l0");
   }
@@ -219,18 +217,39 @@ ParticleSeed buildParticles(const Deck& deck) {
     names.push_back(t.name);
     addTank(b, t, deck.l0, static_cast<int>(names.size() - 1), deck.source, deck.periodic);
   }
-  checkOverlaps(b, deck, names);
-  if (deck.domain) {
-    const auto& dom = *deck.domain;
-    for (std::size_t p = 0; p < seed.count(); ++p)
-      for (int d = 0; d < deck.dim; ++d) {
-        const double x = seed.position[p * deck.dim + d];
-        if (x < dom[0][d] || x >= dom[1][d])
-          throw DeckError(deck.source + ": " + names[b.owner[p]] + " has particles outside " +
-                          "simulation.domain_min/domain_max (coordinate " + num(x) + " on axis " +
-                          std::to_string(d) + "): expected the domain to hold the geometry");
-      }
-  }
+  return names;
+}
+
+std::optional<std::string> outsideDomain(const Deck& deck, const double* x,
+                                         const std::string& shape) {
+  if (!deck.domain)
+    return std::nullopt;
+  const auto& dom = *deck.domain;
+  for (int d = 0; d < deck.dim; ++d)
+    if (x[d] < dom[0][d] || x[d] >= dom[1][d])
+      return deck.source + ": " + shape + " has particles outside " +
+             "simulation.domain_min/domain_max (coordinate " + num(x[d]) + " on axis " +
+             std::to_string(d) + "): expected the domain to hold the geometry";
+  return std::nullopt;
+}
+
+ParticleSeed buildParticles(const Deck& deck) {
+  ParticleSeed seed;
+  seed.dim = deck.dim;
+  std::vector<int> shape; // of each particle, for the messages
+  const auto names = generateParticles(deck, [&](const double* x, const Vec3& u, int type, int s) {
+    for (int d = 0; d < seed.dim; ++d) {
+      seed.position.push_back(x[d]);
+      seed.velocity.push_back(u[d]);
+    }
+    seed.type.push_back(type);
+    shape.push_back(s);
+  });
+  if (auto overlap = firstOverlap(seed.position, deck.dim, shape, {}, deck, names))
+    throw DeckError(overlap->message);
+  for (std::size_t p = 0; p < seed.count(); ++p)
+    if (auto outside = outsideDomain(deck, &seed.position[p * deck.dim], names[shape[p]]))
+      throw DeckError(*outside);
   return seed;
 }
 
@@ -244,13 +263,21 @@ SceneCounts countParticles(const ParticleSeed& seed) {
 std::array<Vec3, 2> sceneDomain(const Deck& deck, const ParticleSeed& seed) {
   if (deck.domain)
     return *deck.domain;
+  std::array<Vec3, 2> bounds{Vec3{1e300, 1e300, 1e300}, Vec3{-1e300, -1e300, -1e300}};
+  for (std::size_t p = 0; p < seed.count(); ++p)
+    for (int d = 0; d < deck.dim; ++d) {
+      bounds[0][d] = std::min(bounds[0][d], seed.position[p * deck.dim + d]);
+      bounds[1][d] = std::max(bounds[1][d], seed.position[p * deck.dim + d]);
+    }
+  return sceneDomain(deck, bounds);
+}
+
+std::array<Vec3, 2> sceneDomain(const Deck& deck, const std::array<Vec3, 2>& bounds) {
+  if (deck.domain)
+    return *deck.domain;
   std::array<Vec3, 2> box{Vec3{0, 0, 0}, Vec3{0, 0, 0}};
   for (int d = 0; d < deck.dim; ++d) {
-    double lo = 1e300, hi = -1e300;
-    for (std::size_t p = 0; p < seed.count(); ++p) {
-      lo = std::min(lo, seed.position[p * deck.dim + d]);
-      hi = std::max(hi, seed.position[p * deck.dim + d]);
-    }
+    const double lo = bounds[0][d], hi = bounds[1][d];
     // Room for splashes: a quarter of the extent on each side, the full extent above.
     const double margin = 0.25 * (hi - lo) + 4.0 * deck.l0;
     box[0][d] = lo - margin;

@@ -65,7 +65,7 @@ namespace detail {
 
 // Cuts `axis` at the particle-count quantiles, between two lattice planes; a periodic axis
 // becomes a ring whose outer cuts are the domain's faces.
-SlabLayout cutAxis(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain, int axis,
+SlabLayout cutAxis(const AxisCounts& counts, int ranks, const std::array<Vec3, 2>& domain, int axis,
                    double halo, bool periodic) {
   SlabLayout s;
   s.halo = halo;
@@ -73,20 +73,25 @@ SlabLayout cutAxis(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2
   s.ring = periodic;
   s.lo = domain[0][axis];
   s.hi = domain[1][axis];
-  const std::size_t n = seed.count();
-  std::vector<double> x(n);
-  for (std::size_t i = 0; i < n; ++i)
-    x[i] = seed.position[i * seed.dim + axis];
-  std::sort(x.begin(), x.end());
+  std::vector<double> x;     // the distinct coordinates, increasing
+  std::vector<long> first{}; // the sorted index of each one's first particle, then n
+  long n = 0;
+  for (const auto& [at, by_type] : counts.sorted(axis)) {
+    x.push_back(at);
+    first.push_back(n);
+    n += by_type[0] + by_type[1] + by_type[2];
+  }
+  first.push_back(n);
   const double inf = std::numeric_limits<double>::infinity();
   s.cuts.assign(ranks + 1, periodic ? s.lo : -inf);
   s.cuts[ranks] = periodic ? s.hi : inf;
-  for (int r = 1; r < ranks; ++r) {
-    // The first distinct coordinate at or after the quantile.
-    std::size_t q = std::min(n - 1, n * r / ranks);
-    while (q > 0 && q < n && x[q] == x[q - 1])
-      ++q;
-    s.cuts[r] = q == 0 || q >= n ? x[std::min(q, n - 1)] : 0.5 * (x[q - 1] + x[q]);
+  for (int r = 1; r < ranks && n > 0; ++r) {
+    // The first distinct coordinate at or after the quantile, and the one below it.
+    long q = std::min(n - 1, n * r / ranks);
+    std::size_t k = std::upper_bound(first.begin(), first.end() - 1, q) - first.begin() - 1;
+    if (q > first[k])
+      q = first[++k];
+    s.cuts[r] = q == 0 || q >= n ? x[q == 0 ? 0 : x.size() - 1] : 0.5 * (x[k - 1] + x[k]);
   }
   return s;
 }
@@ -112,17 +117,42 @@ int slabHolding(const std::vector<double>& cuts, double x) {
 
 } // namespace detail
 
+void AxisCounts::add(const double* x, int type) {
+  for (int d = 0; d < dim; ++d)
+    ++at[d][x[d]][type];
+  ++total;
+}
+
+std::vector<std::pair<double, std::array<long, 3>>> AxisCounts::sorted(int d) const {
+  std::vector<std::pair<double, std::array<long, 3>>> v(at[d].begin(), at[d].end());
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return v;
+}
+
+AxisCounts axisCounts(const ParticleSeed& seed) {
+  AxisCounts c;
+  c.dim = seed.dim;
+  for (std::size_t i = 0; i < seed.count(); ++i)
+    c.add(&seed.position[i * seed.dim], seed.type[i]);
+  return c;
+}
+
 SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
+                       const std::array<bool, 3>& periodic, double halo, int axis) {
+  return chooseSlabs(axisCounts(seed), ranks, domain, periodic, halo, axis);
+}
+
+SlabLayout chooseSlabs(const AxisCounts& counts, int ranks, const std::array<Vec3, 2>& domain,
                        const std::array<bool, 3>& periodic, double halo, int axis) {
   // Of the axes allowed, the cut that copies the fewest ghosts.
   std::optional<SlabLayout> best;
   long best_ghosts = 0;
   double thinnest = 0.0, needed = 0.0;
   int tried = -1;
-  for (int d = 0; d < seed.dim; ++d) {
+  for (int d = 0; d < counts.dim; ++d) {
     if (axis >= 0 && d != axis)
       continue;
-    SlabLayout s = detail::cutAxis(seed, ranks, domain, d, halo, periodic[d]);
+    SlabLayout s = detail::cutAxis(counts, ranks, domain, d, halo, periodic[d]);
     const double t = detail::thinnest(s.cuts, s.ring);
     if (tried < 0 || t > thinnest) {
       thinnest = t;
@@ -132,7 +162,7 @@ SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec
     if (!(t >= detail::thinnestAllowed(s)))
       continue;
     long ghosts = 0;
-    for (const auto& c : slabCounts(seed, s))
+    for (const auto& c : slabCounts(counts, s))
       ghosts += c[1];
     if (!best || ghosts < best_ghosts) {
       best = std::move(s);
@@ -180,37 +210,47 @@ std::string describe(const SlabLayout& s) {
 
 namespace detail {
 
-// Calls hold(i, rank, owned) for the slab owning seed particle i and each slab it is a ghost of
-// (a ring's end slabs border each other; a row's outer faces are at infinity).
-template <class F> void forEachHolder(const ParticleSeed& seed, const SlabLayout& s, F&& hold) {
+// Calls hold(rank, owned, particles by type) for the slab owning the particles at each
+// coordinate of the cut axis and each slab they are ghosts of (a ring's end slabs border each
+// other; a row's outer faces are at infinity).
+template <class F> void forEachHolder(const AxisCounts& counts, const SlabLayout& s, F&& hold) {
   const int ranks = int(s.cuts.size()) - 1;
-  for (std::size_t i = 0; i < seed.count(); ++i) {
-    const double x = seed.position[i * seed.dim + s.axis];
+  for (const auto& [x, by_type] : counts.at[s.axis]) {
     const int r = slabHolding(s.cuts, x);
-    hold(i, r, true);
+    hold(r, true, by_type);
     if ((r > 0 || s.ring) && x < s.cuts[r] + s.halo)
-      hold(i, r > 0 ? r - 1 : ranks - 1, false);
+      hold(r > 0 ? r - 1 : ranks - 1, false, by_type);
     if ((r + 1 < ranks || s.ring) && x >= s.cuts[r + 1] - s.halo)
-      hold(i, r + 1 < ranks ? r + 1 : 0, false);
+      hold(r + 1 < ranks ? r + 1 : 0, false, by_type);
   }
 }
 
 } // namespace detail
 
+std::vector<std::array<long, 2>> slabCounts(const AxisCounts& counts, const SlabLayout& s) {
+  std::vector<std::array<long, 2>> held(s.cuts.size() - 1, {0, 0});
+  detail::forEachHolder(counts, s, [&](int r, bool owned, const std::array<long, 3>& n) {
+    held[r][owned ? 0 : 1] += n[0] + n[1] + n[2];
+  });
+  return held;
+}
+
 std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s) {
-  std::vector<std::array<long, 2>> counts(s.cuts.size() - 1, {0, 0});
-  detail::forEachHolder(seed, s,
-                        [&](std::size_t, int r, bool owned) { ++counts[r][owned ? 0 : 1]; });
-  return counts;
+  return slabCounts(axisCounts(seed), s);
+}
+
+std::vector<SceneCounts> slabScenes(const AxisCounts& counts, const SlabLayout& s) {
+  std::vector<SceneCounts> held(s.cuts.size() - 1);
+  detail::forEachHolder(counts, s, [&](int r, bool, const std::array<long, 3>& n) {
+    held[r].fluid += n[Fluid];
+    held[r].wall += n[Wall];
+    held[r].dummy += n[Dummy];
+  });
+  return held;
 }
 
 std::vector<SceneCounts> slabScenes(const ParticleSeed& seed, const SlabLayout& s) {
-  std::vector<SceneCounts> held(s.cuts.size() - 1);
-  detail::forEachHolder(seed, s, [&](std::size_t i, int r, bool) {
-    const int t = seed.type[i];
-    ++(t == Fluid ? held[r].fluid : (t == Wall ? held[r].wall : held[r].dummy));
-  });
-  return held;
+  return slabScenes(axisCounts(seed), s);
 }
 
 std::array<double, 2> slabBinned(const SlabLayout& s, int rank) {
@@ -245,6 +285,76 @@ ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
     }
   }
   return out;
+}
+
+SlabStart startSlab(const Deck& deck, int rank, int ranks, double halo, int axis) {
+  const int dim = deck.dim;
+  AxisCounts counts;
+  counts.dim = dim;
+  std::array<Vec3, 2> bounds{Vec3{1e300, 1e300, 1e300}, Vec3{-1e300, -1e300, -1e300}};
+  std::optional<std::pair<int, Vec3>> outside; // the first particle outside the deck's domain
+  const auto names =
+      generateParticles(deck, [&](const double* x, const Vec3&, int type, int shape) {
+        counts.add(x, type);
+        for (int d = 0; d < dim; ++d) {
+          bounds[0][d] = std::min(bounds[0][d], x[d]);
+          bounds[1][d] = std::max(bounds[1][d], x[d]);
+        }
+        if (!outside && outsideDomain(deck, x, ""))
+          outside = {shape, Vec3{x[0], x[1], dim == 3 ? x[2] : 0.0}};
+      });
+  SlabStart start;
+  start.domain = sceneDomain(deck, bounds);
+  try {
+    start.layout = chooseSlabs(counts, ranks, start.domain, deck.periodic, halo, axis);
+  } catch (const DeckError&) {
+    if (outside) // what buildParticles would have said first
+      throw DeckError(*outsideDomain(deck, outside->second.data(), names[outside->first]));
+    throw;
+  }
+  counts = AxisCounts{};
+  // This slab's particles, and those within l0/2 of it that may overlap them.
+  const std::vector<double>& cuts = start.layout.cuts;
+  const int a = start.layout.axis;
+  const double reach = 0.5 * deck.l0, lo = cuts[rank] - reach, hi = cuts[rank + 1] + reach;
+  std::vector<double> near;
+  std::vector<int> near_shape;
+  std::vector<long> near_index;
+  long index = 0;
+  ParticleSeed& mine = start.seed;
+  mine.dim = dim;
+  generateParticles(deck, [&](const double* x, const Vec3& u, int type, int shape) {
+    if (x[a] >= lo && x[a] < hi) {
+      near.insert(near.end(), x, x + dim);
+      near_shape.push_back(shape);
+      near_index.push_back(index);
+    }
+    if (detail::slabHolding(cuts, x[a]) == rank) {
+      mine.position.insert(mine.position.end(), x, x + dim);
+      mine.velocity.insert(mine.velocity.end(), u.begin(), u.begin() + dim);
+      mine.type.push_back(type);
+      start.ids.push_back(static_cast<int>(index));
+    }
+    ++index;
+  });
+  // The overlap first in seed order, found by the rank that holds it: every rank says the same.
+  const auto overlap = firstOverlap(near, dim, near_shape, near_index, deck, names);
+  struct {
+    long index;
+    int rank;
+  } first{overlap ? overlap->index : std::numeric_limits<long>::max(), rank}, found{};
+  MPI_Allreduce(&first, &found, 1, MPI_LONG_INT, MPI_MINLOC, MPI_COMM_WORLD);
+  if (found.index != std::numeric_limits<long>::max()) {
+    std::string message = overlap ? overlap->message : std::string();
+    int length = int(message.size());
+    MPI_Bcast(&length, 1, MPI_INT, found.rank, MPI_COMM_WORLD);
+    message.resize(length);
+    MPI_Bcast(message.data(), length, MPI_CHAR, found.rank, MPI_COMM_WORLD);
+    throw DeckError(message);
+  }
+  if (outside)
+    throw DeckError(*outsideDomain(deck, outside->second.data(), names[outside->first]));
+  return start;
 }
 
 namespace detail {

@@ -1210,25 +1210,24 @@ RunSummary runDecomposed(const Deck& deck, Checkpoint* restart, RunOptions optio
     if (!continued) // another rank count or axis: every rank reads the whole scene
       joinCheckpointPieces(*restart);
   }
-  // The whole seed lives only while this rank takes its slab.
   auto sim = continued ? std::move(continued) : [&] {
-    ParticleSeed seed;
-    if (restart) {
-      seed = seedOf(*restart, d);
-    } else {
-      seed = buildParticles(deck);
-      d.domain = sceneDomain(deck, seed); // every rank bins the whole scene's domain
+    const double halo = d.largestRadius() * d.l0;
+    SlabStart start;
+    if (restart) { // the whole checkpointed scene lives only while this rank takes its slab
+      const ParticleSeed seed = seedOf(*restart, d);
+      start.layout =
+          chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic, halo, options.slab_axis);
+      start.seed = slabSeed(seed, start.layout, Runtime::rank(), start.ids);
+    } else { // made twice, kept only where it lies in this rank's slab
+      start = startSlab(deck, Runtime::rank(), Runtime::ranks(), halo, options.slab_axis);
+      d.domain = start.domain; // every rank bins the whole scene's domain
     }
-    const SlabLayout layout = chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic,
-                                          d.largestRadius() * d.l0, options.slab_axis);
-    std::printf("mpsk: %s\n", describe(layout).c_str()); // other ranks' stdout is closed
-    std::vector<int> ids;
-    const ParticleSeed mine = slabSeed(seed, layout, Runtime::rank(), ids);
+    std::printf("mpsk: %s\n", describe(start.layout).c_str()); // other ranks' stdout is closed
     return std::make_unique<Simulation<Dim>>(
-        d, mine,
-        std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks(),
+        d, start.seed,
+        std::make_unique<SlabHalo<Dim>>(start.layout, Runtime::rank(), Runtime::ranks(),
                                         options.halo_transfer),
-        ids);
+        start.ids);
   }();
   if (restart) {
     if (restart->has("position")) // not yet restored from the piece of its own

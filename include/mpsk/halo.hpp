@@ -11,6 +11,7 @@
 
 #include <array>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace mpsk {
@@ -56,10 +57,24 @@ struct SlabLayout {
   double tolerance = 0.1; // re-cut when the fullest rank holds this much more than the mean
 };
 
+// How many particles of each type lie at each coordinate of each axis: all that cutting a scene
+// into slabs needs of it (a lattice has few distinct coordinates an axis).
+struct AxisCounts {
+  int dim = 0;
+  long total = 0;
+  std::array<std::unordered_map<double, std::array<long, 3>>, 3> at;
+  void add(const double* x, int type);
+  // Axis d's coordinates in increasing order, with their particles by type.
+  std::vector<std::pair<double, std::array<long, 3>>> sorted(int d) const;
+};
+AxisCounts axisCounts(const ParticleSeed& seed);
+
 // Cuts `axis` (-1: the axis whose cut copies the fewest ghosts; a periodic one into a ring) so
 // that every rank holds about as many particles of the seed; throws DeckError when a slab would
 // be thinner than the halo (two slabs of a ring: than twice the halo, or a particle near both
 // faces would reach the other rank twice).
+SlabLayout chooseSlabs(const AxisCounts& counts, int ranks, const std::array<Vec3, 2>& domain,
+                       const std::array<bool, 3>& periodic, double halo, int axis = -1);
 SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
                        const std::array<bool, 3>& periodic, double halo, int axis = -1);
 // "x", "y", "z" or "auto" (-1) as an axis for chooseSlabs; throws std::invalid_argument.
@@ -67,8 +82,10 @@ int slabAxisNamed(const std::string& name, int dim);
 // "3 slabs along x, cut at 0.1, 0.2 m" (", a ring: x is periodic"), for run summaries.
 std::string describe(const SlabLayout& s);
 // Owned and ghost particles of every slab for the seed (what `mpsk check` shows).
+std::vector<std::array<long, 2>> slabCounts(const AxisCounts& counts, const SlabLayout& s);
 std::vector<std::array<long, 2>> slabCounts(const ParticleSeed& seed, const SlabLayout& s);
 // What each rank holds of the seed, owned and ghost particles together, by type.
+std::vector<SceneCounts> slabScenes(const AxisCounts& counts, const SlabLayout& s);
 std::vector<SceneCounts> slabScenes(const ParticleSeed& seed, const SlabLayout& s);
 // The stretch of the cut axis that slab `rank`'s neighbour search bins (SlabHalo::binned), and
 // that part of `domain`.
@@ -77,6 +94,20 @@ std::array<Vec3, 2> slabBinned(const SlabLayout& s, int rank, const std::array<V
 // The seed's particles inside slab `rank`, with their seed indices.
 ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
                       std::vector<int>& ids);
+
+// What a rank of a decomposed run starts from: the slabs, the domain, and its slab's particles
+// with their seed indices.
+struct SlabStart {
+  SlabLayout layout;
+  std::array<Vec3, 2> domain;
+  ParticleSeed seed;
+  std::vector<int> ids;
+};
+// The deck's scene cut as chooseSlabs cuts it, and this rank's slab of it, as slabSeed would
+// take it from buildParticles(deck), without holding the scene: the particles are made twice,
+// first counted along each axis, then kept where they lie in the slab (or within l0/2 of it, to
+// find overlapping shapes). Every rank throws the same DeckError as buildParticles would.
+SlabStart startSlab(const Deck& deck, int rank, int ranks, double halo, int axis);
 
 template <int Dim> class SlabHalo final : public GhostExchange {
 public:

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -284,6 +285,95 @@ TEST(Decomposition, GhostsAreEveryParticleWithinAHaloOfTheSlabOnSeveralRanks) {
     if (Runtime::rank() == 0)
       std::printf("%s re-cut: %s\n", periodic ? "ring" : "row", describe(halo.layout()).c_str());
     expectOwnedAndGhostsOfTheSlab(p, halo.layout(), x, periodic ? "ring, re-cut" : "row, re-cut");
+  }
+}
+
+// The deck's inputs, found from the build (or MPSK_SOURCE_DIR where the tests run elsewhere).
+Deck inputDeck(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  const char* dir = std::getenv("MPSK_SOURCE_DIR");
+  return loadDeck(std::string(dir && *dir ? dir : MPSK_SOURCE_DIR) + "/inputs/" + name, overrides);
+}
+
+// A rank's start made without the whole scene is what it takes of the whole scene: the same
+// cuts, domain, particles, seed indices and order, on the ranks ctest runs this under. Scenes:
+// the coarse drop (two lattices half a spacing apart: the drop's and the pool's), the dam break
+// in a row of slabs and, periodic along x, in a ring.
+TEST(Decomposition, SlabStartIsTheWholeScenesSlabOnSeveralRanks) {
+  const int ranks = Runtime::ranks();
+  if (ranks < 2)
+    GTEST_SKIP() << "needs 2 to 4 MPI ranks (ctest unit.mpi.*ranks)";
+  const std::vector<std::string> ring = {"simulation.periodic=[true,false]",
+                                         "simulation.domain_min=[0.0,-0.05]",
+                                         "simulation.domain_max=[0.4,0.4]"};
+  const struct {
+    Deck deck;
+    int axis;
+  } scenes[] = {{inputDeck("droplet_impact_coarse.toml"), -1},
+                {inputDeck("dam_break_2d.toml"), -1},
+                {inputDeck("dam_break_2d.toml", ring), 0}};
+  for (const auto& [deck, axis] : scenes) {
+    SCOPED_TRACE(deck.source + (deck.periodic[0] ? " (periodic x)" : ""));
+    const double halo = deck.largestRadius() * deck.l0;
+    const ParticleSeed whole = buildParticles(deck);
+    const auto domain = sceneDomain(deck, whole);
+    const SlabLayout s = chooseSlabs(whole, ranks, domain, deck.periodic, halo, axis);
+    std::vector<int> ids;
+    const ParticleSeed mine = slabSeed(whole, s, Runtime::rank(), ids);
+
+    const SlabStart start = startSlab(deck, Runtime::rank(), ranks, halo, axis);
+    EXPECT_EQ(start.layout.axis, s.axis);
+    EXPECT_EQ(start.layout.ring, s.ring);
+    EXPECT_EQ(start.layout.cuts, s.cuts);
+    EXPECT_EQ(start.domain, domain);
+    EXPECT_EQ(start.ids, ids);
+    EXPECT_EQ(start.seed.position, mine.position);
+    EXPECT_EQ(start.seed.velocity, mine.velocity);
+    EXPECT_EQ(start.seed.type, mine.type);
+    EXPECT_GT(mine.count(), 0u);
+    if (Runtime::rank() == 0)
+      std::printf("%s: %s\n", deck.source.c_str(), describe(s).c_str());
+  }
+}
+
+// Shapes that overlap only inside one rank's slab (the last one's, or the first's) stop every
+// rank with what buildParticles says of the whole scene, naming the shapes and the place.
+TEST(Decomposition, OverlappingShapesStopEveryRankWithOneMessageOnSeveralRanks) {
+  const int ranks = Runtime::ranks();
+  if (ranks < 2)
+    GTEST_SKIP() << "needs 2 to 4 MPI ranks (ctest unit.mpi.*ranks)";
+  for (const char* where : {"0.375", "0.025"}) { // a disc on the pool's lattice, right or left
+    const std::string text = std::string(R"(
+[simulation]
+dim = 2
+l0 = 0.01
+dt = 1e-3
+end_time = 0.01
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0]
+max = [0.4, 0.1]
+[[geometry.fluid]]
+shape = "disc"
+centre = [)") + where + R"(, 0.125]
+radius = 0.035
+[[geometry.tank]]
+min = [0.0, 0.0]
+max = [0.4, 0.3]
+)";
+    const Deck deck = parseDeck(text, "overlap.toml");
+    std::string whole_says;
+    try {
+      buildParticles(deck);
+    } catch (const DeckError& e) {
+      whole_says = e.what();
+    }
+    ASSERT_NE(whole_says.find("geometry.fluid[1] overlaps geometry.fluid[0]"), std::string::npos) << whole_says;
+    try {
+      startSlab(deck, Runtime::rank(), ranks, deck.largestRadius() * deck.l0, 0);
+      ADD_FAILURE() << "rank " << Runtime::rank() << " started from overlapping shapes";
+    } catch (const DeckError& e) {
+      EXPECT_EQ(std::string(e.what()), whole_says) << "rank " << Runtime::rank();
+    }
   }
 }
 
