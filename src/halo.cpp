@@ -182,6 +182,10 @@ SlabLayout chooseSlabs(const AxisCounts& counts, int ranks, const std::array<Vec
   return *best;
 }
 
+int slabOwning(const SlabLayout& s, const double* x) {
+  return detail::slabHolding(s.cuts, x[s.axis]);
+}
+
 int slabAxisNamed(const std::string& name, int dim) {
   if (name == "auto")
     return -1;
@@ -312,7 +316,8 @@ SlabStart startSlab(const Deck& deck, int rank, int ranks, double halo, int axis
       throw DeckError(*outsideDomain(deck, outside->second.data(), names[outside->first]));
     throw;
   }
-  counts = AxisCounts{};
+  for (auto& coordinates : counts.at) // freed before the slab is kept
+    decltype(AxisCounts::at)::value_type().swap(coordinates);
   // This slab's particles, and those within l0/2 of it that may overlap them.
   const std::vector<double>& cuts = start.layout.cuts;
   const int a = start.layout.axis;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -554,38 +555,47 @@ Checkpoint readCheckpointPiece(const Checkpoint& c, int rank) {
   return part;
 }
 
-void joinCheckpointPieces(Checkpoint& c) {
+void joinCheckpointPieces(Checkpoint& c, const std::function<bool(const double* x)>& keep) {
   const int pieces = int(c.scalar("pieces"));
-  std::vector<Checkpoint> parts;
-  for (int r = 0; r < pieces; ++r)
-    parts.push_back(readCheckpointPiece(c, r));
-  std::vector<const std::vector<double>*> seed_indices;
-  for (const auto& part : parts)
-    seed_indices.push_back(&part.array("seed_index"));
-  const auto order = seedOrder(seed_indices);
-  if (std::size_t(c.scalar("particles")) != order.size())
-    throw OutputError(c.path + " holds " + std::to_string(long(c.scalar("particles"))) +
-                      " particles, its pieces " + std::to_string(order.size()));
-  for (const auto& entry : parts.front().arrays) {
-    const std::string& key = entry.first;
-    if (key == "seed_index")
+  std::map<std::string, std::vector<double>> rows; // the kept rows of every array, piece order
+  std::map<std::string, std::size_t> widths;       // values per particle
+  for (int r = 0; r < pieces; ++r) {               // one piece in memory at a time
+    const Checkpoint part = readCheckpointPiece(c, r);
+    const std::size_t n = part.array("seed_index").size();
+    if (n == 0)
       continue;
-    std::size_t width = 0; // values per particle, from any piece that holds particles
-    for (const auto& part : parts)
-      if (const std::size_t n = part.array("seed_index").size(); n > 0) {
-        width = part.array(key).size() / n;
-        break;
-      }
-    std::vector<double> all(order.size() * width);
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      const auto& from = parts[order[k].first].array(key);
-      const std::size_t row = order[k].second;
-      if (from.size() < (row + 1) * width)
+    const std::vector<double>& x = part.array("position");
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!keep || keep(&x[i * c.dim]))
+        kept.push_back(i);
+    for (const auto& [key, values] : part.arrays) {
+      const std::size_t width = values.size() / n;
+      if (values.size() != n * width || (widths.count(key) && widths[key] != width))
         throw OutputError(c.path + ": the pieces' array '" + key + "' differ in width");
-      std::copy_n(from.begin() + row * width, width, all.begin() + k * width);
+      widths[key] = width;
+      std::vector<double>& to = rows[key];
+      for (std::size_t i : kept)
+        to.insert(to.end(), values.begin() + i * width, values.begin() + (i + 1) * width);
     }
-    c.arrays[key] = std::move(all);
   }
+  const std::vector<double>& seed_index = rows["seed_index"];
+  if (!keep && std::size_t(c.scalar("particles")) != seed_index.size())
+    throw OutputError(c.path + " holds " + std::to_string(long(c.scalar("particles"))) +
+                      " particles, its pieces " + std::to_string(seed_index.size()));
+  const auto order = seedOrder({&seed_index});
+  for (auto& [key, values] : rows) {
+    if (key == "seed_index" && !keep)
+      continue;
+    const std::size_t width = widths[key];
+    if (values.size() != seed_index.size() * width)
+      throw OutputError(c.path + ": the pieces' array '" + key + "' differ in width");
+    std::vector<double> sorted(values.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      std::copy_n(values.begin() + order[k].second * width, width, sorted.begin() + k * width);
+    c.arrays[key] = std::move(sorted);
+  }
+  c.scalars["particles"] = double(seed_index.size());
 }
 
 Checkpoint readCheckpoint(const std::string& path, bool join) {

@@ -1165,6 +1165,26 @@ std::optional<SlabLayout> checkpointedSlabs(const Checkpoint& c) {
   return s;
 }
 
+// A rank's start from `own`, a checkpoint of its particles only (with their seed indices).
+template <int Dim>
+std::unique_ptr<Simulation<Dim>> continueOwnParticles(const Deck& deck, const Checkpoint& own,
+                                                      const SlabLayout& layout,
+                                                      const RunOptions& options, const char* how) {
+  Deck d = deck;
+  ParticleSeed mine = seedOf(own, d);
+  std::vector<int> ids;
+  for (double i : own.array("seed_index"))
+    ids.push_back(int(i));
+  std::printf("mpsk: %s%s\n", describe(layout).c_str(), how);
+  auto sim = std::make_unique<Simulation<Dim>>(
+      d, mine,
+      std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks(),
+                                      options.halo_transfer),
+      ids);
+  sim->restoreState(own, true);
+  return sim;
+}
+
 // A checkpoint in as many pieces as there are ranks, cut along the axis asked for: each rank
 // continues from its own piece, in the slabs and the order the run had (the run goes on as if
 // it had not stopped), reading nothing of the others'.
@@ -1182,19 +1202,34 @@ std::unique_ptr<Simulation<Dim>> continueOwnPiece(const Deck& deck, const Checkp
       own.arrays[key] = std::move(values);
     own.scalars["particles"] = piece.scalar("particles");
   }
-  Deck d = deck;
-  ParticleSeed mine = seedOf(own, d);
-  std::vector<int> ids;
-  for (double i : own.array("seed_index"))
-    ids.push_back(int(i));
-  std::printf("mpsk: %s (as checkpointed)\n", describe(*layout).c_str());
-  auto sim = std::make_unique<Simulation<Dim>>(
-      d, mine,
-      std::make_unique<SlabHalo<Dim>>(*layout, Runtime::rank(), Runtime::ranks(),
-                                      options.halo_transfer),
-      ids);
-  sim->restoreState(own, true);
-  return sim;
+  return continueOwnParticles<Dim>(deck, own, *layout, options, " (as checkpointed)");
+}
+
+// A checkpoint in pieces continued on another number of ranks (or cut along another axis):
+// each rank reads the pieces one at a time, first to count their particles along each axis for
+// the cuts, then to keep those in its slab, in seed order; none holds the whole scene.
+template <int Dim>
+std::unique_ptr<Simulation<Dim>> continueFromPieces(const Deck& deck, const Checkpoint& c,
+                                                    const RunOptions& options) {
+  const SlabLayout layout = [&] {
+    AxisCounts counts;
+    counts.dim = c.dim;
+    for (int k = 0; k < int(c.scalar("pieces")); ++k) {
+      const Checkpoint piece = readCheckpointPiece(c, k);
+      const std::vector<double>& x = piece.array("position");
+      const std::vector<double>& type = piece.array("type");
+      for (std::size_t i = 0; i < type.size(); ++i)
+        counts.add(&x[i * c.dim], int(type[i]));
+    }
+    const auto& box = c.array("domain");
+    const std::array<Vec3, 2> domain{Vec3{box[0], box[1], box[2]}, Vec3{box[3], box[4], box[5]}};
+    return chooseSlabs(counts, Runtime::ranks(), domain, deck.periodic,
+                       deck.largestRadius() * deck.l0, options.slab_axis);
+  }();
+  Checkpoint own = c;
+  joinCheckpointPieces(own,
+                       [&](const double* x) { return slabOwning(layout, x) == Runtime::rank(); });
+  return continueOwnParticles<Dim>(deck, own, layout, options, "");
 }
 #endif
 
@@ -1207,13 +1242,13 @@ RunSummary runDecomposed(const Deck& deck, Checkpoint* restart, RunOptions optio
   std::unique_ptr<Simulation<Dim>> continued;
   if (restart && restart->has("pieces") && !restart->has("position")) {
     continued = continueOwnPiece<Dim>(deck, *restart, options);
-    if (!continued) // another rank count or axis: every rank reads the whole scene
-      joinCheckpointPieces(*restart);
+    if (!continued) // another rank count or axis
+      continued = continueFromPieces<Dim>(deck, *restart, options);
   }
   auto sim = continued ? std::move(continued) : [&] {
     const double halo = d.largestRadius() * d.l0;
     SlabStart start;
-    if (restart) { // the whole checkpointed scene lives only while this rank takes its slab
+    if (restart) { // one file: the whole scene lives only while this rank takes its slab
       const ParticleSeed seed = seedOf(*restart, d);
       start.layout =
           chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic, halo, options.slab_axis);

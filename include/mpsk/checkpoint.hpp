@@ -3,6 +3,7 @@
 // exactly: particle arrays (as doubles, bit for bit), model state (Kondo's n^k, n^{k-1}), the
 // step counters and probe histories, and the deck text with its overrides. Written through a
 // temporary name and renamed, like frames.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -34,8 +35,11 @@ Checkpoint readCheckpoint(const std::string& path, bool join = true);
 // then rank 0 writes the rest to `path`, naming the pieces (scalars "pieces", "pieces_step"), so
 // that `path` only ever refers to pieces that are complete.
 std::string checkpointPiecePath(const std::string& path, long step, int rank);
-// Adds the particles of every piece that `c` (read with join = false) names, in seed order.
-void joinCheckpointPieces(Checkpoint& c);
+// Adds the particles of every piece that `c` (read with join = false) names, in seed order,
+// reading one piece at a time; with `keep`, only those whose position it takes, with their seed
+// indices ("seed_index"), and "particles" counts them.
+void joinCheckpointPieces(Checkpoint& c,
+                          const std::function<bool(const double* x)>& keep = nullptr);
 // Piece `rank` of the checkpoint `c` names: that rank's particle arrays and their seed indices.
 Checkpoint readCheckpointPiece(const Checkpoint& c, int rank);
 // Deletes pieces from_rank .. to_rank - 1 of the checkpoint of `step` beside `path` (superseded

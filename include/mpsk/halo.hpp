@@ -77,6 +77,8 @@ SlabLayout chooseSlabs(const AxisCounts& counts, int ranks, const std::array<Vec
                        const std::array<bool, 3>& periodic, double halo, int axis = -1);
 SlabLayout chooseSlabs(const ParticleSeed& seed, int ranks, const std::array<Vec3, 2>& domain,
                        const std::array<bool, 3>& periodic, double halo, int axis = -1);
+// The slab that owns a particle at x (outer slabs take what lies beyond them).
+int slabOwning(const SlabLayout& s, const double* x);
 // "x", "y", "z" or "auto" (-1) as an axis for chooseSlabs; throws std::invalid_argument.
 int slabAxisNamed(const std::string& name, int dim);
 // "3 slabs along x, cut at 0.1, 0.2 m" (", a ring: x is periodic"), for run summaries.

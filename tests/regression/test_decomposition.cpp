@@ -245,8 +245,9 @@ std::vector<std::string> checkpointPieces(const fs::path& dir) {
 // output.checkpoints = "per_rank": each rank writes its particles (nothing gathered), rank 0's
 // checkpoint.h5 names the pieces. Written on 3 ranks (every 0.01 s: the superseded pieces go)
 // and continued on 2, written on 2 and continued on 1: each against one rank's uninterrupted
-// run (measured 1.6e-8 / 1.4e-8 of the largest pressure, 9.7e-9 / 1.5e-8 l0). A missing piece
-// stops the restart before any work, naming it.
+// run (measured 1.6e-8 / 1.4e-8 of the largest pressure, 9.7e-9 / 1.5e-8 l0); 3 pieces continued
+// on 2 ranks, which read them one at a time, against a gathered checkpoint continued on 2: the
+// same bits. A missing piece stops the restart before any work, naming it.
 TEST(Decomposition, CheckpointsWrittenAPieceARankContinueOnOtherRanks) {
   const std::string pieces = "--set output.checkpoints=\"per_rank\" "
                              "--set output.checkpoint_interval=0.01";
@@ -267,8 +268,23 @@ TEST(Decomposition, CheckpointsWrittenAPieceARankContinueOnOtherRanks) {
       const std::string step = left[0].substr(0, 23); // checkpoint_stepNNNNNNNN
       EXPECT_EQ(left[r], step + "_rank000" + std::to_string(r) + ".h5");
     }
-    if (first_ranks == 3)
+    if (first_ranks == 3) {
       three_to_two = rest.directory;
+      // Each of the 2 ranks read the 3 pieces one at a time and kept its slab's particles: the
+      // same bits as the continuation of a gathered checkpoint, which every rank reads whole.
+      EXPECT_EQ(logOf(rest).find("(as checkpointed)"), std::string::npos) << logOf(rest);
+      const InterruptedRun g =
+          runInterrupted("ckgathered3", 3, 2, "--set output.checkpoint_interval=0.01");
+      ASSERT_EQ(g.rest.exit_code, 0) << logOf(g.rest);
+      ASSERT_EQ(g.rest.frames.size(), rest.frames.size());
+      const Difference d = compare(readFrameHdf5(g.rest.frames.back().string()),
+                                   readFrameHdf5(rest.frames.back().string()));
+      std::printf("3 pieces continued on 2 ranks against a gathered checkpoint's continuation: "
+                  "pressure %.3g of max, positions %.3g l0\n",
+                  d.pressure, d.position);
+      EXPECT_EQ(d.pressure, 0.0);
+      EXPECT_EQ(d.position, 0.0);
+    }
   }
   // The 3-rank run's directory: checkpoint.h5 names the 2 pieces of its continuation. One goes.
   const std::vector<std::string> left = checkpointPieces(three_to_two);
