@@ -120,7 +120,17 @@ int slabHolding(const std::vector<double>& cuts, double x) {
 void AxisCounts::add(const double* x, int type) {
   for (int d = 0; d < dim; ++d)
     ++at[d][x[d]][type];
-  ++total;
+}
+
+std::array<Vec3, 2> AxisCounts::bounds() const {
+  std::array<Vec3, 2> b{Vec3{0, 0, 0}, Vec3{0, 0, 0}};
+  for (int d = 0; d < dim; ++d) {
+    const auto [lo, hi] = std::minmax_element(
+        at[d].begin(), at[d].end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+    if (lo != at[d].end())
+      b[0][d] = lo->first, b[1][d] = hi->first;
+  }
+  return b;
 }
 
 std::vector<std::pair<double, std::array<long, 3>>> AxisCounts::sorted(int d) const {
@@ -293,31 +303,26 @@ ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
 
 SlabStart startSlab(const Deck& deck, int rank, int ranks, double halo, int axis) {
   const int dim = deck.dim;
-  AxisCounts counts;
-  counts.dim = dim;
-  std::array<Vec3, 2> bounds{Vec3{1e300, 1e300, 1e300}, Vec3{-1e300, -1e300, -1e300}};
-  std::optional<std::pair<int, Vec3>> outside; // the first particle outside the deck's domain
-  const auto names =
-      generateParticles(deck, [&](const double* x, const Vec3&, int type, int shape) {
-        counts.add(x, type);
-        for (int d = 0; d < dim; ++d) {
-          bounds[0][d] = std::min(bounds[0][d], x[d]);
-          bounds[1][d] = std::max(bounds[1][d], x[d]);
-        }
-        if (!outside && outsideDomain(deck, x, ""))
-          outside = {shape, Vec3{x[0], x[1], dim == 3 ? x[2] : 0.0}};
-      });
   SlabStart start;
-  start.domain = sceneDomain(deck, bounds);
-  try {
-    start.layout = chooseSlabs(counts, ranks, start.domain, deck.periodic, halo, axis);
-  } catch (const DeckError&) {
-    if (outside) // what buildParticles would have said first
-      throw DeckError(*outsideDomain(deck, outside->second.data(), names[outside->first]));
-    throw;
+  std::vector<std::string> names;
+  std::optional<std::pair<int, Vec3>> outside; // the first particle outside the deck's domain
+  {                                            // the counts live only while the cuts are chosen
+    AxisCounts counts;
+    counts.dim = dim;
+    names = generateParticles(deck, [&](const double* x, const Vec3&, int type, int shape) {
+      counts.add(x, type);
+      if (!outside && outsideDomain(deck, x, ""))
+        outside = {shape, Vec3{x[0], x[1], dim == 3 ? x[2] : 0.0}};
+    });
+    start.domain = sceneDomain(deck, counts.bounds());
+    try {
+      start.layout = chooseSlabs(counts, ranks, start.domain, deck.periodic, halo, axis);
+    } catch (const DeckError&) {
+      if (outside) // what buildParticles would have said first
+        throw DeckError(*outsideDomain(deck, outside->second.data(), names[outside->first]));
+      throw;
+    }
   }
-  for (auto& coordinates : counts.at) // freed before the slab is kept
-    decltype(AxisCounts::at)::value_type().swap(coordinates);
   // This slab's particles, and those within l0/2 of it that may overlap them.
   const std::vector<double>& cuts = start.layout.cuts;
   const int a = start.layout.axis;

@@ -61,11 +61,12 @@ struct SlabLayout {
 // into slabs needs of it (a lattice has few distinct coordinates an axis).
 struct AxisCounts {
   int dim = 0;
-  long total = 0;
   std::array<std::unordered_map<double, std::array<long, 3>>, 3> at;
   void add(const double* x, int type);
   // Axis d's coordinates in increasing order, with their particles by type.
   std::vector<std::pair<double, std::array<long, 3>>> sorted(int d) const;
+  // The particles' bounding box, {min, max} (for sceneDomain).
+  std::array<Vec3, 2> bounds() const;
 };
 AxisCounts axisCounts(const ParticleSeed& seed);
 

@@ -367,7 +367,8 @@ max = [0.4, 0.3]
     } catch (const DeckError& e) {
       whole_says = e.what();
     }
-    ASSERT_NE(whole_says.find("geometry.fluid[1] overlaps geometry.fluid[0]"), std::string::npos) << whole_says;
+    ASSERT_NE(whole_says.find("geometry.fluid[1] overlaps geometry.fluid[0]"), std::string::npos)
+        << whole_says;
     try {
       startSlab(deck, Runtime::rank(), ranks, deck.largestRadius() * deck.l0, 0);
       ADD_FAILURE() << "rank " << Runtime::rank() << " started from overlapping shapes";
