@@ -538,17 +538,18 @@ void removeCheckpointPieces(const std::string& path, long step, int from_rank, i
 }
 
 namespace {
-Checkpoint readCheckpointFile(const std::string& path);
+Checkpoint readCheckpointFile(const std::string& path, const std::vector<std::string>& only = {});
 } // namespace
 
-Checkpoint readCheckpointPiece(const Checkpoint& c, int rank) {
+Checkpoint readCheckpointPiece(const Checkpoint& c, int rank,
+                               const std::vector<std::string>& only) {
   const int pieces = int(c.scalar("pieces"));
   const long step = long(c.scalar("pieces_step"));
   const std::string piece = checkpointPiecePath(c.path, step, rank);
   if (!fs::exists(piece))
     throw OutputError(c.path + " names " + std::to_string(pieces) + " pieces of step " +
                       std::to_string(step) + ", but " + piece + " is missing");
-  Checkpoint part = readCheckpointFile(piece);
+  Checkpoint part = readCheckpointFile(piece, only);
   if (long(part.scalar("step")) != step)
     throw OutputError(piece + " holds step " + std::to_string(long(part.scalar("step"))) + ", " +
                       c.path + " names step " + std::to_string(step));
@@ -608,7 +609,7 @@ Checkpoint readCheckpoint(const std::string& path, bool join) {
 
 namespace {
 
-Checkpoint readCheckpointFile(const std::string& path) {
+Checkpoint readCheckpointFile(const std::string& path, const std::vector<std::string>& only) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0)
@@ -630,7 +631,8 @@ Checkpoint readCheckpointFile(const std::string& path) {
     for (std::size_t i = 0; i < names.size(); ++i)
       c.scalars[names[i]] = values[i];
     for (const auto& k : split(readText(file, "array_names")))
-      c.arrays[k] = readDataset<double>(file, ("array_" + k).c_str(), H5T_NATIVE_DOUBLE);
+      if (only.empty() || std::find(only.begin(), only.end(), k) != only.end())
+        c.arrays[k] = readDataset<double>(file, ("array_" + k).c_str(), H5T_NATIVE_DOUBLE);
   } catch (const OutputError& e) {
     H5Fclose(file);
     throw OutputError(std::string(e.what()) + " (reading " + path + ")");

@@ -1215,7 +1215,7 @@ std::unique_ptr<Simulation<Dim>> continueFromPieces(const Deck& deck, const Chec
     AxisCounts counts;
     counts.dim = c.dim;
     for (int k = 0; k < int(c.scalar("pieces")); ++k) {
-      const Checkpoint piece = readCheckpointPiece(c, k);
+      const Checkpoint piece = readCheckpointPiece(c, k, {"position", "type"}); // all the cuts need
       const std::vector<double>& x = piece.array("position");
       const std::vector<double>& type = piece.array("type");
       for (std::size_t i = 0; i < type.size(); ++i)

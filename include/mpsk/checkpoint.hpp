@@ -40,8 +40,10 @@ std::string checkpointPiecePath(const std::string& path, long step, int rank);
 // indices ("seed_index"), and "particles" counts them.
 void joinCheckpointPieces(Checkpoint& c,
                           const std::function<bool(const double* x)>& keep = nullptr);
-// Piece `rank` of the checkpoint `c` names: that rank's particle arrays and their seed indices.
-Checkpoint readCheckpointPiece(const Checkpoint& c, int rank);
+// Piece `rank` of the checkpoint `c` names: that rank's particle arrays and their seed indices
+// (only the arrays named in `only`, when it is not empty: a pass that needs the positions).
+Checkpoint readCheckpointPiece(const Checkpoint& c, int rank,
+                               const std::vector<std::string>& only = {});
 // Deletes pieces from_rank .. to_rank - 1 of the checkpoint of `step` beside `path` (superseded
 // once `path` names other pieces).
 void removeCheckpointPieces(const std::string& path, long step, int from_rank, int to_rank);
