@@ -22,24 +22,24 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 add_library(mpsk_core STATIC
-  src/cost_model.cpp
-  src/deck_parser.cpp
-  src/effects.cpp
-  src/surface_curvature.cpp
-  src/geometry.cpp
-  src/lattice.cpp
-  src/neighbours.cpp
-  src/operators.cpp
-  src/output.cpp
-  src/particles.cpp
-  src/ppe.cpp
-  src/preconditioner.cpp
-  src/pressure_solver.cpp
-  src/pressure_source.cpp
-  src/probes.cpp
-  src/runtime.cpp
-  src/simulation.cpp
-  src/wall_guard.cpp)
+  src/core/lattice.cpp
+  src/core/neighbours.cpp
+  src/core/operators.cpp
+  src/core/particles.cpp
+  src/io/deck_parser.cpp
+  src/io/output.cpp
+  src/parallel/runtime.cpp
+  src/scene/geometry.cpp
+  src/boundary/wall_guard.cpp
+  src/probes/probes.cpp
+  src/physics/effects.cpp
+  src/physics/surface_curvature.cpp
+  src/pressure/solvers/preconditioner.cpp
+  src/pressure/solvers/pressure_solver.cpp
+  src/pressure/ppe.cpp
+  src/pressure/pressure_source.cpp
+  src/stepping/simulation.cpp
+  src/app/cost_model.cpp)
 target_include_directories(mpsk_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpsk_core PUBLIC Kokkos::kokkos Kokkos::kokkoskernels)
 target_link_libraries(mpsk_core PRIVATE tomlplusplus::tomlplusplus)
@@ -49,7 +49,8 @@ target_link_libraries(mpsk_core PRIVATE ${HDF5_C_LIBRARIES})
 if(MPSK_ENABLE_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   find_package(HYPRE REQUIRED)
-  target_sources(mpsk_core PRIVATE src/halo.cpp src/hypre_solver.cpp)
+  target_sources(mpsk_core PRIVATE src/parallel/halo.cpp src/scene/slab_start.cpp
+                                   src/pressure/solvers/hypre_solver.cpp)
   # The C API only: OpenMPI's C++ bindings would need libmpi_cxx on every link line.
   target_compile_definitions(mpsk_core PUBLIC MPSK_ENABLE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
   target_link_libraries(mpsk_core PUBLIC MPI::MPI_C HYPRE::HYPRE)
@@ -58,11 +59,11 @@ endif()
 # toml++ does not compile through nvcc: the parser never includes Kokkos, so hand it to the host
 # compiler directly, and tell it the backend for the defaults measured per backend.
 if(Kokkos_ENABLE_CUDA)
-  set_source_files_properties(src/deck_parser.cpp PROPERTIES COMPILE_OPTIONS --host-only
+  set_source_files_properties(src/io/deck_parser.cpp PROPERTIES COMPILE_OPTIONS --host-only
                                                              COMPILE_DEFINITIONS MPSK_GPU_DEFAULTS)
 endif()
 
-add_executable(mpsk src/main.cpp)
+add_executable(mpsk src/app/main.cpp)
 target_link_libraries(mpsk PRIVATE mpsk_core CLI11::CLI11)
 
 if(MPSK_ENABLE_BENCHMARKS)

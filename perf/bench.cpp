@@ -2,12 +2,12 @@
 // and per particle-step, the share of each phase, CG iterations, measured device memory, and the
 // bandwidth of the PPE's SpMV and of a plain copy kernel run in the same process (the roof).
 // Each phase also gets a floor: the bytes it must move (perf/README.md) over the copy bandwidth.
-#include "mpsk/deck_parser.hpp"
-#include "mpsk/errors.hpp"
-#include "mpsk/geometry.hpp"
-#include "mpsk/memory_meter.hpp"
-#include "mpsk/runtime.hpp"
-#include "mpsk/simulation.hpp"
+#include "mpsk/core/errors.hpp"
+#include "mpsk/core/memory_meter.hpp"
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/parallel/runtime.hpp"
+#include "mpsk/scene/geometry.hpp"
+#include "mpsk/stepping/simulation.hpp"
 
 #include <CLI/CLI.hpp>
 #include <KokkosSparse_spmv.hpp>

@@ -117,3 +117,11 @@ add_test(NAME deck.warn.fixed_dt_capillary
                  --set simulation.dt=0.02)
 set_tests_properties(deck.warn.fixed_dt_capillary PROPERTIES LABELS "deck"
                      PASS_REGULAR_EXPRESSION "warning +fixed dt = 0.02 s exceeds the capillary limit")
+
+# The include graph flows one way through the folders (cmake/check_layers.py lists the layers).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME static.layers
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/check_layers.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(static.layers PROPERTIES LABELS "static")
+endif()

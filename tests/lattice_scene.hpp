@@ -1,6 +1,6 @@
 #pragma once
 // Particle sets on a square/cubic lattice for operator and solver tests.
-#include "mpsk/particles.hpp"
+#include "mpsk/core/particles.hpp"
 
 #include <cmath>
 

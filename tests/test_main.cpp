@@ -1,5 +1,5 @@
 // GoogleTest entry point: Kokkos (and MPI in MPI builds) live for the whole test run.
-#include "mpsk/runtime.hpp"
+#include "mpsk/parallel/runtime.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // libFuzzer target for the deck parser and validator: any byte string must either parse into a
 // deck or raise DeckError with a message; anything else (a crash, another exception, a hang, a
 // sanitizer report) is a bug. Seeds: inputs/ and tests/decks/bad/.
-#include "mpsk/deck_parser.hpp"
+#include "mpsk/io/deck_parser.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Runs the mpsk binary on a shipped deck and reads its frames back.
-#include "mpsk/output.hpp"
+#include "mpsk/io/output.hpp"
 
 #include <gtest/gtest.h>
 

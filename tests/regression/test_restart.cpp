@@ -2,7 +2,7 @@
 // (same backend and threads); a run stopped by SIGTERM writes a checkpoint and exits 8, and one
 // killed by SIGKILL at a random moment leaves only complete frames and checkpoints, from which it
 // continues to the end.
-#include "mpsk/checkpoint.hpp"
+#include "mpsk/io/checkpoint.hpp"
 #include "regression/run_mpsk.hpp"
 
 #include <chrono>

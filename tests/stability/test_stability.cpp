@@ -4,7 +4,7 @@
 // tolerance, that the last frame is finite, that the mechanical energy never exceeds the initial
 // one by more than a stated fraction of the energy available to the flow, and the case's own
 // physics check.
-#include "mpsk/particles.hpp"
+#include "mpsk/core/particles.hpp"
 #include "regression/run_mpsk.hpp"
 
 #include <cmath>

@@ -1,8 +1,8 @@
 #pragma once
 // An assembled PPE for solver tests: a settled 2D tank, and the matrix copied to the host.
-#include "mpsk/deck_parser.hpp"
-#include "mpsk/geometry.hpp"
-#include "mpsk/simulation.hpp"
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/scene/geometry.hpp"
+#include "mpsk/stepping/simulation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // `mpsk check`'s cost estimate: step counts for fixed and adaptive time steps, particle-steps,
 // CG iterations growing as N_fluid^(1/d) and falling with a stronger preconditioner, wall time
 // only where measured figures exist (no timing is asserted).
-#include "mpsk/cost_model.hpp"
-#include "mpsk/deck_parser.hpp"
+#include "mpsk/app/cost_model.hpp"
+#include "mpsk/io/deck_parser.hpp"
 
 #include <gtest/gtest.h>
 

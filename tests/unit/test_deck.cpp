@@ -1,6 +1,6 @@
 // Deck validation: every error names the key, the value and what was expected.
-#include "mpsk/deck_parser.hpp"
-#include "mpsk/geometry.hpp"
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/scene/geometry.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,9 @@
 // Slab layouts of the domain decomposition (MPI builds), on seeds with known answers.
-#include "mpsk/deck_parser.hpp"
-#include "mpsk/halo.hpp"
-#include "mpsk/runtime.hpp"
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/parallel/halo.hpp"
+#include "mpsk/parallel/runtime.hpp"
+#include "mpsk/scene/geometry.hpp"
+#include "mpsk/scene/slab_start.hpp"
 
 #include <gtest/gtest.h>
 #include <mpi.h>

@@ -1,8 +1,8 @@
 // A scene pays only for what it enables: with Kokkos Tools callbacks installed, a minimal deck
 // launches and allocates nothing labelled for an effect it does not enable; a full deck does.
-#include "mpsk/deck_parser.hpp"
-#include "mpsk/geometry.hpp"
-#include "mpsk/simulation.hpp"
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/scene/geometry.hpp"
+#include "mpsk/stepping/simulation.hpp"
 
 #include <Kokkos_Core.hpp>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // HYPRE's PCG + BoomerAMG on the assembled PPE (MPI builds): the true residual meets the
 // tolerance, the pressure equals CG's within it, and the iteration count stays nearly flat as
 // the lattice refines while Jacobi-preconditioned CG's grows with the side of the tank.
-#include "mpsk/hypre_solver.hpp"
+#include "mpsk/pressure/solvers/hypre_solver.hpp"
 #include "ppe_fixture.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // n0 and lambda on the square/cubic lattice against the table of MPS_SPEC.md section 2.
-#include "mpsk/lattice.hpp"
+#include "mpsk/core/lattice.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // Device memory: `mpsk check`'s estimate holds against what a run really allocates (counted by
 // Kokkos Tools callbacks) within a stated margin, and the study scene fits a 12 GB TITAN X.
-#include "mpsk/deck_parser.hpp"
-#include "mpsk/geometry.hpp"
-#include "mpsk/memory_meter.hpp"
-#include "mpsk/runtime.hpp"
-#include "mpsk/simulation.hpp"
+#include "mpsk/core/memory_meter.hpp"
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/parallel/runtime.hpp"
+#include "mpsk/scene/geometry.hpp"
+#include "mpsk/stepping/simulation.hpp"
 #ifdef MPSK_ENABLE_MPI
-#include "mpsk/halo.hpp"
+#include "mpsk/parallel/halo.hpp"
 #endif
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // Drop-impact models against analytic values: surface energy of a lattice block, the drag of a
 // moving lattice sphere, and the Kondo source's limits.
 #include "lattice_scene.hpp"
-#include "mpsk/effects.hpp"
-#include "mpsk/operators.hpp"
-#include "mpsk/pressure_source.hpp"
+#include "mpsk/core/operators.hpp"
+#include "mpsk/physics/effects.hpp"
+#include "mpsk/pressure/pressure_source.hpp"
 
 #include <gtest/gtest.h>
 

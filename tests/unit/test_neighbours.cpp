@@ -1,6 +1,6 @@
 // Cell-binned CRS neighbour lists equal an O(N^2) search on random particles, 2D and 3D, also
 // through periodic faces (nearest images).
-#include "mpsk/neighbours.hpp"
+#include "mpsk/core/neighbours.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // the gradient and divergence of a linear field are exact in the bulk (to round-off, tolerance
 // 1e-9 relative).
 #include "lattice_scene.hpp"
-#include "mpsk/neighbours.hpp"
-#include "mpsk/operators.hpp"
+#include "mpsk/core/neighbours.hpp"
+#include "mpsk/core/operators.hpp"
 
 #include <gtest/gtest.h>
 

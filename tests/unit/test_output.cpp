@@ -1,5 +1,5 @@
 // Output contract: HDF5 datasets and attributes, atomic writes, an XDMF series that names frames.
-#include "mpsk/output.hpp"
+#include "mpsk/io/output.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Crater probe on a synthetic particle set with a known crater depth.
 #include "lattice_scene.hpp"
-#include "mpsk/operators.hpp"
-#include "mpsk/probes.hpp"
+#include "mpsk/core/operators.hpp"
+#include "mpsk/probes/probes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,12 +2,12 @@
 // matrix is symmetric with a positive diagonal, and clusters without a Dirichlet particle are
 // detected and solved.
 #include "lattice_scene.hpp"
-#include "mpsk/deck_parser.hpp"
-#include "mpsk/errors.hpp"
-#include "mpsk/geometry.hpp"
-#include "mpsk/halo.hpp"
-#include "mpsk/operators.hpp"
-#include "mpsk/simulation.hpp"
+#include "mpsk/core/errors.hpp"
+#include "mpsk/core/operators.hpp"
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/parallel/halo.hpp"
+#include "mpsk/scene/geometry.hpp"
+#include "mpsk/stepping/simulation.hpp"
 #include "ppe_fixture.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // The curvature surface-tension model on particle sets with a known surface: a disc and a
 // sphere of concentric shells (a relaxed drop), and a flat lattice face.
 #include "lattice_scene.hpp"
-#include "mpsk/operators.hpp"
-#include "mpsk/surface_curvature.hpp"
+#include "mpsk/core/operators.hpp"
+#include "mpsk/physics/surface_curvature.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Surface-tension coefficient C from the lattice sum (MPS_SPEC.md section 5) and the surface
 // energy of a flat lattice surface.
-#include "mpsk/lattice.hpp"
+#include "mpsk/core/lattice.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,81 @@
+#pragma once
+// Particle state as a structure of arrays in device Views.
+#include "mpsk/core/types.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mpsk {
+
+// Host-side description of the initial particles, produced by geometry.
+struct ParticleSeed {
+  int dim = 0;
+  std::vector<double> position; // N*dim, row-major
+  std::vector<double> velocity; // N*dim
+  std::vector<int> type;
+  std::size_t count() const { return type.size(); }
+};
+
+// Particle counts by type, of a seed or of what a rank holds.
+struct SceneCounts {
+  long fluid = 0, wall = 0, dummy = 0;
+  long total() const { return fluid + wall + dummy; }
+};
+SceneCounts countParticles(const ParticleSeed& seed);
+
+// A copy of a per-particle array with entry k taken from perm(k) (same label).
+// Host copies of the first n entries as doubles (checkpoints), and back.
+std::vector<double> hostCopy(const Scalars& v, int n);
+std::vector<double> hostCopy(const Indices& v, int n);
+template <int Dim> std::vector<double> hostCopy(const Vectors<Dim>& v, int n);
+void deviceCopy(const std::vector<double>& h, const Scalars& v);
+void deviceCopy(const std::vector<double>& h, const Indices& v);
+template <int Dim> void deviceCopy(const std::vector<double>& h, const Vectors<Dim>& v);
+
+Scalars permuted(const Scalars& src, const Indices& perm);
+Indices permuted(const Indices& src, const Indices& perm);
+template <int Dim> Vectors<Dim> permuted(const Vectors<Dim>& src, const Indices& perm);
+
+// Reallocates v to n entries when it holds fewer, keeping its first `keep` (unallocated views
+// stay so: an effect that is off owns nothing).
+template <class V> void growKeeping(V& v, int n, int keep) {
+  if (!v.data() || static_cast<int>(v.extent(0)) >= n)
+    return;
+  V bigger(Kokkos::view_alloc(Kokkos::WithoutInitializing, v.label()), n);
+  const auto live = Kokkos::make_pair(0, keep);
+  if constexpr (V::rank == 1)
+    Kokkos::deep_copy(Kokkos::subview(bigger, live), Kokkos::subview(v, live));
+  else
+    Kokkos::deep_copy(Kokkos::subview(bigger, live, Kokkos::ALL),
+                      Kokkos::subview(v, live, Kokkos::ALL));
+  v = bigger;
+}
+
+template <int Dim> struct Particles {
+  int count = 0; // live entries: the owned particles, then the ghosts of other ranks
+  int owned = 0; // equals count on one rank; reductions sum and compare owned particles only
+  Vectors<Dim> position;
+  Vectors<Dim> velocity;
+  Scalars pressure;
+  Scalars number_density; // of the latest evaluation (n* within a step)
+  Indices type;
+  // 1 where the particle is on the free surface (Dirichlet P = 0), else 0.
+  Indices free_surface;
+  // Index in the initial seed, carried across ranks (allocated only by a domain decomposition).
+  Indices id;
+  // Lengths of the periodic axes, for the nearest-image separations of every pair kernel.
+  Periodic<Dim> periodic;
+
+  Particles() = default;
+  explicit Particles(int n);
+  static Particles fromSeed(const ParticleSeed& seed);
+
+  // Reorders every per-particle array so that new index k holds old index perm(k).
+  void permute(const Indices& perm);
+  // Grows every per-particle array to hold n entries, keeping the first `count`.
+  void reserve(int n);
+  int capacity() const { return static_cast<int>(type.extent(0)); }
+  int countOfType(ParticleType t) const;
+};
+
+} // namespace mpsk

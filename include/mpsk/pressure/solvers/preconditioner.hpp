@@ -1,0 +1,51 @@
+#pragma once
+// Preconditioners for CG on the PPE: z = M^-1 r with M symmetric positive definite.
+//   jacobi      z = D^-1 r
+//   polynomial  `degree` Jacobi-Richardson sweeps from z = D^-1 r: a polynomial of degree
+//               `degree` in D^-1 A, positive definite for even degrees since the spectrum of
+//               D^-1 A lies in (0, 2] for the diagonally dominant PPE
+//   sgs         one symmetric (forward, then backward) multicolour Gauss-Seidel sweep from
+//               z = 0 (Kokkos Kernels); the colouring is redone for every new matrix graph;
+//               on several ranks each rank sweeps the block of its owned rows and columns
+//   none        z = r
+#include "mpsk/core/types.hpp"
+
+#include <KokkosSparse_CrsMatrix.hpp>
+
+#include <memory>
+#include <string>
+
+namespace mpsk {
+
+class GhostExchange;
+
+using CrsMatrix = KokkosSparse::CrsMatrix<double, int, DeviceType, void, int>;
+
+class Preconditioner {
+public:
+  virtual ~Preconditioner() = default;
+  virtual std::string name() const = 0;
+  // Set-up for a freshly assembled matrix.
+  virtual void compute(const CrsMatrix& a) = 0;
+  // z = M^-1 r on the first a.numRows() entries.
+  virtual void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) = 0;
+  // Matrix-vector products one application costs (for the performance model).
+  virtual int spmvPerApply() const { return 0; }
+  // On several ranks: ghost entries to refresh before each product with A.
+  void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
+
+protected:
+  const GhostExchange* _halo = nullptr;
+};
+
+struct PreconditionerSettings {
+  std::string kind = "jacobi"; // jacobi, polynomial, sgs, none
+  int degree = 2;              // polynomial degree (even)
+};
+
+std::unique_ptr<Preconditioner> makePreconditioner(const PreconditionerSettings& s);
+
+// Inverse of the diagonal of a CRS matrix whose rows hold their diagonal entry (public for CUDA).
+void inverseDiagonal(const CrsMatrix& a, Scalars inv_diag);
+
+} // namespace mpsk

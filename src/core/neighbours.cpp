@@ -1,0 +1,290 @@
+#include "mpsk/core/neighbours.hpp"
+
+#include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mpsk {
+
+template <int Dim>
+NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
+                                      const Periodic<Dim>& periodic)
+    : _domain(domain), _cutoff(cutoff), _periodic(periodic), _binning(periodic) {
+  long total = 1;
+  for (int d = 0; d < Dim; ++d) {
+    const double extent = domain.hi[d] - domain.lo[d];
+    if (!(extent > 0.0))
+      throw std::invalid_argument("neighbour search: empty domain");
+    if (periodic.length[d] > 0.0) {
+      // Whole cells no smaller than the cutoff: the 3-cell stencil then sees every image.
+      _cells_per_axis[d] = static_cast<int>(std::floor(extent / cutoff));
+      if (_cells_per_axis[d] < 3)
+        throw std::invalid_argument("neighbour search: a periodic axis must be at least 3 "
+                                    "neighbour radii long");
+      _inv_cell[d] = _cells_per_axis[d] / extent;
+    } else {
+      _cells_per_axis[d] = std::max(1, static_cast<int>(std::ceil(extent / cutoff)));
+      _inv_cell[d] = 1.0 / cutoff;
+    }
+    total *= _cells_per_axis[d];
+    _first_cell[d] = 0;
+  }
+  if (total > (1L << 30))
+    throw std::invalid_argument("neighbour search: domain has too many cells");
+  _total_cells = static_cast<int>(total);
+  _cell_start = Indices("mpsk::Neighbours::cell_start", _total_cells + 1);
+  _cell_fill = Indices("mpsk::Neighbours::cell_fill", _total_cells);
+  _list.offsets = Indices("mpsk::Neighbours::offsets", 1);
+}
+
+template <int Dim> void NeighbourSearch<Dim>::binOnly(int axis, double lo, double hi) {
+  const bool periodic = _periodic.length[axis] > 0.0;
+  const bool all = lo <= _domain.lo[axis] && hi >= _domain.hi[axis];
+  if (periodic && !all && !(lo > _domain.lo[axis] && hi < _domain.hi[axis]))
+    throw std::invalid_argument("neighbour search: a periodic axis is binned whole or narrowed "
+                                "clear of its faces");
+  // Whole cells of the domain's grid, so that a particle falls in the cell it would there.
+  const double extent = _domain.hi[axis] - _domain.lo[axis];
+  const int whole = periodic ? static_cast<int>(std::lround(extent * _inv_cell[axis]))
+                             : std::max(1, static_cast<int>(std::ceil(extent / _cutoff)));
+  // Narrowed, nothing in the stretch is a periodic image of anything else: no wrapping.
+  _binning.length[axis] = all ? _periodic.length[axis] : 0.0;
+  const double from = (std::max(lo, _domain.lo[axis]) - _domain.lo[axis]) * _inv_cell[axis];
+  const double to = (std::min(hi, _domain.hi[axis]) - _domain.lo[axis]) * _inv_cell[axis];
+  _first_cell[axis] = std::clamp(static_cast<int>(std::floor(from)), 0, whole - 1);
+  const int last = std::clamp(static_cast<int>(std::ceil(to)), _first_cell[axis] + 1, whole);
+  _cells_per_axis[axis] = last - _first_cell[axis];
+  long total = 1;
+  for (int d = 0; d < Dim; ++d)
+    total *= _cells_per_axis[d];
+  _total_cells = static_cast<int>(total);
+  if (static_cast<int>(_cell_fill.extent(0)) < _total_cells) {
+    _cell_start = Indices("mpsk::Neighbours::cell_start", _total_cells + 1);
+    _cell_fill = Indices("mpsk::Neighbours::cell_fill", _total_cells);
+  }
+}
+
+namespace detail {
+
+template <int Dim> struct CellGrid {
+  Vec<Dim> lo;
+  Kokkos::Array<double, Dim> inv_cell;
+  Kokkos::Array<int, Dim> n;
+  Kokkos::Array<int, Dim> first; // the domain's cell that is this grid's first
+  Periodic<Dim> periodic;
+
+  // The domain grid's cell less `first`, clamped: beyond a narrowed grid's faces only its
+  // outermost cells (binOnly).
+  KOKKOS_INLINE_FUNCTION int coord(double x, int d) const {
+    const int c = static_cast<int>(math::floor((x - lo[d]) * inv_cell[d])) - first[d];
+    return c < 0 ? 0 : (c >= n[d] ? n[d] - 1 : c);
+  }
+  KOKKOS_INLINE_FUNCTION int linear(const int* c) const {
+    int idx = 0;
+    for (int d = Dim - 1; d >= 0; --d)
+      idx = idx * n[d] + c[d];
+    return idx;
+  }
+  // Calls f(j) for every particle j in the 3^Dim cells around cell coordinates c.
+  template <class F>
+  KOKKOS_INLINE_FUNCTION void forEachNearby(const int* c, const Indices& start,
+                                            const Indices& members, F&& f) const {
+    constexpr int stencil = Dim == 2 ? 9 : 27;
+    for (int s = 0; s < stencil; ++s) {
+      int nb[Dim];
+      int rest = s;
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) {
+        nb[d] = c[d] + rest % 3 - 1;
+        rest /= 3;
+        if (periodic.length[d] > 0.0)
+          nb[d] = (nb[d] + n[d]) % n[d];
+        inside = inside && nb[d] >= 0 && nb[d] < n[d];
+      }
+      if (!inside)
+        continue;
+      const int cell = linear(nb);
+      for (int k = start(cell); k < start(cell + 1); ++k)
+        f(members(k));
+    }
+  }
+};
+
+} // namespace detail
+
+template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n) {
+  using Policy = Kokkos::RangePolicy<ExecSpace>;
+  detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _first_cell, _binning};
+  const Box<Dim> dom = _domain;
+
+  if (static_cast<int>(_cell_of.extent(0)) < n) {
+    _cell_of =
+        Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::cell_of"), n);
+    _cell_particles = Indices(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::cell_particles"), n);
+    _list.offsets = Indices("mpsk::Neighbours::offsets", n + 1);
+  }
+  auto cell_of = _cell_of;
+  auto cell_start = _cell_start;
+  auto cell_fill = _cell_fill;
+  auto members = _cell_particles;
+  const int ncells = _total_cells;
+
+  // Cell of every particle; the first particle outside the domain wins (never clamped).
+  int outside = n;
+  Kokkos::parallel_reduce(
+      "mpsk::Neighbours::cellIndex", Policy(0, n),
+      KOKKOS_LAMBDA(int i, int& first) {
+        int c[Dim];
+        bool ok = true;
+        for (int d = 0; d < Dim; ++d) {
+          const double xi = x(i, d);
+          ok = ok && xi >= dom.lo[d] && xi < dom.hi[d]; // also false for NaN
+          c[d] = ok ? grid.coord(xi, d) : 0;
+          if (c[d] >= grid.n[d])
+            c[d] = grid.n[d] - 1; // x just below hi after rounding
+        }
+        cell_of(i) = grid.linear(c);
+        if (!ok && i < first)
+          first = i;
+      },
+      Kokkos::Min<int>(outside));
+  if (outside < n)
+    return outside;
+
+  // Counting sort: count per cell, exclusive scan to offsets, fill.
+  Kokkos::deep_copy(cell_fill, 0);
+  Kokkos::parallel_for(
+      "mpsk::Neighbours::countPerCell", Policy(0, n),
+      KOKKOS_LAMBDA(int i) { Kokkos::atomic_increment(&cell_fill(cell_of(i))); });
+  Kokkos::parallel_scan(
+      "mpsk::Neighbours::cellOffsets", Policy(0, ncells + 1),
+      KOKKOS_LAMBDA(int c, int& sum, bool final) {
+        const int count = c < ncells ? cell_fill(c) : 0;
+        if (final)
+          cell_start(c) = sum;
+        sum += count;
+      });
+  Kokkos::deep_copy(cell_fill, 0);
+  Kokkos::parallel_for(
+      "mpsk::Neighbours::fillCells", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        const int c = cell_of(i);
+        members(cell_start(c) + Kokkos::atomic_fetch_add(&cell_fill(c), 1)) = i;
+      });
+  // Atomics leave each cell in arbitrary order: sort it so results do not depend on threads.
+  Kokkos::parallel_for(
+      "mpsk::Neighbours::sortCells", Policy(0, ncells), KOKKOS_LAMBDA(int c) {
+        for (int a = cell_start(c) + 1; a < cell_start(c + 1); ++a) {
+          const int v = members(a);
+          int b = a - 1;
+          while (b >= cell_start(c) && members(b) > v) {
+            members(b + 1) = members(b);
+            --b;
+          }
+          members(b + 1) = v;
+        }
+      });
+
+  // Neighbour lists: count, scan, fill.
+  const double cut2 = _cutoff * _cutoff;
+  auto offsets = _list.offsets;
+  auto cellCoords = KOKKOS_LAMBDA(int i, int* c) {
+    for (int d = 0; d < Dim; ++d)
+      c[d] = math::min(grid.coord(x(i, d), d), grid.n[d] - 1);
+  };
+  // One pass into fixed-capacity rows; a particle with more neighbours than the capacity only
+  // counts them, and the build then falls back to counting first and filling second.
+  int max_count = _capacity + 1;
+  if (_capacity > 0) {
+    const long slots = long(n) * _capacity;
+    if (long(_scratch.extent(0)) < slots)
+      _scratch =
+          Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::scratch"),
+                  slots + slots / 8);
+    auto scratch = _scratch;
+    const int cap = _capacity;
+    max_count = 0;
+    Kokkos::parallel_reduce(
+        "mpsk::Neighbours::gatherPairs", Policy(0, n),
+        KOKKOS_LAMBDA(int i, int& most) {
+          int c[Dim];
+          cellCoords(i, c);
+          const long base = long(i) * cap;
+          int count = 0;
+          grid.forEachNearby(c, cell_start, members, [&](int j) {
+            if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2) {
+              if (count < cap)
+                scratch(base + count) = j;
+              ++count;
+            }
+          });
+          offsets(i) = count;
+          most = math::max(most, count);
+        },
+        Kokkos::Max<int>(max_count));
+  } else {
+    Kokkos::parallel_reduce(
+        "mpsk::Neighbours::countPairs", Policy(0, n),
+        KOKKOS_LAMBDA(int i, int& most) {
+          int c[Dim];
+          cellCoords(i, c);
+          int count = 0;
+          grid.forEachNearby(c, cell_start, members, [&](int j) {
+            if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2)
+              ++count;
+          });
+          offsets(i) = count;
+          most = math::max(most, count);
+        },
+        Kokkos::Max<int>(max_count));
+  }
+  const bool gathered = _capacity > 0 && max_count <= _capacity;
+  // Room for a quarter more neighbours than the most seen: compression between builds.
+  if (!gathered)
+    _capacity = max_count + max_count / 4 + 4;
+  int pairs = 0;
+  Kokkos::parallel_scan(
+      "mpsk::Neighbours::pairOffsets", Policy(0, n + 1),
+      KOKKOS_LAMBDA(int i, int& sum, bool final) {
+        const int count = i < n ? offsets(i) : 0;
+        if (final)
+          offsets(i) = sum;
+        sum += count;
+      },
+      pairs);
+  if (static_cast<int>(_list.indices.extent(0)) < pairs)
+    _list.indices =
+        Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::indices"),
+                pairs + pairs / 8);
+  auto indices = _list.indices;
+  if (gathered) {
+    auto scratch = _scratch;
+    const int cap = _capacity;
+    Kokkos::parallel_for(
+        "mpsk::Neighbours::compactPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
+          const long base = long(i) * cap;
+          for (int k = offsets(i); k < offsets(i + 1); ++k)
+            indices(k) = scratch(base + k - offsets(i));
+        });
+  } else {
+    Kokkos::parallel_for(
+        "mpsk::Neighbours::fillPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
+          int c[Dim];
+          cellCoords(i, c);
+          int k = offsets(i);
+          grid.forEachNearby(c, cell_start, members, [&](int j) {
+            if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2)
+              indices(k++) = j;
+          });
+        });
+  }
+  _list.particles = n;
+  _list.pairs = pairs;
+  return -1;
+}
+
+template class NeighbourSearch<2>;
+template class NeighbourSearch<3>;
+
+} // namespace mpsk

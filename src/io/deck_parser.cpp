@@ -1,0 +1,746 @@
+// Deck parsing with toml++; compiled host-only (toml++ does not go through nvcc).
+#include "mpsk/io/deck_parser.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+
+namespace mpsk {
+
+namespace {
+
+constexpr std::size_t max_deck_bytes = 1 << 20;
+
+std::string where(const std::string& source, const toml::node* node) {
+  std::ostringstream s;
+  s << source;
+  if (node && node->source().begin.line > 0)
+    s << ':' << node->source().begin.line << ':' << node->source().begin.column;
+  return s.str();
+}
+
+// The deck's lines, so that errors quote a value exactly as the user wrote it.
+struct DeckText {
+  std::vector<std::string> lines;
+  explicit DeckText(const std::string& text) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      lines.push_back(line);
+  }
+};
+
+std::string formatValue(const toml::node& node) {
+  std::ostringstream s;
+  s.precision(12);
+  if (const auto* a = node.as_array()) {
+    s << "[";
+    for (std::size_t i = 0; i < a->size(); ++i)
+      s << (i ? ", " : "") << formatValue(*a->get(i));
+    s << "]";
+  } else if (node.is_table()) {
+    s << "{...}";
+  } else if (auto str = node.value_exact<std::string>()) {
+    s << '"' << *str << '"';
+  } else if (auto b = node.value_exact<bool>()) {
+    s << (*b ? "true" : "false");
+  } else if (auto i = node.value_exact<int64_t>()) {
+    s << *i;
+  } else if (auto d = node.value_exact<double>()) {
+    s << *d;
+  } else {
+    s << "(" << node.type() << ")";
+  }
+  return s.str();
+}
+
+std::string show(const toml::node& node, const DeckText* text) {
+  std::string out;
+  const auto& src = node.source();
+  if (text && src.begin.line > 0 && src.begin.line == src.end.line &&
+      src.begin.line <= text->lines.size()) {
+    const std::string& line = text->lines[src.begin.line - 1];
+    if (src.end.column > src.begin.column && src.end.column - 1 <= line.size())
+      out = line.substr(src.begin.column - 1, src.end.column - src.begin.column);
+  }
+  if (out.empty())
+    out = formatValue(node); // set on the command line, or spanning lines
+  if (out.size() > 60)
+    out = out.substr(0, 57) + "...";
+  return out;
+}
+
+// One table of the deck: typed reads with checks, and a final check for unknown keys.
+class Section {
+public:
+  Section(const toml::table* table, std::string path, const std::string& source,
+          const DeckText* text)
+      : _table(table), _path(std::move(path)), _source(source), _text(text) {}
+
+  bool present() const { return _table != nullptr; }
+  const DeckText* text() const { return _text; }
+  const std::string& path() const { return _path; }
+  std::string key(const std::string& k) const { return _path.empty() ? k : _path + "." + k; }
+
+  const toml::node* node(const std::string& k) {
+    _known.insert(k);
+    return _table ? _table->get(k) : nullptr;
+  }
+
+  [[noreturn]] void fail(const std::string& k, const toml::node* n,
+                         const std::string& expected) const {
+    std::ostringstream s;
+    s << where(_source, n) << ": " << key(k);
+    if (n)
+      s << " = " << show(*n, _text);
+    s << ": expected " << expected;
+    throw DeckError(s.str());
+  }
+
+  [[noreturn]] void missing(const std::string& k, const std::string& expected) const {
+    throw DeckError(_source + ": missing key " + key(k) + ": expected " + expected);
+  }
+
+  std::optional<double> number(const std::string& k, const std::string& expected) {
+    const toml::node* n = node(k);
+    if (!n)
+      return std::nullopt;
+    if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer()))
+      if (std::isfinite(*v))
+        return *v;
+    fail(k, n, expected);
+  }
+
+  // A number in [lo, hi] (strictly above lo when lo_open); `what` describes it for the user.
+  double real(const std::string& k, std::optional<double> def, double lo, double hi, bool lo_open,
+              const std::string& what) {
+    const std::string expected = what;
+    auto v = number(k, "a number: " + expected);
+    if (!v) {
+      if (!def)
+        missing(k, what);
+      return *def;
+    }
+    if ((lo_open ? !(*v > lo) : !(*v >= lo)) || *v > hi)
+      fail(k, node(k), expected);
+    return *v;
+  }
+
+  std::optional<double> optionalReal(const std::string& k, double lo, double hi, bool lo_open,
+                                     const std::string& what) {
+    if (!node(k))
+      return std::nullopt;
+    return real(k, std::nullopt, lo, hi, lo_open, what);
+  }
+
+  int integer(const std::string& k, int def, int lo, int hi, const std::string& what) {
+    const toml::node* n = node(k);
+    if (!n)
+      return def;
+    if (!n->is_integer())
+      fail(k, n, "an integer: " + what);
+    const auto v = n->value<int64_t>().value();
+    if (v < lo || v > hi)
+      fail(k, n, what);
+    return static_cast<int>(v);
+  }
+
+  bool boolean(const std::string& k, bool def) {
+    const toml::node* n = node(k);
+    if (!n)
+      return def;
+    if (!n->is_boolean())
+      fail(k, n, "true or false");
+    return n->value<bool>().value();
+  }
+
+  std::string text(const std::string& k, const std::string& def, const std::string& what) {
+    const toml::node* n = node(k);
+    if (!n)
+      return def;
+    if (!n->is_string())
+      fail(k, n, "a string: " + what);
+    return n->value<std::string>().value();
+  }
+
+  std::string choice(const std::string& k, const std::string& def,
+                     std::initializer_list<const char*> options) {
+    std::string expected = "one of";
+    for (auto o : options)
+      expected += std::string(" \"") + o + "\"";
+    const std::string v = text(k, def, expected);
+    for (auto o : options)
+      if (v == o)
+        return v;
+    fail(k, node(k), expected);
+  }
+
+  // An array of `dim` numbers.
+  std::optional<Vec3> vector(const std::string& k, int dim, const std::string& what) {
+    const toml::node* n = node(k);
+    if (!n)
+      return std::nullopt;
+    const std::string expected = "an array of " + std::to_string(dim) + " numbers (" + what + ")";
+    const toml::array* a = n->as_array();
+    if (!a || static_cast<int>(a->size()) != dim)
+      fail(k, n, expected);
+    Vec3 v{0.0, 0.0, 0.0};
+    for (int d = 0; d < dim; ++d) {
+      auto x = (*a)[d].value<double>();
+      if (!x || !((*a)[d].is_integer() || (*a)[d].is_floating_point()) || !std::isfinite(*x))
+        fail(k, n, expected);
+      v[d] = *x;
+    }
+    return v;
+  }
+
+  Vec3 requiredVector(const std::string& k, int dim, const std::string& what) {
+    auto v = vector(k, dim, what);
+    if (!v)
+      missing(k, "an array of " + std::to_string(dim) + " numbers (" + what + ")");
+    return *v;
+  }
+
+  Section sub(const std::string& k) {
+    const toml::node* n = node(k);
+    if (n && !n->is_table())
+      fail(k, n, "a table");
+    return Section(n ? n->as_table() : nullptr, key(k), _source, _text);
+  }
+
+  // Every key not read is a mistake (typo, wrong section): name it.
+  void finish() const {
+    if (!_table)
+      return;
+    for (auto&& [k, v] : *_table) {
+      const std::string name(k.str());
+      if (!_known.count(name)) {
+        std::string known;
+        for (auto& s : _known)
+          known += (known.empty() ? "" : ", ") + s;
+        throw DeckError(where(_source, &v) + ": unknown key " + key(name) +
+                        (known.empty() ? "" : " (known keys here: " + known + ")"));
+      }
+    }
+  }
+
+private:
+  const toml::table* _table;
+  std::string _path;
+  const std::string& _source;
+  const DeckText* _text;
+  std::set<std::string> _known;
+};
+
+void applyOverride(toml::table& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw DeckError("--set " + assignment + ": expected key=value, e.g. simulation.l0=0.005");
+  const std::string path = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}}; // bare words are strings: --set output.directory=out
+  }
+  toml::node* cursor = &root;
+  std::string seen;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    const std::string part =
+        path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty())
+      throw DeckError("--set " + assignment + ": empty component in key '" + path + "'");
+    const bool last = dot == std::string::npos;
+    seen += (seen.empty() ? "" : ".") + part;
+    if (auto* table = cursor->as_table()) {
+      if (last) {
+        table->insert_or_assign(part, *parsed.get("v"));
+        return;
+      }
+      if (!table->get(part))
+        table->insert(part, toml::table{});
+      cursor = table->get(part);
+    } else if (auto* array = cursor->as_array()) {
+      char* end = nullptr;
+      const long index = std::strtol(part.c_str(), &end, 10);
+      if (*end != '\0' || index < 0 || index >= static_cast<long>(array->size()))
+        throw DeckError("--set " + assignment + ": '" + seen + "' is not an index of an array of " +
+                        std::to_string(array->size()));
+      if (last) {
+        array->replace(array->begin() + index, *parsed.get("v"));
+        return;
+      }
+      cursor = array->get(index);
+    } else {
+      throw DeckError("--set " + assignment + ": '" + seen + "' is not a table");
+    }
+    start = dot + 1;
+  }
+}
+
+void readSimulation(Section s, Deck& d) {
+  if (!s.present())
+    throw DeckError(d.source + ": missing section [simulation]: expected dim, l0, dt, end_time");
+  d.dim = s.integer("dim", 0, 2, 3, "2 or 3");
+  if (d.dim == 0)
+    s.missing("dim", "2 or 3");
+  d.l0 = s.real("l0", std::nullopt, 0.0, 1e3, true, "the initial particle spacing in metres, > 0");
+  d.end_time = s.real("end_time", std::nullopt, 0.0, 1e9, true, "the end time in seconds, > 0");
+  d.dt = s.real("dt", std::nullopt, 0.0, 1e6, true,
+                "the time step in seconds, > 0 (the largest step when courant is set)");
+  d.courant = s.optionalReal("courant", 0.0, 1.0, true, "a Courant number in (0, 1]");
+  d.diffusion_number =
+      s.real("diffusion_number", 0.2, 0.0, 0.5, true, "a viscous diffusion number in (0, 0.5]");
+  d.remove_escaped = s.choice("leave_domain", "stop", {"stop", "remove"}) == "remove";
+  d.max_speed = s.real("max_speed", 0.0, 0.0, 1e8, false,
+                       "a speed limit in m/s above which the run stops, >= 0 (0: derived)");
+  d.reorder_interval =
+      s.integer("reorder_interval", 100, 0, 1 << 30, "steps between locality sorts, >= 0");
+  auto lo = s.vector("domain_min", d.dim, "lower corner of the domain in metres");
+  auto hi = s.vector("domain_max", d.dim, "upper corner of the domain in metres");
+  if (lo.has_value() != hi.has_value())
+    s.missing(lo ? "domain_max" : "domain_min", "both domain_min and domain_max, or neither");
+  if (lo) {
+    for (int k = 0; k < d.dim; ++k)
+      if (!((*hi)[k] > (*lo)[k]))
+        s.fail("domain_max", s.node("domain_max"), "each component above domain_min's");
+    d.domain = std::array<Vec3, 2>{*lo, *hi};
+  }
+  if (const toml::node* n = s.node("periodic")) {
+    const std::string expected =
+        "an array of " + std::to_string(d.dim) + " booleans (which axes wrap around the domain)";
+    const toml::array* a = n->as_array();
+    if (!a || static_cast<int>(a->size()) != d.dim)
+      s.fail("periodic", n, expected);
+    for (int k = 0; k < d.dim; ++k) {
+      if (!(*a)[k].is_boolean())
+        s.fail("periodic", n, expected);
+      d.periodic[k] = (*a)[k].value<bool>().value();
+    }
+    if (!d.domain && (d.periodic[0] || d.periodic[1] || d.periodic[2]))
+      s.missing("domain_min",
+                "domain_min and domain_max: a periodic axis wraps at the domain's faces");
+  }
+  if (d.dt > d.end_time)
+    s.fail("dt", s.node("dt"), "a time step not above simulation.end_time");
+  s.finish();
+}
+
+void readFluid(Section s, Deck& d) {
+  d.density = s.real("density", 1000.0, 0.0, 1e6, true, "the density in kg/m^3, > 0");
+  d.viscosity = s.real("viscosity", 0.0, 0.0, 1e6, false, "the dynamic viscosity in Pa s, >= 0");
+  s.finish();
+}
+
+void readEffects(Section s, Deck& d) {
+  d.gravity = s.vector("gravity", d.dim, "the gravitational acceleration in m/s^2");
+  if (const toml::node* n = s.node("viscosity"); n && n->is_table()) {
+    Section v = s.sub("viscosity");
+    d.viscosity_enabled = true;
+    d.viscous_wall = v.choice("wall", "fixed", {"fixed", "mirror"}) == "mirror"
+                         ? Deck::WallVelocity::Mirror
+                         : Deck::WallVelocity::Fixed;
+    v.finish();
+  } else if (n && !n->is_boolean()) {
+    s.fail("viscosity", n, "true, false or a table {wall = \"fixed\" or \"mirror\"}");
+  } else {
+    d.viscosity_enabled = s.boolean("viscosity", false);
+  }
+  if (const toml::node* n = s.node("collision")) {
+    if (n->is_boolean()) {
+      if (n->value<bool>().value())
+        d.collision = CollisionSettings{};
+    } else if (n->is_table()) {
+      Section c = s.sub("collision");
+      CollisionSettings cs;
+      cs.distance = c.real("distance", 0.5, 0.0, 1.0, true,
+                           "the collision distance in units of l0, in (0, 1]");
+      cs.restitution = c.real("restitution", 0.2, 0.0, 1.0, false, "a restitution in [0, 1]");
+      c.finish();
+      d.collision = cs;
+    } else {
+      s.fail("collision", n, "true, false or a table {distance, restitution}");
+    }
+  }
+  if (s.node("surface_tension")) {
+    Section st = s.sub("surface_tension");
+    SurfaceTensionSettings sts;
+    const bool curvature =
+        st.choice("model", "kondo2007", {"kondo2007", "curvature"}) == "curvature";
+    sts.model = curvature ? SurfaceTensionSettings::Model::Curvature
+                          : SurfaceTensionSettings::Model::Kondo2007;
+    sts.sigma = st.real("sigma", std::nullopt, 0.0, 10.0, true,
+                        "the surface tension coefficient in N/m, > 0");
+    // The colour kernel needs a wider reach than the potential for a steady normal.
+    sts.radius = st.real("radius", curvature ? 4.0 : 3.1, 1.5, 5.0, false,
+                         "the surface-tension radius in units of l0 in [1.5, 5]");
+    // How the curvature model applies sigma kappa: as the gradient of a pressure jump taken
+    // with the solver's own gradient (balanced, the default), or spread over the band (csf).
+    if (curvature)
+      sts.balanced = st.choice("force", "balanced", {"balanced", "csf"}) == "balanced";
+    else if (st.node("force"))
+      st.fail("force", st.node("force"), "no force with model = \"kondo2007\" (a pair potential)");
+    if (curvature && st.node("contact_angle"))
+      st.fail("contact_angle", st.node("contact_angle"),
+              "no contact_angle with model = \"curvature\" (its walls wet neutrally, 90 degrees; "
+              "use model = \"kondo2007\" for wetting)");
+    sts.contact_angle = st.optionalReal("contact_angle", 0.0, 180.0, false,
+                                        "the wall contact angle in degrees in [0, 180]");
+    st.finish();
+    d.surface_tension = sts;
+  }
+  if (s.node("air_drag")) {
+    Section ad = s.sub("air_drag");
+    AirDragSettings a;
+    a.density = ad.real("density", 1.2, 0.0, 1e4, true, "the air density in kg/m^3, > 0");
+    a.viscosity = ad.real("viscosity", 1.8e-5, 0.0, 1e3, true, "the air viscosity in Pa s, > 0");
+    a.length = ad.real("length", std::nullopt, 0.0, 1e3, true,
+                       "the reference diameter of the drag law in m (the drop diameter), > 0");
+    ad.finish();
+    d.air_drag = a;
+  }
+  if (d.viscosity_enabled && !(d.viscosity > 0.0))
+    throw DeckError(d.source + ": effects.viscosity = true needs fluid.viscosity > 0");
+  s.finish();
+}
+
+void readOperators(Section s, Deck& d) {
+  const std::string what = "a radius in units of l0 in [1.5, 5]";
+  d.re_number_density = s.real("radius_number_density", 2.1, 1.5, 5.0, false, what);
+  d.re_gradient = s.real("radius_gradient", 2.1, 1.5, 5.0, false, what);
+  d.re_laplacian = s.real("radius_laplacian", d.dim == 2 ? 4.0 : 3.1, 1.5, 5.0, false, what);
+  d.surface_beta = s.real("surface_beta", 0.97, 0.0, 1.0, true,
+                          "the free-surface threshold beta in (0, 1]: n* < beta n0");
+  d.surface_neighbours =
+      s.real("surface_neighbours", 0.5, 0.0, 1.0, false,
+             "the fraction of the lattice's neighbour count below which a fluid particle is on the "
+             "free surface, in [0, 1]");
+  d.gradient = s.choice("gradient", "standard", {"standard", "iribe"}) == "iribe"
+                   ? GradientModel::Iribe
+                   : GradientModel::Standard;
+  d.gradient_minimum = s.choice("gradient_reference", "minimum", {"minimum", "own"}) == "minimum";
+  d.iribe_min_det =
+      s.real("iribe_min_det", 0.1, 0.0, 1.0, false,
+             "the smallest det(M)/(tr(M)/d)^d kept by the corrected gradient, in [0, 1]");
+  s.finish();
+}
+
+void readPressure(Section s, Deck& d) {
+  const std::string source = s.choice("source", "standard", {"standard", "kondo2011", "mixed"});
+  d.source_model = source == "kondo2011" ? SourceModel::Kondo2011
+                   : source == "mixed"   ? SourceModel::Mixed
+                                         : SourceModel::Standard;
+  d.gamma = s.real("gamma", 0.2, 0.0, 1.0, true, "the source relaxation gamma in (0, 1]");
+  // The mixed source corrects density drift over a physical time tau (gamma = dt / tau), so that a
+  // smaller dt does not stiffen it; a fixed gamma is used when given instead.
+  if (s.node("relaxation_time") && d.source_model != SourceModel::Mixed)
+    s.fail("relaxation_time", s.node("relaxation_time"),
+           "source = \"mixed\" (only the mixed source takes it)");
+  if (s.node("relaxation_time") && s.node("gamma"))
+    s.fail("relaxation_time", s.node("relaxation_time"),
+           "either gamma or relaxation_time, not both");
+  if (d.source_model == SourceModel::Mixed && !s.node("gamma"))
+    d.relaxation_time =
+        s.real("relaxation_time", 0.2, 0.0, 1e6, true, "the density relaxation time in s, > 0");
+  d.kondo_beta = s.real("kondo_beta", 0.9, 0.0, 2.0, true, "Kondo's beta in (0, 2)");
+  d.kondo_gamma = s.real("kondo_gamma", 0.1, 0.0, 4.0, true, "Kondo's gamma in (0, 4)");
+  // Stability of the density-error recurrence e' = (2 - 2b) e + (2b - g - 1) e_prev.
+  if (d.source_model == SourceModel::Kondo2011) {
+    const double b = d.kondo_beta, g = d.kondo_gamma;
+    if (!(g < 2 * b && g > 2 * b - 2 && g > 4 * b - 4))
+      s.fail("kondo_gamma", s.node("kondo_gamma") ? s.node("kondo_gamma") : s.node("source"),
+             "coefficients with 2 beta - 2 < gamma < 2 beta and gamma > 4 beta - 4 (otherwise the "
+             "density error grows)");
+  }
+  d.compressibility =
+      s.real("compressibility", 0.0, 0.0, 1e-3, false, "the compressibility alpha in 1/Pa, >= 0");
+  d.clip_negative = s.boolean("clip_negative", true);
+  // The measured best on the study scene (perf/README.md): on a GPU the polynomial's extra
+  // products cost more than the dot products it saves; on CPUs the reverse.
+#ifdef MPSK_GPU_DEFAULTS
+  const char* fastest = "jacobi";
+#else
+  const char* fastest = "polynomial";
+#endif
+  d.solver = s.choice("solver", "cg", {"cg", "hypre-amg"});
+#ifndef MPSK_ENABLE_MPI
+  if (d.solver == "hypre-amg")
+    s.fail("solver", s.node("solver"),
+           "\"cg\" (this mpsk was built without MPSK_ENABLE_MPI, so without HYPRE)");
+#endif
+  if (d.solver == "hypre-amg") {
+    for (const char* k : {"preconditioner", "polynomial_degree"})
+      if (s.node(k))
+        s.fail(k, s.node(k), "no CG preconditioner with solver = \"hypre-amg\" (BoomerAMG is it)");
+    d.amg_strong_threshold = s.real("amg_strong_threshold", d.dim == 3 ? 0.5 : 0.25, 0.0, 1.0, true,
+                                    "BoomerAMG's strength threshold in (0, 1)");
+    // Measured: in 3D aggressive coarsening of the finest level halves the set-up at equal
+    // iterations; in 2D it doubles the iterations.
+    d.amg_aggressive_levels = s.integer("amg_aggressive_levels", d.dim == 3 ? 1 : 0, 0, 10,
+                                        "a number of levels in [0, 10]");
+  } else
+    for (const char* k : {"amg_strong_threshold", "amg_aggressive_levels"})
+      if (s.node(k))
+        s.fail(k, s.node(k), "solver = \"hypre-amg\" (only BoomerAMG takes it)");
+  d.preconditioner = s.choice("preconditioner", fastest, {"jacobi", "polynomial", "sgs", "none"});
+  d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
+  if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
+    s.fail("polynomial_degree", s.node("polynomial_degree"),
+           "an even degree in [2, 16] (odd degrees are not positive definite)");
+  d.tolerance = s.real("tolerance", 1e-8, 0.0, 0.1, true, "a relative residual in (0, 0.1]");
+  d.max_iterations = s.integer("max_iterations", 2000, 1, 100000000, "an iteration limit >= 1");
+  const std::string policy = s.choice("on_failure", "stop", {"stop", "warn"});
+  d.on_failure = policy == "stop" ? FailurePolicy::Stop : FailurePolicy::Warn;
+  s.finish();
+}
+
+void readOutput(Section s, Deck& d) {
+  d.output_interval = s.real("interval", d.end_time / 20.0, 0.0, 1e9, true,
+                             "the simulated time between frames in seconds, > 0");
+  d.output_directory = s.text("directory", "results", "a directory for frames and CSV files");
+  if (d.output_directory.empty())
+    s.fail("directory", s.node("directory"), "a non-empty path");
+  if (const toml::node* n = s.node("fields")) {
+    const std::string expected =
+        "an array of extra fields: \"free_surface\", \"neighbour_count\" (position, velocity, "
+        "pressure, number_density and type are always written)";
+    const toml::array* a = n->as_array();
+    if (!a)
+      s.fail("fields", n, expected);
+    for (auto& f : *a) {
+      auto name = f.value<std::string>();
+      if (!name || (*name != "free_surface" && *name != "neighbour_count"))
+        s.fail("fields", n, expected);
+      d.extra_fields.push_back(*name);
+    }
+  }
+  // On several MPI ranks: frames gathered to rank 0 (one file) or a file a rank (no gather).
+  d.per_rank_frames = s.choice("frames", "gathered", {"gathered", "per_rank"}) == "per_rank";
+  d.progress_interval = s.real("progress_interval", 5.0, 0.0, 1e6, false,
+                               "wall-clock seconds between progress lines, >= 0 (0: off)");
+  // One checkpoint.h5, replaced atomically: a killed run restarts from the latest.
+  d.checkpoint_interval =
+      s.real("checkpoint_interval", d.output_interval, 0.0, 1e9, false,
+             "the simulated time between checkpoints in seconds, >= 0 (0: none)");
+  // On several MPI ranks: the particles of a checkpoint gathered to rank 0 or a file a rank.
+  d.per_rank_checkpoints = s.choice("checkpoints", d.per_rank_frames ? "per_rank" : "gathered",
+                                    {"gathered", "per_rank"}) == "per_rank";
+  s.finish();
+}
+
+template <class F>
+void forEachShape(Section& geometry, const std::string& key, const Deck& d, F&& f) {
+  const toml::node* n = geometry.node(key);
+  if (!n)
+    return;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables())
+    geometry.fail(key, n, "an array of tables: [[" + geometry.key(key) + "]]");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string name = geometry.key(key) + "[" + std::to_string(i) + "]";
+    Section s(a->get(i)->as_table(), name, d.source, geometry.text());
+    f(s, name);
+    s.finish();
+  }
+}
+
+void readProbes(Section s, Deck& d) {
+  if (s.node("crater")) {
+    Section c = s.sub("crater");
+    CraterProbeSettings p;
+    const auto axis = c.vector("axis", d.dim - 1, "the horizontal coordinates of the impact axis");
+    if (!axis)
+      c.missing("axis", "the horizontal coordinates of the impact axis");
+    p.axis = *axis;
+    p.radius =
+        c.real("radius", 2.0 * d.l0, 0.0, 1e3, true, "the probe radius around the axis in m, > 0");
+    p.surface_level = c.optionalReal("surface_level", -1e9, 1e9, false,
+                                     "the height of the initial free surface in m");
+    c.finish();
+    d.crater = p;
+  }
+  s.finish();
+}
+
+void readGeometry(Section s, Deck& d) {
+  if (!s.present())
+    throw DeckError(d.source + ": missing section [geometry]: expected [[geometry.fluid]] shapes");
+  const int dim = d.dim;
+  forEachShape(s, "fluid", d, [&](Section& f, const std::string& name) {
+    FluidShape shape;
+    shape.name = name;
+    const std::string kind = f.choice("shape", "", {"box", "sphere", "disc"});
+    if (kind.empty())
+      f.missing("shape", "one of \"box\" \"sphere\" \"disc\"");
+    if (kind == "box") {
+      shape.kind = FluidShape::Kind::Box;
+      shape.min = f.requiredVector("min", dim, "lower corner in metres");
+      shape.max = f.requiredVector("max", dim, "upper corner in metres");
+      for (int k = 0; k < dim; ++k)
+        if (!(shape.max[k] - shape.min[k] >= d.l0 * 0.999))
+          f.fail("max", f.node("max"), "each component at least l0 above min's (non-empty box)");
+    } else {
+      if ((kind == "disc") != (dim == 2))
+        f.fail("shape", f.node("shape"),
+               dim == 2 ? "\"disc\" or \"box\" in 2D" : "\"sphere\" or \"box\" in 3D");
+      shape.kind = FluidShape::Kind::Sphere;
+      shape.centre = f.requiredVector("centre", dim, "centre in metres");
+      shape.radius = f.real("radius", std::nullopt, 0.0, 1e6, true, "the radius in metres, > 0");
+      if (shape.radius < 0.5 * d.l0)
+        f.fail("radius", f.node("radius"),
+               "a radius of at least l0/2 (otherwise it holds no particle)");
+    }
+    shape.velocity = f.vector("velocity", dim, "initial velocity in m/s").value_or(Vec3{0, 0, 0});
+    if (const toml::node* g = f.node("velocity_gradient")) {
+      const std::string expected = "an array of " + std::to_string(dim) + " rows of " +
+                                   std::to_string(dim) + " numbers (1/s)";
+      const toml::array* rows = g->as_array();
+      if (!rows || static_cast<int>(rows->size()) != dim)
+        f.fail("velocity_gradient", g, expected);
+      std::array<Vec3, 3> m{};
+      for (int r = 0; r < dim; ++r) {
+        const toml::array* row = rows->get(r)->as_array();
+        if (!row || static_cast<int>(row->size()) != dim)
+          f.fail("velocity_gradient", g, expected);
+        for (int c = 0; c < dim; ++c) {
+          auto v = row->get(c)->value<double>();
+          if (!v || !std::isfinite(*v))
+            f.fail("velocity_gradient", g, expected);
+          m[r][c] = *v;
+        }
+      }
+      shape.velocity_gradient = m;
+    }
+    d.fluids.push_back(shape);
+  });
+  forEachShape(s, "tank", d, [&](Section& t, const std::string& name) {
+    TankShape tank;
+    tank.name = name;
+    tank.min = t.requiredVector("min", dim, "lower corner of the inside in metres");
+    tank.max = t.requiredVector("max", dim, "upper corner of the inside in metres");
+    for (int k = 0; k < dim; ++k)
+      if (!(tank.max[k] - tank.min[k] >= d.l0 * 0.999))
+        t.fail("max", t.node("max"), "each component at least l0 above min's");
+    tank.open_top = t.boolean("open_top", true);
+    tank.wall_layers = t.integer("wall_layers", 2, 1, 10, "wall particle layers in [1, 10]");
+    tank.dummy_layers = t.integer("dummy_layers", 2, 0, 10, "dummy particle layers in [0, 10]");
+    // Fluid next to the wall must see a full kernel: layers * l0 must reach the largest radius.
+    const int needed = static_cast<int>(std::ceil(d.largestRadius() - 1e-9)) - 1;
+    if (tank.wall_layers + tank.dummy_layers < needed)
+      t.fail("dummy_layers", t.node("dummy_layers"),
+             "wall_layers + dummy_layers >= " + std::to_string(needed) +
+                 " so that walls cover the largest radius (" + std::to_string(d.largestRadius()) +
+                 " l0)");
+    d.tanks.push_back(tank);
+  });
+  if (d.fluids.empty())
+    throw DeckError(d.source + ": geometry: expected at least one [[geometry.fluid]] shape");
+  s.finish();
+}
+
+// A periodic axis needs the whole lattice to repeat: a length of whole l0, room for the
+// neighbour stencil, and tanks that span it (their walls stand on the other axes only).
+void checkPeriodic(Section s, const Deck& d) {
+  for (int k = 0; k < d.dim; ++k) {
+    if (!d.periodic[k])
+      continue;
+    const double length = (*d.domain)[1][k] - (*d.domain)[0][k];
+    const double cells = length / d.l0;
+    if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+      s.fail("periodic", s.node("periodic"),
+             "a periodic axis whose domain length is a whole number of l0 (axis " +
+                 std::to_string(k) + " is " + std::to_string(cells) + " l0)");
+    if (length < 3.0 * d.largestRadius() * d.l0 * (1.0 + 1e-9))
+      s.fail("periodic", s.node("periodic"),
+             "a periodic axis at least 3 times the largest radius long (axis " + std::to_string(k) +
+                 " is " + std::to_string(cells) + " l0, needs " +
+                 std::to_string(3.0 * d.largestRadius()) + ")");
+    for (const auto& t : d.tanks)
+      if (std::abs(t.min[k] - (*d.domain)[0][k]) > 1e-6 * d.l0 ||
+          std::abs(t.max[k] - (*d.domain)[1][k]) > 1e-6 * d.l0)
+        s.fail("periodic", s.node("periodic"),
+               "tanks that span the domain along each periodic axis (tank \"" + t.name +
+                   "\" does not along axis " + std::to_string(k) + ")");
+  }
+}
+
+} // namespace
+
+double Deck::largestRadius() const {
+  return std::max({re_number_density, re_gradient, re_laplacian,
+                   surface_tension ? surface_tension->radius : 0.0});
+}
+
+double Deck::gravityMagnitude() const {
+  if (!gravity)
+    return 0.0;
+  const Vec3& g = *gravity;
+  return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+}
+
+Deck parseDeck(const std::string& text, const std::string& source,
+               const std::vector<std::string>& overrides) {
+  if (text.size() > max_deck_bytes)
+    throw DeckError(source + ": the deck is " + std::to_string(text.size()) +
+                    " bytes; decks are at most " + std::to_string(max_deck_bytes) + " bytes");
+  if (text.find('\0') != std::string::npos)
+    throw DeckError(source + ": not a text file (it contains NUL bytes): expected a TOML deck");
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << source << ':' << e.source().begin.line << ':' << e.source().begin.column
+      << ": TOML syntax error: " << e.description();
+    throw DeckError(s.str());
+  }
+  for (const auto& o : overrides)
+    applyOverride(root, o);
+
+  Deck d;
+  d.source = source;
+  d.text = text;
+  d.overrides = overrides;
+  const DeckText lines(text);
+  Section top(&root, "", d.source, &lines);
+  readSimulation(top.sub("simulation"), d);
+  readFluid(top.sub("fluid"), d);
+  readOperators(top.sub("operators"), d); // before effects/geometry: radii decide wall layers
+  readEffects(top.sub("effects"), d);
+  readPressure(top.sub("pressure"), d);
+  readOutput(top.sub("output"), d);
+  readProbes(top.sub("probes"), d);
+  readGeometry(top.sub("geometry"), d);
+  checkPeriodic(top.sub("simulation"), d);
+  if (d.viscous_wall == Deck::WallVelocity::Mirror && d.tanks.empty()) {
+    Section v = top.sub("effects").sub("viscosity");
+    v.fail("wall", v.node("wall"),
+           "\"fixed\" without a [[geometry.tank]]: \"mirror\" mirrors across tank faces");
+  }
+  top.finish();
+  return d;
+}
+
+Deck loadDeck(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw DeckError(path + ": cannot open the deck file");
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::size_t>(in.tellg());
+  if (size > max_deck_bytes)
+    throw DeckError(path + ": the deck is " + std::to_string(size) + " bytes; decks are at most " +
+                    std::to_string(max_deck_bytes) + " bytes");
+  in.seekg(0);
+  std::string text(size, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  return parseDeck(text, path, overrides);
+}
+
+} // namespace mpsk

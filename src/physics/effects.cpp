@@ -1,0 +1,275 @@
+#include "mpsk/physics/effects.hpp"
+
+#include "mpsk/core/operators.hpp"
+#include "mpsk/core/weight.hpp"
+#include "mpsk/physics/surface_curvature.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mpsk {
+
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+template <int Dim> double ForceEffect<Dim>::timeStepLimit() const {
+  return std::numeric_limits<double>::infinity();
+}
+
+template <int Dim>
+void Gravity<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList&,
+                                   Vectors<Dim> acc) {
+  auto type = p.type;
+  Vec<Dim> g;
+  for (int d = 0; d < Dim; ++d)
+    g[d] = _g[d];
+  Kokkos::parallel_for(
+      "mpsk::Gravity::add", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) == Fluid)
+          for (int d = 0; d < Dim; ++d)
+            acc(i, d) += g[d];
+      });
+}
+
+template <int Dim>
+Viscosity<Dim>::Viscosity(const LatticeConstants& lap, double l0, double nu,
+                          double diffusion_number, const std::vector<TankShape>& tanks,
+                          const std::array<bool, 3>& periodic)
+    : Viscosity(lap, l0, nu, diffusion_number) {
+  _faces.emplace(tanks, l0, 0.0, periodic);
+}
+
+template <int Dim>
+void Viscosity<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
+                                     Vectors<Dim> acc) {
+  if (!_faces) {
+    addViscousAcceleration(p, nl, _lap, _l0, _nu, acc);
+    return;
+  }
+  if (static_cast<int>(_face_distance.extent(0)) < p.count)
+    _face_distance = Scalars(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Viscosity::face_distance"), p.count);
+  _faces->faceDistance(p, _face_distance);
+  addViscousAcceleration(p, nl, _lap, _l0, _nu, acc, _face_distance);
+}
+
+template <int Dim>
+SurfaceTension<Dim>::SurfaceTension(const SurfaceTensionSettings& s, double l0, double density)
+    : _pot{l0, s.radius * l0}, _sigma(s.sigma), _density(density),
+      _c(_pot.coefficient(Dim, s.sigma)),
+      _c_wall(s.contact_angle ? 0.5 * (1.0 + std::cos(*s.contact_angle * M_PI / 180.0)) * _c : 0.0),
+      _bulk(_pot.bulkSum(Dim)) {}
+
+double capillaryTimeStep(double density, double l0, double sigma) {
+  return std::sqrt(density * l0 * l0 * l0 / (2.0 * M_PI * sigma));
+}
+
+template <int Dim> double SurfaceTension<Dim>::timeStepLimit() const {
+  return capillaryTimeStep(_density, _pot.l0, _sigma);
+}
+
+template <int Dim>
+void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
+                                          Vectors<Dim> acc) {
+  auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
+  auto type = p.type;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  const SurfacePotential pot = _pot;
+  const double re2 = pot.re * pot.re;
+  const double scale = 1.0 / (_density * std::pow(pot.l0, Dim));
+  const double c_fluid = _c * scale, c_wall = _c_wall * scale;
+  Kokkos::parallel_for(
+      "mpsk::SurfaceTension::force", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) != Fluid)
+          return;
+        Vec<Dim> f = Vec<Dim>::zero();
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const int j = nb(k);
+          const double c = type(j) == Fluid ? c_fluid : type(j) == Wall ? c_wall : 0.0;
+          if (c == 0.0)
+            continue;
+          const Vec<Dim> r = separation<Dim>(x, i, j, per);
+          const double r2 = r.norm2();
+          if (r2 >= re2 || r2 == 0.0)
+            continue;
+          const double dist = math::sqrt(r2);
+          f += r * (-c * pot.derivative(dist) / dist);
+        }
+        for (int d = 0; d < Dim; ++d)
+          acc(i, d) += f[d];
+      });
+}
+
+template <int Dim>
+double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const {
+  auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
+  auto type = p.type;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  const SurfacePotential pot = _pot;
+  const double re2 = pot.re * pot.re, bulk = _bulk;
+  double missing = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::SurfaceTension::energy", Policy(0, p.owned),
+      KOKKOS_LAMBDA(int i, double& acc) {
+        if (type(i) != Fluid)
+          return;
+        double s = 0.0;
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const int j = nb(k);
+          if (type(j) != Fluid)
+            continue;
+          const double r2 = separation<Dim>(x, i, j, per).norm2();
+          if (r2 >= re2)
+            continue;
+          s += pot.value(math::sqrt(r2));
+        }
+        acc += bulk - s;
+      },
+      missing);
+  return 0.5 * _c * missing;
+}
+
+template <int Dim>
+void AirDrag<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
+                                   Vectors<Dim> acc) {
+  auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
+  auto u = p.velocity;
+  auto type = p.type;
+  auto surface = p.free_surface;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  const Weight w(_nd.re, _l0);
+  const double rho_air = _s.density, mu_air = _s.viscosity, length = _s.length;
+  const double scale = rho_air / (2.0 * _density * _l0); // l0^(d-1) / (rho l0^d) = 1 / (rho l0)
+  Kokkos::parallel_for(
+      "mpsk::AirDrag::force", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) != Fluid || !surface(i))
+          return;
+        const Vec<Dim> ui = load<Dim>(u, i);
+        const double speed = math::sqrt(ui.norm2());
+        if (speed == 0.0)
+          return;
+        Vec<Dim> normal = Vec<Dim>::zero(); // away from the neighbours
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const Vec<Dim> r = separation<Dim>(x, i, nb(k), per);
+          const double dist = math::sqrt(r.norm2());
+          normal += r * (-w(dist) / dist);
+        }
+        const double nn = math::sqrt(normal.norm2());
+        if (nn == 0.0)
+          return;
+        const double facing = normal.dot(ui) / (nn * speed);
+        if (facing <= 0.0)
+          return;
+        const double re = rho_air * speed * length / mu_air;
+        const double cd = 24.0 / re * (1.0 + math::cbrt(re * re) / 6.0);
+        const double k = scale * cd * speed * facing;
+        for (int d = 0; d < Dim; ++d)
+          acc(i, d) -= k * ui[d];
+      });
+}
+
+template <int Dim>
+void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt) {
+  if (static_cast<int>(_new_velocity.extent(0)) < p.count)
+    _new_velocity = Vectors<Dim>(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Collision::velocity"), p.count);
+  auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
+  auto u = p.velocity;
+  auto type = p.type;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  auto un = _new_velocity;
+  const double reach2 = (_s.distance * _l0) * (_s.distance * _l0);
+  const double e = _s.restitution;
+  // Wall and dummy particles both take part, so fluid that reaches a dummy layer is turned back.
+  Kokkos::parallel_for(
+      "mpsk::Collision::impulse", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        // Every pair sees the velocities from before the collisions, so the impulses on i and j
+        // are equal and opposite: fluid momentum is conserved (a fragment's centre of mass
+        // keeps its ballistic path).
+        const Vec<Dim> u0 = load<Dim>(u, i);
+        Vec<Dim> ui = u0;
+        if (type(i) == Fluid)
+          for (int k = off(i); k < off(i + 1); ++k) {
+            const int j = nb(k);
+            const Vec<Dim> r = separation<Dim>(x, i, j, per);
+            const double r2 = r.norm2();
+            if (r2 >= reach2 || r2 == 0.0)
+              continue;
+            const double inv_r = 1.0 / math::sqrt(r2);
+            double approach = 0.0;
+            for (int d = 0; d < Dim; ++d)
+              approach += (u0[d] - u(j, d)) * r[d] * inv_r;
+            if (approach <= 0.0)
+              continue;
+            // Fluid pairs share the impulse (equal masses); walls do not move, so the fluid
+            // particle takes it all and leaves with -e times its approach speed.
+            const double share = type(j) == Fluid ? 0.5 : 1.0;
+            for (int d = 0; d < Dim; ++d)
+              ui[d] -= share * (1.0 + e) * approach * r[d] * inv_r;
+          }
+        for (int d = 0; d < Dim; ++d)
+          un(i, d) = ui[d];
+      });
+  Kokkos::parallel_for(
+      "mpsk::Collision::update", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) {
+          x(i, d) += dt * (un(i, d) - u(i, d));
+          u(i, d) = un(i, d);
+        }
+      });
+}
+
+template <int Dim>
+std::vector<std::unique_ptr<ForceEffect<Dim>>> makeForceEffects(const Deck& deck,
+                                                                const LatticeConstants& lap) {
+  std::vector<std::unique_ptr<ForceEffect<Dim>>> effects;
+  if (deck.gravity)
+    effects.push_back(std::make_unique<Gravity<Dim>>(*deck.gravity));
+  if (deck.viscosity_enabled && deck.viscous_wall == Deck::WallVelocity::Mirror)
+    effects.push_back(std::make_unique<Viscosity<Dim>>(lap, deck.l0, deck.viscosity / deck.density,
+                                                       deck.diffusion_number, deck.tanks,
+                                                       deck.periodic));
+  else if (deck.viscosity_enabled)
+    effects.push_back(std::make_unique<Viscosity<Dim>>(lap, deck.l0, deck.viscosity / deck.density,
+                                                       deck.diffusion_number));
+  if (deck.surface_tension &&
+      deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
+    effects.push_back(std::make_unique<SurfaceCurvature<Dim>>(
+        *deck.surface_tension, deck.l0, deck.density,
+        GradientChoice{latticeConstants(Dim, deck.re_gradient, deck.l0), deck.gradient_minimum,
+                       deck.gradient == GradientModel::Iribe, deck.iribe_min_det}));
+  else if (deck.surface_tension)
+    effects.push_back(
+        std::make_unique<SurfaceTension<Dim>>(*deck.surface_tension, deck.l0, deck.density));
+  if (deck.air_drag)
+    effects.push_back(std::make_unique<AirDrag<Dim>>(
+        *deck.air_drag, latticeConstants(Dim, deck.re_number_density, deck.l0), deck.l0,
+        deck.density));
+  return effects;
+}
+
+template class ForceEffect<2>;
+template class ForceEffect<3>;
+template class Gravity<2>;
+template class Gravity<3>;
+template class Viscosity<2>;
+template class Viscosity<3>;
+template class SurfaceTension<2>;
+template class SurfaceTension<3>;
+template class AirDrag<2>;
+template class AirDrag<3>;
+template class Collision<2>;
+template class Collision<3>;
+template std::vector<std::unique_ptr<ForceEffect<2>>> makeForceEffects<2>(const Deck&,
+                                                                          const LatticeConstants&);
+template std::vector<std::unique_ptr<ForceEffect<3>>> makeForceEffects<3>(const Deck&,
+                                                                          const LatticeConstants&);
+
+} // namespace mpsk

@@ -1,0 +1,162 @@
+#include "mpsk/probes/probes.hpp"
+
+#include "mpsk/config/deck_error.hpp"
+#include "mpsk/core/weight.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mpsk {
+
+double craterSurfaceLevel(const Deck& deck) {
+  if (deck.crater && deck.crater->surface_level)
+    return *deck.crater->surface_level;
+  const int up = deck.dim - 1;
+  double level = -std::numeric_limits<double>::infinity();
+  for (const auto& s : deck.fluids) {
+    if (s.kind != FluidShape::Kind::Box)
+      continue;
+    bool under = true;
+    for (int d = 0; d < up; ++d)
+      under = under && deck.crater->axis[d] >= s.min[d] && deck.crater->axis[d] <= s.max[d];
+    if (under)
+      level = std::max(level, s.max[up] - 0.5 * deck.l0);
+  }
+  if (!std::isfinite(level))
+    throw DeckError(deck.source + ": probes.crater: no fluid box lies under the axis: expected "
+                                  "probes.crater.surface_level or a pool under the axis");
+  return level;
+}
+
+template <int Dim>
+CraterProbe<Dim>::CraterProbe(const CraterProbeSettings& s, double level, double re_nd, double l0)
+    : _s(s), _level(level), _re(re_nd * l0), _l0(l0),
+      _candidates("mpsk::CraterProbe::candidates", 256),
+      _covered("mpsk::CraterProbe::covered", 256), _count("mpsk::CraterProbe::count") {}
+
+template <int Dim>
+CraterSample CraterProbe<Dim>::sample(const Particles<Dim>& p, const NeighbourList& nl) const {
+  int n = collectCandidates(p, nl);
+  if (n > int(_candidates.extent(0))) { // rare: a ragged surface; grow and collect again
+    Kokkos::realloc(_candidates, 2 * n);
+    Kokkos::realloc(_covered, 2 * n);
+    n = collectCandidates(p, nl);
+  }
+  coverCandidates(p, n);
+  auto x = p.position;
+  auto cand = _candidates;
+  auto covered = _covered;
+  double z_min = std::numeric_limits<double>::infinity();
+  Kokkos::parallel_reduce(
+      "mpsk::CraterProbe::lowestOpen", Kokkos::RangePolicy<ExecSpace>(0, n),
+      KOKKOS_LAMBDA(int k, double& zmin) {
+        if (!covered(k))
+          zmin = math::min(zmin, x(cand(k), Dim - 1));
+      },
+      Kokkos::Min<double>(z_min));
+  CraterSample s;
+  // Kokkos::Min starts from the largest double: that value means no open candidate.
+  s.found = z_min < std::numeric_limits<double>::max();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.z_min = s.found ? z_min : nan;
+  s.depth = s.found ? _level - z_min : nan;
+  return s;
+}
+
+template <int Dim>
+int CraterProbe<Dim>::collectCandidates(const Particles<Dim>& p, const NeighbourList& nl) const {
+  auto x = p.position;
+  const Periodic<Dim> per = p.periodic;
+  auto type = p.type;
+  auto surface = p.free_surface;
+  auto off = nl.offsets;
+  auto nb = nl.indices;
+  auto out = _candidates;
+  auto found = _count;
+  const int capacity = int(out.extent(0));
+  const Weight w(_re, _l0);
+  const double r2max = _s.radius * _s.radius;
+  Vec<Dim> axis = Vec<Dim>::zero();
+  for (int d = 0; d < Dim - 1; ++d)
+    axis[d] = _s.axis[d];
+  Kokkos::deep_copy(found, 0);
+  // Upward-facing surface only: a misflagged bulk particle or the underside of a falling drop
+  // is not the crater floor.
+  Kokkos::parallel_for(
+      "mpsk::CraterProbe::candidates", Kokkos::RangePolicy<ExecSpace>(0, p.owned),
+      KOKKOS_LAMBDA(int i) {
+        if (type(i) != Fluid || !surface(i))
+          return;
+        double h2 = 0.0;
+        for (int d = 0; d < Dim - 1; ++d)
+          h2 += (x(i, d) - axis[d]) * (x(i, d) - axis[d]);
+        if (h2 > r2max)
+          return;
+        Vec<Dim> normal = Vec<Dim>::zero();
+        bool near_wall = false, covered = false;
+        for (int k = off(i); k < off(i + 1); ++k) {
+          const int j = nb(k);
+          const Vec<Dim> r = separation<Dim>(x, i, j, per);
+          const double dist = math::sqrt(r.norm2());
+          const double wij = w(dist);
+          near_wall = near_wall || (type(j) != Fluid && wij > 0.0);
+          // Fluid within re and 30 degrees of the vertical above: i is under the surface layer
+          // or borders a small void, not the floor (the column test below starts 1.5 l0 up).
+          covered = covered || (type(j) == Fluid && wij > 0.0 && r[Dim - 1] > 0.87 * dist);
+          normal += r * (-wij / dist);
+        }
+        // Fluid squeezed against the tank floor reads as surface (low n), but is no crater floor.
+        if (near_wall || covered)
+          return;
+        const double nn = math::sqrt(normal.norm2());
+        if (!(nn > 0.0) || normal[Dim - 1] < 0.5 * nn)
+          return;
+        const int slot = Kokkos::atomic_fetch_add(&found(), 1);
+        if (slot < capacity)
+          out(slot) = i;
+      });
+  int n = 0;
+  Kokkos::deep_copy(n, found);
+  return n;
+}
+
+template <int Dim> void CraterProbe<Dim>::coverCandidates(const Particles<Dim>& p, int n) const {
+  auto x = p.position;
+  auto type = p.type;
+  auto cand = _candidates;
+  auto covered = _covered;
+  Kokkos::deep_copy(covered, 0);
+  Vec<Dim> axis = Vec<Dim>::zero();
+  for (int d = 0; d < Dim - 1; ++d)
+    axis[d] = _s.axis[d];
+  // The narrowest cavity taken as crater is 2 l0 in radius: a tube or a crack one or two particles
+  // wide (an under-resolved wake) holds no air pressure in MPS and is not what is measured.
+  const double column = 2.0 * _l0, clearance = 1.5 * _l0, top = _level + 0.5 * _l0;
+  const double reach = _s.radius + column;
+  Kokkos::parallel_for(
+      "mpsk::CraterProbe::openToAir", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      KOKKOS_LAMBDA(int j) {
+        if (type(j) != Fluid || x(j, Dim - 1) > top)
+          return;
+        double h2 = 0.0;
+        for (int d = 0; d < Dim - 1; ++d)
+          h2 += (x(j, d) - axis[d]) * (x(j, d) - axis[d]);
+        if (h2 > reach * reach)
+          return;
+        for (int k = 0; k < n; ++k) {
+          const int i = cand(k);
+          if (x(j, Dim - 1) - x(i, Dim - 1) < clearance)
+            continue;
+          double d2 = 0.0;
+          for (int d = 0; d < Dim - 1; ++d)
+            d2 += (x(j, d) - x(i, d)) * (x(j, d) - x(i, d));
+          if (d2 < column * column)
+            covered(k) = 1; // every writer stores the same value
+        }
+      });
+}
+
+template class CraterProbe<2>;
+template class CraterProbe<3>;
+
+} // namespace mpsk

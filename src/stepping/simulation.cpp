@@ -1,0 +1,1318 @@
+#include "mpsk/stepping/simulation.hpp"
+
+#ifdef MPSK_ENABLE_MPI
+#include "mpsk/pressure/solvers/hypre_solver.hpp"
+#include "mpsk/scene/slab_start.hpp"
+#endif
+
+#include "mpsk/config/deck_error.hpp"
+#include "mpsk/core/errors.hpp"
+#include "mpsk/core/operators.hpp"
+#include "mpsk/core/weight.hpp"
+#include "mpsk/parallel/runtime.hpp"
+#include "mpsk/scene/geometry.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace mpsk {
+
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+namespace detail {
+
+template <int Dim> Box<Dim> toBox(const std::array<Vec3, 2>& b) {
+  Box<Dim> box;
+  for (int d = 0; d < Dim; ++d) {
+    box.lo[d] = b[0][d];
+    box.hi[d] = b[1][d];
+  }
+  return box;
+}
+
+template <int Dim> Periodic<Dim> periodicOf(const Deck& d) {
+  Periodic<Dim> per;
+  for (int k = 0; k < Dim; ++k)
+    if (d.periodic[k])
+      per.length[k] = (*d.domain)[1][k] - (*d.domain)[0][k];
+  return per;
+}
+
+PpeSettings ppeSettings(const Deck& d, const LatticeConstants& lap) {
+  PpeSettings s;
+  s.laplacian = lap;
+  s.density = d.density;
+  s.compressibility = d.compressibility;
+  s.l0 = d.l0;
+  return s;
+}
+
+// A reference speed for the runaway guard: the initial speed plus a free fall over the domain.
+double referenceSpeed(const Deck& d, double initial, double height) {
+  return initial + std::sqrt(2.0 * d.gravityMagnitude() * height);
+}
+
+std::unique_ptr<PressureSolver> makeSolver(const Deck& d) {
+#ifdef MPSK_ENABLE_MPI
+  if (d.solver == "hypre-amg")
+    return makeHypreAmgSolver({d.amg_strong_threshold, d.amg_aggressive_levels}, d.tolerance,
+                              d.max_iterations);
+#endif
+  return makeCgSolver({d.preconditioner, d.polynomial_degree}, d.tolerance, d.max_iterations);
+}
+
+template <int Dim> double maxFluidSpeed(const Particles<Dim>& p) {
+  auto u = p.velocity;
+  auto type = p.type;
+  double max_u2 = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::maxSpeed", Policy(0, p.owned),
+      KOKKOS_LAMBDA(int i, double& m) {
+        if (type(i) == Fluid)
+          m = math::max(m, load<Dim>(u, i).norm2());
+      },
+      Kokkos::Max<double>(max_u2));
+  return std::sqrt(std::max(max_u2, 0.0)); // no fluid (a rank's slab of wall): the lowest double
+}
+
+std::string describe(double x, double y, double z, int dim) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << x << ", " << y;
+  if (dim == 3)
+    s << ", " << z;
+  s << ")";
+  return s.str();
+}
+
+} // namespace detail
+
+template <int Dim>
+Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::unique_ptr<Halo> halo,
+                            const std::vector<int>& ids)
+    : _halo(std::move(halo)), _deck(deck), _p(Particles<Dim>::fromSeed(seed)),
+      _nd(latticeConstants(Dim, deck.re_number_density, deck.l0)),
+      _grad(latticeConstants(Dim, deck.re_gradient, deck.l0)),
+      _lap(latticeConstants(Dim, deck.re_laplacian, deck.l0)),
+      _search(detail::toBox<Dim>(sceneDomain(deck, seed)), deck.largestRadius() * deck.l0,
+              detail::periodicOf<Dim>(deck)),
+      _forces(makeForceEffects<Dim>(deck, _lap)), _source(makePressureSource(deck, _nd, _grad)),
+      _source_values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"),
+                     _p.count),
+      _ppe(detail::ppeSettings(deck, _lap)), _solver(detail::makeSolver(deck)),
+      _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
+  _p.periodic = _search.periodic();
+  if (deck.collision)
+    _collision.emplace(*deck.collision, deck.l0);
+  if (!deck.tanks.empty())
+    _wall_guard.emplace(deck.tanks, deck.l0, deck.collision ? deck.collision->restitution : 0.0,
+                        deck.periodic);
+  for (const auto& f : _forces)
+    if (auto* st = dynamic_cast<const SurfaceTensionModel<Dim>*>(f.get()))
+      _surface_tension = st;
+  if (deck.crater)
+    _crater.emplace(*deck.crater, craterSurfaceLevel(deck), deck.re_number_density, deck.l0);
+#ifdef MPSK_ENABLE_MPI
+  if (_halo) {
+    _p.id = Indices("mpsk::Particles::id", _p.capacity());
+    deviceCopy(std::vector<double>(ids.begin(), ids.end()), _p.id);
+    _solver->setGhostExchange(_halo.get());
+    for (auto& f : _forces)
+      f->setGhostExchange(_halo.get());
+    const auto [lo, hi] = _halo->binned(); // not the whole domain (a ring's end slabs: all of it)
+    _search.binOnly(_halo->layout().axis, lo, hi);
+    _halo->buildGhosts(_p, _source->carried());
+    ensureCapacity();
+  }
+#else
+  (void)ids;
+#endif
+  // Free-surface flags of the initial state, for effects that act on the surface (air drag).
+  buildNeighbours();
+  numberDensity(_p, _search.list(), Weight(_nd.re, deck.l0), _p.number_density);
+  refreshGhosts(_p.number_density);
+  markSurface();
+  refreshGhosts(_p.free_surface);
+  _max_speed = globalMax(detail::maxFluidSpeed(_p));
+  const auto& dom = _search.domain();
+  _speed_limit = deck.max_speed > 0.0
+                     ? deck.max_speed
+                     : std::max(10.0 * detail::referenceSpeed(deck, _max_speed,
+                                                              dom.hi[Dim - 1] - dom.lo[Dim - 1]),
+                                2.0 * deck.l0 / deck.dt);
+}
+
+template <int Dim> Simulation<Dim>::~Simulation() = default;
+
+// Through the interface, so that a build without MPI (never decomposed) needs no halo code.
+template <int Dim> template <class V> void Simulation<Dim>::refreshGhosts(const V& v) const {
+  if (_halo)
+    _halo->refresh(v);
+}
+template <int Dim> long Simulation<Dim>::globalSum(long v) const {
+  return _halo ? _halo->sum(v) : v;
+}
+template <int Dim> double Simulation<Dim>::globalSum(double v) const {
+  return _halo ? _halo->sum(v) : v;
+}
+template <int Dim> double Simulation<Dim>::globalMax(double v) const {
+  return _halo ? -_halo->min(-v) : v;
+}
+template <int Dim> double Simulation<Dim>::globalMin(double v) const {
+  return _halo ? _halo->min(v) : v;
+}
+
+// Scratch arrays of the step follow the particle arrays' capacity (ghosts included).
+template <int Dim> void Simulation<Dim>::ensureCapacity() {
+  const int cap = _p.capacity();
+  if (static_cast<int>(_work.extent(0)) < cap)
+    _work = Vectors<Dim>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), cap);
+  if (static_cast<int>(_source_values.extent(0)) < cap)
+    _source_values =
+        Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"), cap);
+  for (Scalars* c : _source->carried())
+    growKeeping(*c, cap, _p.count);
+}
+
+template <int Dim> void Simulation<Dim>::exchangeParticles() {
+#ifdef MPSK_ENABLE_MPI
+  _p.count = _p.owned;
+  if (_p.periodic.any())
+    wrapPeriodic();
+  // The slabs are re-cut at the locality sorts' cadence when the ranks' shares drifted apart.
+  const bool sort_now =
+      _deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0;
+  if (sort_now && _halo->rebalance(_p, _source->carried())) {
+    ++_rebalances;
+    const auto [lo, hi] = _halo->binned(); // the slab moved
+    _search.binOnly(_halo->layout().axis, lo, hi);
+  } else
+    _halo->migrate(_p, _source->carried());
+  if (_deck.remove_escaped)
+    removeEscaped();
+  if (sort_now && _search.build(_p.position, _p.count) < 0) {
+    const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
+    _p.permute(perm);
+    _source->permute(perm);
+  }
+  _halo->buildGhosts(_p, _source->carried());
+  ensureCapacity();
+#endif
+}
+
+template <int Dim> int Simulation<Dim>::removeEscaped() {
+  const int n = _p.count;
+  auto x = _p.position;
+  auto type = _p.type;
+  const Box<Dim> dom = _search.domain();
+  Indices keep(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::keep"), n);
+  int kept = 0;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::findEscaped", Policy(0, n),
+      KOKKOS_LAMBDA(int i, int& k) {
+        bool inside = true;
+        for (int d = 0; d < Dim; ++d)
+          inside = inside && x(i, d) >= dom.lo[d] && x(i, d) < dom.hi[d]; // false for NaN
+        keep(i) = inside || type(i) != Fluid ? 1 : 0; // walls outside still stop the run
+        k += keep(i);
+      },
+      kept);
+  if (kept == n)
+    return 0;
+  // A stable partition: kept particles first, in their order, then the escaped ones.
+  Indices perm(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::perm"), n);
+  Kokkos::parallel_scan(
+      "mpsk::Step::partitionEscaped", Policy(0, n), KOKKOS_LAMBDA(int i, int& before, bool final) {
+        if (final)
+          perm(keep(i) ? before : kept + i - before) = i;
+        before += keep(i);
+      });
+  _p.permute(perm);
+  _source->permute(perm);
+  _p.count = _p.owned = kept; // before the ghosts are appended on a decomposed run
+  _removed += n - kept;
+  _removed_this_step += n - kept;
+  return n - kept;
+}
+
+// Particles that crossed a periodic face re-enter through the opposite one.
+template <int Dim> void Simulation<Dim>::wrapPeriodic() {
+  auto x = _p.position;
+  const Periodic<Dim> per = _p.periodic;
+  const Box<Dim> dom = _search.domain();
+  Kokkos::parallel_for(
+      "mpsk::Step::wrapPeriodic", Policy(0, _p.count), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) {
+          const double L = per.length[d];
+          if (!(L > 0.0))
+            continue;
+          double s = x(i, d) - dom.lo[d];
+          s -= L * math::floor(s / L);
+          x(i, d) = dom.lo[d] + (s < L ? s : 0.0); // s == L after rounding: the lower face
+        }
+      });
+}
+
+template <int Dim> void Simulation<Dim>::buildNeighbours() {
+  if (_p.periodic.any())
+    wrapPeriodic();
+  int outside = _search.build(_p.position, _p.count);
+  if (outside >= 0 && _deck.remove_escaped && removeEscaped() > 0)
+    outside = _search.build(_p.position, _p.count);
+  if (outside < 0)
+    return;
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.position);
+  auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
+  const auto& dom = _search.domain();
+  std::ostringstream s;
+  s << "step " << _step << ", t = " << _time << " s: particle " << outside << " (type "
+    << t(outside) << ") at "
+    << detail::describe(x(outside, 0), x(outside, 1), Dim == 3 ? x(outside, Dim - 1) : 0.0, Dim)
+    << " left the domain "
+    << detail::describe(dom.lo[0], dom.lo[1], Dim == 3 ? dom.lo[Dim - 1] : 0.0, Dim) << " - "
+    << detail::describe(dom.hi[0], dom.hi[1], Dim == 3 ? dom.hi[Dim - 1] : 0.0, Dim)
+    << " (enlarge simulation.domain_min/domain_max, reduce the time step, or set "
+       "simulation.leave_domain = \"remove\")";
+  throw RunError(ExitLeftDomain, s.str());
+}
+
+template <int Dim> double Simulation<Dim>::chooseTimeStep() const {
+  if (!_deck.courant)
+    return _deck.dt;
+  double dt = _deck.dt;
+  if (_max_speed > 0.0)
+    dt = std::min(dt, *_deck.courant * _deck.l0 / _max_speed);
+  for (const auto& f : _forces)
+    dt = std::min(dt, f->timeStepLimit());
+  return dt;
+}
+
+template <int Dim> void Simulation<Dim>::explicitStep(double dt) {
+  auto x = _p.position;
+  auto u = _p.velocity;
+  auto type = _p.type;
+  auto acc = _work;
+  const bool forced = !_forces.empty();
+  if (forced) {
+    Kokkos::deep_copy(acc, 0.0);
+    for (auto& f : _forces)
+      f->addAcceleration(_p, _search.list(), acc);
+  }
+  Kokkos::parallel_for(
+      "mpsk::Step::explicitUpdate", Policy(0, _p.count), KOKKOS_LAMBDA(int i) {
+        if (type(i) != Fluid)
+          return;
+        for (int d = 0; d < Dim; ++d) {
+          if (forced)
+            u(i, d) += dt * acc(i, d);
+          x(i, d) += dt * u(i, d);
+        }
+      });
+  // Ghosts' own neighbourhoods are cut at the halo: their owners' values replace them.
+  refreshGhosts(_p.position);
+  refreshGhosts(_p.velocity);
+  if (_collision) {
+    _collision->apply(_p, _search.list(), dt);
+    refreshGhosts(_p.position);
+    refreshGhosts(_p.velocity);
+  }
+}
+
+template <int Dim> void Simulation<Dim>::assemblePressure(double dt, StepReport& r) {
+  const auto& nl = _search.list();
+  _source->predicted(_p, nl);
+  numberDensity(_p, nl, Weight(_nd.re, _deck.l0), _p.number_density);
+  refreshGhosts(_p.number_density);
+  r.surface = int(globalSum(long(markSurface())));
+  refreshGhosts(_p.free_surface);
+  _source->compute(_p.number_density, _p.type, _p.count, dt, _source_values);
+  r.ppe = _ppe.assemble(_p, nl, dt, _source_values, _halo.get());
+  if (_halo) {
+    r.ppe.rows = int(globalSum(long(r.ppe.rows)));
+    r.ppe.nonzeros = int(globalSum(long(r.ppe.nonzeros)));
+    r.ppe.dirichlet = int(globalSum(long(r.ppe.dirichlet)));
+    r.ppe.unconnected = int(globalSum(long(r.ppe.unconnected)));
+  }
+  _solver->compute(_ppe.matrix());
+}
+
+template <int Dim> void Simulation<Dim>::solvePressure(StepReport& r) {
+  r.solve = _solver->solve(_ppe.matrix(), _ppe.rhs(), _p.pressure);
+  if (!r.solve.converged) {
+    std::ostringstream s;
+    s << "step " << _step << ", t = " << _time << " s: pressure solve did not converge ("
+      << r.solve.iterations << " iterations, relative residual " << r.solve.relative_residual
+      << " > tolerance " << _deck.tolerance << ", " << r.ppe.unconnected
+      << " particles not linked to the free surface)";
+    if (_deck.on_failure == FailurePolicy::Stop)
+      throw RunError(ExitSolver, s.str() + "; pressure.on_failure = \"warn\" continues instead");
+    ++_solver_failures;
+    std::fprintf(stderr, "mpsk: warning: %s\n", s.str().c_str());
+  }
+}
+
+template <int Dim> void Simulation<Dim>::correctVelocity(double dt, StepReport& r) {
+  const auto& nl = _search.list();
+  auto P = _p.pressure;
+  if (_deck.clip_negative)
+    Kokkos::parallel_for(
+        "mpsk::Step::clipPressure", Policy(0, _p.count),
+        KOKKOS_LAMBDA(int i) { P(i) = P(i) > 0.0 ? P(i) : 0.0; });
+  if (_deck.gradient == GradientModel::Iribe)
+    r.gradient_fallbacks = int(globalSum(long(iribeGradient(
+        _p, nl, _grad, _deck.l0, _deck.gradient_minimum, _deck.iribe_min_det, _work))));
+  else
+    pressureGradient(_p, nl, _grad, _deck.l0, _deck.gradient_minimum, _work);
+  auto x = _p.position;
+  auto u = _p.velocity;
+  auto grad = _work;
+  const double k = dt / _deck.density;
+  Kokkos::parallel_for(
+      "mpsk::Step::pressureCorrection", Policy(0, _p.count), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) {
+          u(i, d) -= k * grad(i, d);
+          x(i, d) -= dt * k * grad(i, d);
+        }
+      });
+}
+
+template <int Dim> int Simulation<Dim>::markSurface() {
+  const int min_neighbours = int(std::ceil(_deck.surface_neighbours * _nd.neighbours));
+  return markFreeSurface(_p, _deck.surface_beta * _nd.n0, _search.list(), _nd.re, min_neighbours);
+}
+
+// The state of particle i and of its nearest neighbours (from this step's list), for a failure
+// report: what went wrong where.
+template <int Dim> std::string Simulation<Dim>::describeNeighbourhood(int i) const {
+  const auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.position);
+  const auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.velocity);
+  const auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.pressure);
+  const auto hn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.number_density);
+  const auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
+  const auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.free_surface);
+  const auto& nl = _search.list();
+  const auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
+  const auto nb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.indices);
+  static const char* const kind[] = {"fluid", "wall", "dummy"};
+  auto distance2 = [&](int j) { return separation<Dim>(hx, i, j, _p.periodic).norm2(); };
+  auto line = [&](std::ostringstream& s, int j) {
+    const double r2 = distance2(j);
+    double u2 = 0.0;
+    for (int d = 0; d < Dim; ++d)
+      u2 += hu(j, d) * hu(j, d);
+    s << "  " << j << " " << kind[ht(j) % 3] << " at "
+      << detail::describe(hx(j, 0), hx(j, 1), Dim == 3 ? hx(j, Dim - 1) : 0.0, Dim)
+      << ", r = " << std::sqrt(r2) / _deck.l0 << " l0, speed " << std::sqrt(u2) << " m/s, p "
+      << hp(j) << " Pa, n/n0 " << hn(j) / _nd.n0 << (hs(j) ? ", free surface" : "") << "\n";
+  };
+  std::ostringstream s;
+  s.precision(6);
+  s << "particle:\n";
+  line(s, i);
+  const bool listed = i < nl.particles;
+  std::vector<std::pair<double, int>> near;
+  if (listed)
+    for (int k = off(i); k < off(i + 1); ++k) {
+      const int j = nb(k);
+      if (j >= _p.count)
+        continue;
+      const double r2 = distance2(j);
+      near.push_back({std::isfinite(r2) ? r2 : std::numeric_limits<double>::max(), j});
+    }
+  std::sort(near.begin(), near.end());
+  int fluid = 0, wall = 0, non_finite = 0;
+  for (const auto& [r2, j] : near) {
+    fluid += ht(j) == Fluid;
+    wall += ht(j) != Fluid;
+    bool ok = std::isfinite(hp(j));
+    for (int d = 0; d < Dim; ++d)
+      ok = ok && std::isfinite(hx(j, d)) && std::isfinite(hu(j, d));
+    non_finite += !ok;
+  }
+  s << near.size() << " neighbours at the start of the step (" << fluid << " fluid, " << wall
+    << " wall or dummy, " << non_finite << " non-finite); the nearest:\n";
+  for (std::size_t k = 0; k < std::min<std::size_t>(near.size(), 8); ++k)
+    line(s, near[k].second);
+  return s.str();
+}
+
+template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
+  auto x = _p.position;
+  auto u = _p.velocity;
+  auto P = _p.pressure;
+  auto type = _p.type;
+  const int n = _p.owned; // a ghost is checked by its owner
+  int bad = n;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::findNonFinite", Policy(0, n),
+      KOKKOS_LAMBDA(int i, int& first) {
+        bool ok = math::isfinite(P(i));
+        for (int d = 0; d < Dim; ++d)
+          ok = ok && math::isfinite(x(i, d)) && math::isfinite(u(i, d));
+        if (!ok && i < first)
+          first = i;
+      },
+      Kokkos::Min<int>(bad));
+  int fastest = 0;
+  // This rank's fastest particle is the one to report; the time step follows every rank's.
+  const double local_max_speed = detail::maxFluidSpeed(_p);
+  _max_speed = globalMax(local_max_speed);
+  const double max_u2 = local_max_speed * local_max_speed * (1.0 - 1e-12); // sqrt then square
+  r.max_speed = _max_speed;
+  Kokkos::parallel_reduce(
+      "mpsk::Step::maxPressure", Policy(0, _p.owned),
+      KOKKOS_LAMBDA(int i, double& m) {
+        if (type(i) != Dummy)
+          m = math::max(m, P(i));
+      },
+      Kokkos::Max<double>(r.max_pressure));
+  r.max_pressure = globalMax(r.max_pressure);
+  if (bad >= n && local_max_speed <= _speed_limit)
+    return;
+  if (bad >= n) {
+    Kokkos::parallel_reduce(
+        "mpsk::Step::findFastest", Policy(0, n),
+        KOKKOS_LAMBDA(int i, int& first) {
+          if (type(i) == Fluid && load<Dim>(u, i).norm2() >= max_u2 && i < first)
+            first = i;
+        },
+        Kokkos::Min<int>(fastest));
+  }
+  const int i = bad < n ? bad : fastest;
+  std::ostringstream s;
+  s << "step " << _step << ", t = " << _time << " s: particle " << i
+    << (bad < n ? " has a non-finite position, velocity or pressure" : " exceeds the speed limit")
+    << " (limit " << _speed_limit << " m/s); the run is unstable: reduce simulation.dt or set "
+    << "simulation.courant\n"
+    << describeNeighbourhood(i);
+  throw RunError(ExitUnstable, s.str());
+}
+
+template <int Dim> StepReport Simulation<Dim>::step() {
+  StepReport r;
+  r.step = _step;
+  _removed_this_step = 0;
+  {
+    auto t = _times.scope(Phase::Neighbours);
+    if (_halo)
+      exchangeParticles();
+    else if (_deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0) {
+      buildNeighbours();
+      const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
+      _p.permute(perm);
+      _source->permute(perm);
+    }
+    buildNeighbours();
+  }
+  double dt = 0.0;
+  {
+    auto t = _times.scope(Phase::Explicit);
+    _source->beginStep(_p, _search.list());
+    dt = chooseTimeStep();
+    explicitStep(dt);
+  }
+  r.dt = dt;
+  {
+    auto t = _times.scope(Phase::Assembly);
+    assemblePressure(dt, r);
+  }
+  {
+    auto t = _times.scope(Phase::Solve);
+    solvePressure(r);
+  }
+  auto t = _times.scope(Phase::Update);
+  correctVelocity(dt, r);
+  if (_wall_guard)
+    r.wall_corrections = int(globalSum(long(_wall_guard->apply(_p))));
+  // Probes, frames and the next step's forces read neighbours' positions and velocities.
+  refreshGhosts(_p.position);
+  refreshGhosts(_p.velocity);
+  if (_crater)
+    r.crater = sampleCrater();
+  _time += dt;
+  ++_step;
+  r.time = _time;
+  r.removed = int(globalSum(_removed_this_step));
+  checkHealth(r);
+  return r;
+}
+
+template <int Dim> std::pair<double, double> Simulation<Dim>::energies() const {
+  const double mass = _deck.density * std::pow(_deck.l0, Dim);
+  auto u = _p.velocity;
+  auto x = _p.position;
+  auto type = _p.type;
+  Vec<Dim> g = Vec<Dim>::zero();
+  if (_deck.gravity)
+    for (int d = 0; d < Dim; ++d)
+      g[d] = (*_deck.gravity)[d];
+  double ke = 0.0, pe = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::Probes::kineticEnergy", Policy(0, _p.owned),
+      KOKKOS_LAMBDA(int i, double& k) {
+        if (type(i) == Fluid)
+          k += 0.5 * mass * load<Dim>(u, i).norm2();
+      },
+      ke);
+  if (_deck.gravity)
+    Kokkos::parallel_reduce(
+        "mpsk::Probes::potentialEnergy", Policy(0, _p.owned),
+        KOKKOS_LAMBDA(int i, double& v) {
+          if (type(i) == Fluid)
+            v -= mass * g.dot(load<Dim>(x, i));
+        },
+        pe);
+  return {globalSum(ke), globalSum(pe)};
+}
+
+template <int Dim> std::optional<double> Simulation<Dim>::surfaceEnergy() const {
+  if (!_surface_tension)
+    return std::nullopt;
+  return globalSum(_surface_tension->surfaceEnergy(_p, _search.list()));
+}
+
+template <int Dim> CraterSample Simulation<Dim>::sampleCrater() const {
+  CraterSample s = _crater->sample(_p, _search.list());
+  if (!_halo)
+    return s;
+  // The lowest open floor over every rank (a rank without one offers +infinity).
+  const double inf = std::numeric_limits<double>::infinity();
+  const double z = globalMin(s.found ? s.z_min : inf);
+  s.found = z < inf;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.z_min = s.found ? z : nan;
+  s.depth = s.found ? _crater->level() - z : nan;
+  return s;
+}
+
+template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
+  const int n = _p.owned;
+  c.dim = Dim;
+  c.deck_text = _deck.text;
+  c.deck_source = _deck.source;
+  c.overrides = _deck.overrides;
+  c.arrays["position"] = hostCopy(_p.position, n);
+  c.arrays["velocity"] = hostCopy(_p.velocity, n);
+  c.arrays["pressure"] = hostCopy(_p.pressure, n);
+  c.arrays["number_density"] = hostCopy(_p.number_density, n);
+  c.arrays["type"] = hostCopy(_p.type, n);
+  c.arrays["free_surface"] = hostCopy(_p.free_surface, n);
+  // The binning domain, so that a restart bins (and sums neighbours) in the same order.
+  std::vector<double> domain(6, 0.0);
+  for (int d = 0; d < Dim; ++d) {
+    domain[d] = _search.domain().lo[d];
+    domain[3 + d] = _search.domain().hi[d];
+  }
+  c.arrays["domain"] = domain;
+  c.scalars["particles"] = n;
+  c.scalars["step"] = _step;
+  c.scalars["time"] = _time;
+  c.scalars["max_speed"] = _max_speed;
+  c.scalars["speed_limit"] = _speed_limit;
+  c.scalars["solver_failures"] = _solver_failures;
+  c.scalars["removed"] = double(globalSum(_removed)); // every rank's count
+  _source->save(c, n);
+#ifdef MPSK_ENABLE_MPI
+  if (_halo && _deck.per_rank_checkpoints) { // this rank's piece, with what orders the pieces
+    c.arrays["seed_index"] = hostCopy(_p.id, n);
+    c.scalars["particles"] = double(globalSum(long(n)));
+  } else if (_halo) { // one checkpoint of the whole scene, in seed order (rank 0 writes it)
+    for (const auto& [key, width] : particleArrays())
+      if (c.arrays.count(key))
+        c.arrays[key] = _halo->gatherInSeedOrder(c.arrays[key], width, _p.id);
+    c.scalars["particles"] = double(globalSum(long(n)));
+  }
+#endif
+}
+
+// The per-particle arrays of a checkpoint and their widths.
+template <int Dim>
+std::vector<std::pair<std::string, int>> Simulation<Dim>::particleArrays() const {
+  std::vector<std::pair<std::string, int>> keys = {{"position", Dim}, {"velocity", Dim},
+                                                   {"pressure", 1},   {"number_density", 1},
+                                                   {"type", 1},       {"free_surface", 1}};
+  for (const auto& k : _source->particleArrays())
+    keys.push_back({k, 1});
+  return keys;
+}
+
+template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole, bool own) {
+  const int n = _p.owned;
+  Checkpoint mine;
+#ifdef MPSK_ENABLE_MPI
+  // This rank's particles of the whole scene's checkpoint, by their seed indices.
+  if (_halo && !own) {
+    mine = whole;
+    const std::vector<double> ids = hostCopy(_p.id, n);
+    for (const auto& [key, width] : particleArrays()) {
+      if (!whole.arrays.count(key))
+        continue;
+      const std::vector<double>& all = whole.arrays.at(key);
+      std::vector<double>& part = mine.arrays[key];
+      part.resize(std::size_t(n) * width);
+      for (int i = 0; i < n; ++i)
+        for (int d = 0; d < width; ++d)
+          part[std::size_t(i) * width + d] = all[std::size_t(ids[i]) * width + d];
+    }
+    mine.scalars["particles"] = n;
+  }
+#endif
+  const Checkpoint& c = _halo && !own ? mine : whole;
+  if (c.dim != Dim || int(c.scalar("particles")) != n)
+    throw OutputError("checkpoint holds " + std::to_string(int(c.scalar("particles"))) +
+                      " particles in " + std::to_string(c.dim) + "D, the scene " +
+                      std::to_string(n) + " in " + std::to_string(Dim) + "D");
+  deviceCopy(c.array("position"), _p.position);
+  deviceCopy(c.array("velocity"), _p.velocity);
+  deviceCopy(c.array("pressure"), _p.pressure);
+  deviceCopy(c.array("number_density"), _p.number_density);
+  deviceCopy(c.array("type"), _p.type);
+  deviceCopy(c.array("free_surface"), _p.free_surface);
+  _step = int(c.scalar("step"));
+  _time = c.scalar("time");
+  _max_speed = c.scalar("max_speed");
+  _speed_limit = c.scalar("speed_limit");
+  _solver_failures = int(c.scalar("solver_failures"));
+  _removed = !_halo || Runtime::rank() == 0 ? long(c.scalar("removed")) : 0; // counted once
+  _source->restore(c, n);
+#ifdef MPSK_ENABLE_MPI
+  if (_halo) { // ghosts of the restored state
+    _halo->buildGhosts(_p, _source->carried());
+    ensureCapacity();
+  }
+#endif
+}
+
+template <int Dim> FrameData Simulation<Dim>::frame() {
+  buildNeighbours();
+  numberDensity(_p, _search.list(), Weight(_nd.re, _deck.l0), _p.number_density);
+  FrameData f;
+  f.dim = Dim;
+  f.step = _step;
+  f.time = _time;
+  f.l0 = _deck.l0;
+  const int n = _p.owned;
+  f.position = hostCopy(_p.position, n);
+  f.velocity = hostCopy(_p.velocity, n);
+  f.pressure = hostCopy(_p.pressure, n);
+  f.number_density = hostCopy(_p.number_density, n);
+  auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
+  f.type.assign(t.data(), t.data() + n);
+  for (const auto& name : _deck.extra_fields) {
+    FrameData::Extra e{name, std::vector<double>(n)};
+    if (name == "free_surface") { // the flags of the last pressure solve
+      auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.free_surface);
+      for (int i = 0; i < n; ++i)
+        e.values[i] = s(i);
+    } else if (name == "neighbour_count") {
+      auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _search.list().offsets);
+      for (int i = 0; i < n; ++i)
+        e.values[i] = off(i + 1) - off(i);
+    }
+    f.extras.push_back(std::move(e));
+  }
+#ifdef MPSK_ENABLE_MPI
+  if (_halo && _deck.per_rank_frames) { // this rank's piece, with what orders the pieces
+    f.extras.push_back({"seed_index", hostCopy(_p.id, n)});
+    return f;
+  }
+  if (_halo)
+    return _halo->gather(f, _p.id); // rank 0 writes the whole scene, in seed order
+#endif
+  return f;
+}
+
+template <int Dim>
+void Simulation<Dim>::writePiece(const FrameData& f, int index, const std::string& directory,
+                                 FrameSeries* series) {
+#ifdef MPSK_ENABLE_MPI
+  const int rank = Runtime::rank();
+  writeFrameHdf5((std::filesystem::path(directory) / framePieceName(index, rank)).string(), f);
+  const std::vector<long> counts = _halo->gatherCounts(long(f.count())); // after every write
+  if (!series)
+    return;
+  std::vector<FrameSeries::Piece> pieces;
+  for (int r = 0; r < int(counts.size()); ++r)
+    pieces.push_back({framePieceName(index, r), std::size_t(counts[r])});
+  std::vector<std::string> extras;
+  for (const auto& e : f.extras)
+    extras.push_back(e.name);
+  series->addPieces(f.time, Dim, pieces, extras);
+#else
+  (void)f, (void)index, (void)directory, (void)series;
+#endif
+}
+
+namespace detail {
+
+volatile std::sig_atomic_t stop_signal = 0;
+
+struct Progress {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point start = Clock::now(), last = start;
+  double interval;
+  explicit Progress(double s) : interval(s) {}
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+  void maybePrint(const StepReport& r, double end_time) {
+    if (interval <= 0.0)
+      return;
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last).count() < interval)
+      return;
+    last = now;
+    const double wall = elapsed();
+    const double rate = r.step / std::max(wall, 1e-9);
+    const double eta = r.time > 0 ? wall * (end_time - r.time) / r.time : 0.0;
+    std::fprintf(stderr,
+                 "mpsk: t = %.6g / %.6g s  step %d  %.1f steps/s  ETA %d:%02d:%02d  CG %d it "
+                 "(res %.1e)  max speed %.3g m/s\n",
+                 r.time, end_time, r.step + 1, rate, int(eta) / 3600, int(eta) / 60 % 60,
+                 int(eta) % 60, r.solve.iterations, r.solve.relative_residual, r.max_speed);
+  }
+};
+
+} // namespace detail
+
+template <int Dim> RunSummary Simulation<Dim>::run(const RunOptions& options) {
+  RunSummary sum;
+  sum.directory =
+      options.output_directory.empty() ? _deck.output_directory : options.output_directory;
+  namespace fs = std::filesystem;
+  auto csvPath = [&](const char* name) { return (fs::path(sum.directory) / name).string(); };
+  const Checkpoint* restart = options.restart;
+  std::optional<FrameSeries::Resume> resume;
+  const bool writer = !_halo || Runtime::rank() == 0;
+  if (restart && writer) {
+    ensureDirectory(sum.directory);
+    resume = FrameSeries::Resume{restart->array("frame_times"), restart->array("frame_counts"),
+                                 _deck.extra_fields};
+    // Rows written after the checkpoint (a run killed later) are dropped, then appended anew.
+    truncateCsv(csvPath("timeseries.csv"), 0, _step - 1);
+    truncateCsv(csvPath("probes.csv"), 1, _step);
+    truncateCsv(csvPath("crater.csv"), 1, _step);
+  }
+  // On a decomposed run rank 0 writes every file (frames gathered to it) and the others none.
+  std::optional<FrameSeries> frames;
+  if (writer)
+    frames.emplace(sum.directory, restart ? &*resume : nullptr);
+  // output.frames = "per_rank": every rank writes its particles, rank 0 the series that joins them.
+  const bool in_pieces = _halo && _deck.per_rank_frames;
+  int frame_index = restart ? int(restart->array("frame_times").size()) : 0;
+  if (in_pieces)
+    _halo->sum(0L); // no rank writes before rank 0 has cleared an earlier run's frames
+  const bool iribe = _deck.gradient == GradientModel::Iribe;
+  std::vector<std::string> step_columns = {"step",
+                                           "time",
+                                           "dt",
+                                           "cg_iterations",
+                                           "cg_relative_residual",
+                                           "surface_particles",
+                                           "unconnected_particles",
+                                           "wall_corrections",
+                                           "max_speed",
+                                           "max_pressure"};
+  if (iribe)
+    step_columns.push_back("gradient_fallbacks");
+  if (_deck.remove_escaped)
+    step_columns.push_back("removed_particles");
+  std::optional<CsvSeries> steps;
+  if (writer)
+    steps.emplace(csvPath("timeseries.csv"), step_columns, restart);
+  std::vector<std::string> probe_columns = {"time", "step", "kinetic_energy", "potential_energy",
+                                            "max_speed"};
+  if (_surface_tension)
+    probe_columns.push_back("surface_energy");
+  std::optional<CsvSeries> probes;
+  if (writer)
+    probes.emplace(csvPath("probes.csv"), probe_columns, restart);
+  std::optional<CsvSeries> crater;
+  if (_crater && writer)
+    crater.emplace(csvPath("crater.csv"),
+                   std::vector<std::string>{"time", "step", "crater_depth", "crater_floor_z"},
+                   restart);
+  std::optional<CraterSample> last_crater;
+  double last_output = -1.0;
+  double next_output = _deck.output_interval;
+  const double never = std::numeric_limits<double>::infinity();
+  double next_checkpoint = _deck.checkpoint_interval > 0 ? _deck.checkpoint_interval : never;
+  long cg_total = 0;
+  long particle_steps = 0;
+  double wall_before = 0.0; // wall time of the run's earlier parts (restarts)
+  if (restart) {
+    last_output = restart->scalar("last_output");
+    next_output = restart->scalar("next_output");
+    next_checkpoint = _deck.checkpoint_interval > 0 ? restart->scalar("next_checkpoint") : never;
+    cg_total = long(restart->scalar("cg_total"));
+    particle_steps = long(restart->scalar("particle_steps"));
+    sum.max_cg_iterations = int(restart->scalar("max_cg_iterations"));
+    wall_before = restart->scalar("wall_seconds");
+    if (restart->has("max_crater_depth")) {
+      sum.max_crater_depth = restart->scalar("max_crater_depth");
+      sum.max_crater_time = restart->scalar("max_crater_time");
+    }
+    if (_crater && restart->has("crater_depth"))
+      last_crater = CraterSample{restart->scalar("crater_depth"), restart->scalar("crater_z_min"),
+                                 restart->scalar("crater_found") != 0.0};
+  } else if (_crater) {
+    last_crater = sampleCrater();
+  }
+
+  auto writeOutput = [&]() {
+    auto t = _times.scope(Phase::Output);
+    const FrameData f = frame(); // collective on a decomposed run, as are the energies
+    if (in_pieces)
+      writePiece(f, frame_index, sum.directory, frames ? &*frames : nullptr);
+    else if (frames)
+      frames->write(f);
+    ++frame_index;
+    const auto [ke, pe] = energies();
+    std::vector<double> row = {_time, double(_step), ke, pe, _max_speed};
+    if (auto es = surfaceEnergy())
+      row.push_back(*es);
+    last_output = _time;
+    if (!writer)
+      return;
+    probes->row(row);
+    probes->flush();
+    steps->flush();
+    if (crater && last_crater) {
+      crater->row({_time, double(_step), last_crater->depth, last_crater->z_min});
+      crater->flush();
+    }
+    last_output = _time;
+  };
+
+  detail::Progress progress(options.progress ? _deck.progress_interval : 0.0);
+  const std::string checkpoint_path = csvPath("checkpoint.h5");
+  // The pieces (step, count) that checkpoint.h5 names: the restart's, where it was in this
+  // directory, and later this run's.
+  std::optional<std::pair<long, int>> named_pieces;
+  std::error_code same_error;
+  if (restart && restart->has("pieces") &&
+      fs::equivalent(fs::path(restart->path).parent_path().empty()
+                         ? fs::path(".")
+                         : fs::path(restart->path).parent_path(),
+                     sum.directory, same_error))
+    named_pieces.emplace(long(restart->scalar("pieces_step")), int(restart->scalar("pieces")));
+  auto writeCheckpointNow = [&]() {
+    auto t = _times.scope(Phase::Output);
+    if (writer) {
+      steps->flush(); // the checkpoint never refers to rows that are not on disk
+      probes->flush();
+      if (crater)
+        crater->flush();
+    }
+    Checkpoint c;
+    saveState(c); // collective on a decomposed run
+    const bool in_pieces = _halo && _deck.per_rank_checkpoints;
+    if (in_pieces) { // this rank's particles to its piece, the rest to rank 0's checkpoint.h5
+      Checkpoint piece;
+      piece.dim = Dim;
+      auto keys = particleArrays();
+      keys.push_back({"seed_index", 1});
+      for (const auto& key : keys)
+        if (auto it = c.arrays.find(key.first); it != c.arrays.end()) {
+          piece.arrays[key.first] = std::move(it->second);
+          c.arrays.erase(it);
+        }
+      piece.scalars["step"] = _step;
+      piece.scalars["particles"] = _p.owned;
+      writeCheckpoint(checkpointPiecePath(checkpoint_path, _step, Runtime::rank()), piece);
+      globalSum(0L); // every piece is on disk before checkpoint.h5 names them
+      c.scalars["pieces"] = Runtime::ranks();
+      c.scalars["pieces_step"] = _step;
+#ifdef MPSK_ENABLE_MPI
+      // The slabs, so that a restart on as many ranks continues each from its own piece.
+      const SlabLayout& slabs = _halo->layout();
+      c.arrays["slab_cuts"] = slabs.cuts;
+      c.scalars["slab_axis"] = slabs.axis;
+      c.scalars["slab_ring"] = slabs.ring ? 1.0 : 0.0;
+      c.scalars["slab_halo"] = slabs.halo;
+      c.scalars["slab_lo"] = slabs.lo;
+      c.scalars["slab_hi"] = slabs.hi;
+      c.scalars["slab_tolerance"] = slabs.tolerance;
+#endif
+    }
+    if (!writer)
+      return;
+    const FrameSeries::Resume series = frames->resumeState();
+    c.arrays["frame_times"] = series.times;
+    c.arrays["frame_counts"] = series.counts;
+    c.scalars["last_output"] = last_output;
+    c.scalars["next_output"] = next_output;
+    c.scalars["next_checkpoint"] = next_checkpoint;
+    c.scalars["cg_total"] = double(cg_total);
+    c.scalars["particle_steps"] = double(particle_steps);
+    c.scalars["max_cg_iterations"] = sum.max_cg_iterations;
+    c.scalars["wall_seconds"] = wall_before + progress.elapsed();
+    if (sum.max_crater_depth) {
+      c.scalars["max_crater_depth"] = *sum.max_crater_depth;
+      c.scalars["max_crater_time"] = *sum.max_crater_time;
+    }
+    if (last_crater) {
+      c.scalars["crater_depth"] = last_crater->depth;
+      c.scalars["crater_z_min"] = last_crater->z_min;
+      c.scalars["crater_found"] = last_crater->found ? 1.0 : 0.0;
+    }
+    writeCheckpoint(checkpoint_path, c);
+    // The pieces of the checkpoint it replaced, unless these are the same files.
+    if (named_pieces) {
+      const auto [step, count] = *named_pieces;
+      removeCheckpointPieces(checkpoint_path, step,
+                             in_pieces && step == _step ? std::min(count, Runtime::ranks()) : 0,
+                             count);
+    }
+    named_pieces.reset();
+    if (in_pieces)
+      named_pieces.emplace(long(_step), Runtime::ranks());
+  };
+
+  if (!restart)
+    writeOutput();
+  // A failing step leaves its report beside the last good frame and checkpoint.
+  auto guardedStep = [&]() {
+    try {
+      return step();
+    } catch (const RunError& e) {
+      if (steps)
+        steps->flush();
+      const std::string path = csvPath("failure.txt");
+      if (std::FILE* f = std::fopen(path.c_str(), "w")) {
+        std::fprintf(f, "%s\n", e.what());
+        std::fclose(f);
+      }
+      const std::string what = e.what();
+      throw RunError(e.code(), what + (what.back() == '\n' ? "" : " ") + "(also in " + path + ")");
+    }
+  };
+  while (_time < _deck.end_time - 1e-12 * _deck.end_time) {
+    StepReport r = guardedStep();
+    particle_steps += _halo ? globalSum(long(_p.owned)) : _p.count;
+    cg_total += r.solve.iterations;
+    sum.max_cg_iterations = std::max(sum.max_cg_iterations, r.solve.iterations);
+    std::vector<double> row = {double(r.step),
+                               r.time,
+                               r.dt,
+                               double(r.solve.iterations),
+                               r.solve.relative_residual,
+                               double(r.surface),
+                               double(r.ppe.unconnected),
+                               double(r.wall_corrections),
+                               r.max_speed,
+                               r.max_pressure};
+    if (iribe)
+      row.push_back(r.gradient_fallbacks);
+    if (_deck.remove_escaped)
+      row.push_back(r.removed);
+    if (steps)
+      steps->row(row);
+    if (r.crater) {
+      last_crater = r.crater;
+      if (r.crater->found && (!sum.max_crater_depth || r.crater->depth > *sum.max_crater_depth)) {
+        sum.max_crater_depth = r.crater->depth;
+        sum.max_crater_time = r.time;
+      }
+    }
+    if (_time >= next_output - 1e-9 * r.dt) {
+      writeOutput();
+      while (next_output <= _time + 1e-9 * r.dt)
+        next_output += _deck.output_interval;
+    }
+    if (_time >= next_checkpoint - 1e-9 * r.dt) {
+      while (next_checkpoint <= _time + 1e-9 * r.dt)
+        next_checkpoint += _deck.checkpoint_interval;
+      writeCheckpointNow();
+    }
+    // Every rank stops at the same step: a signal that reached one reaches all.
+    if (_halo ? globalSum(long(detail::stop_signal)) != 0 : detail::stop_signal != 0) {
+      if (last_output < _time)
+        writeOutput();
+      writeCheckpointNow();
+      std::ostringstream s;
+      s << "stopped by signal " << int(detail::stop_signal) << " after step " << _step
+        << " (t = " << _time << " s); the last frame and " << checkpoint_path
+        << " hold the state: continue with mpsk run --restart " << checkpoint_path;
+      throw RunError(ExitInterrupted, s.str());
+    }
+    progress.maybePrint(r, _deck.end_time);
+  }
+  if (last_output < _time)
+    writeOutput();
+  if (_deck.checkpoint_interval > 0)
+    writeCheckpointNow(); // lets a finished run be extended (--restart with a later end_time)
+  sum.steps = _step;
+  sum.time = _time;
+  sum.wall_seconds = wall_before + progress.elapsed();
+  sum.seconds_per_particle_step = particle_steps ? sum.wall_seconds / particle_steps : 0.0;
+  sum.mean_cg_iterations = _step ? double(cg_total) / _step : 0.0;
+  sum.frames = frames ? frames->frames() : 0;
+  sum.solver_failures = _solver_failures;
+  sum.removed = globalSum(_removed);
+  sum.rebalances = _rebalances;
+#ifdef MPSK_ENABLE_MPI
+  if (_halo) {
+    sum.halo_seconds = globalMax(_halo->seconds());
+    sum.balance_checks = _halo->balanceChecks();
+    sum.worst_imbalance = _halo->worstImbalance();
+    sum.halo_transfer = describe(_halo->transfer());
+  }
+#endif
+  sum.phases = _times;
+  return sum;
+}
+
+void requestStop(int signal) {
+  detail::stop_signal = signal;
+}
+
+double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
+                           const std::array<Vec3, 2>& domain, long ghosts) {
+  const int d = deck.dim;
+  const double n = double(c.total());
+  const double slack = 1.125; // capacity growth of the lists and CG vectors
+  // Neighbour pairs: a full sphere for fluid and wall particles, about 3/4 of one for dummy
+  // particles (the outer layers see nothing beyond the tank).
+  const double nb = latticeConstants(d, deck.largestRadius(), deck.l0).neighbours;
+  const double pairs = nb * (c.fluid + c.wall + 0.75 * c.dummy);
+  // PPE entries: fluid rows hold the Laplacian stencil, wall rows about half of it (their dummy
+  // neighbours carry no unknown), dummy and free-surface rows only the diagonal.
+  const double lap = latticeConstants(d, deck.re_laplacian, deck.l0).neighbours + 1.0;
+  const double nnz = c.fluid * lap + c.wall * 0.5 * lap + c.dummy;
+  double bytes = 0.0;
+  bytes += n * (3 * d * 8);         // position, velocity, work vector
+  bytes += n * (8 + 8 + 8 + 4 + 4); // pressure, number density, source, type, surface flag
+  bytes += n * (4 * 4);             // cell of, cell members, neighbour offsets, PPE row map
+  bytes += n * (4 + 4 + 8);         // PPE connectivity and component parents, right-hand side
+  bytes += n * 8 * d;               // the largest array once more while particles are permuted
+  bytes += pairs * 4 * slack;       // neighbour indices
+  bytes += n * (1.25 * nb + 4) * 4 * slack; // fixed-capacity rows of the one-pass pair search
+  bytes += nnz * 12 * slack;                // PPE column indices and values
+  if (deck.solver == "cg") {
+    bytes += n * 4 * 8 * slack; // CG vectors r, z, p, Ap
+    if (deck.preconditioner == "jacobi" || deck.preconditioner == "polynomial")
+      bytes += n * 8 * slack * (deck.preconditioner == "polynomial" ? 2 : 1);
+    // SGS sweeps the owned rows and columns only: on a rank of a decomposed run a block of them
+    // is cut out, and Kokkos Kernels keeps a permuted copy of what it sweeps, and colours.
+    const double swept = ghosts >= 0 ? (n - double(ghosts)) / std::max(n, 1.0) : 1.0;
+    if (deck.preconditioner == "sgs")
+      bytes += (nnz * 12 * slack + n * 16) * swept + (ghosts >= 0 ? nnz * 12 * swept : 0.0);
+  } else
+    bytes += n * 8; // the true residual; HYPRE's own copy and hierarchy live in host memory
+  if (deck.collision)
+    bytes += n * 8 * d;
+  if (deck.surface_tension &&
+      deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
+    bytes += n * 8 * (d + 3); // colour, its gradient norm and normal, curvature
+  if (deck.source_model == SourceModel::Kondo2011 || deck.source_model == SourceModel::Mixed)
+    bytes += n * 2 * 8; // n^k and n^{k-1}, or n^k and div u*
+  double cells = 1.0;
+  for (int k = 0; k < d; ++k)
+    cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));
+  bytes += cells * 8; // cell starts and fill counters
+  if (ghosts >= 0) {
+    bytes += n * 4; // seed indices
+    // Ghost records sent and received (position, velocity, pressure, number density, type,
+    // surface flag, index, the source's history) and the send list.
+    const int carried = deck.source_model == SourceModel::Kondo2011 ? 2 : 0;
+    bytes += double(ghosts) * (2 * (2 * d + 5 + carried) * 8 + 4) * slack;
+  }
+  return bytes;
+}
+
+namespace detail {
+
+// A run's particles as a checkpoint holds them, and the deck with the checkpoint's domain.
+ParticleSeed seedOf(const Checkpoint& c, Deck& d) {
+  ParticleSeed seed;
+  seed.dim = c.dim;
+  seed.position = c.array("position");
+  seed.velocity = c.array("velocity");
+  for (double t : c.array("type"))
+    seed.type.push_back(int(t));
+  const auto& box = c.array("domain");
+  d.domain = std::array<Vec3, 2>{Vec3{box[0], box[1], box[2]}, Vec3{box[3], box[4], box[5]}};
+  return seed;
+}
+
+// A restarted run needs of its checkpoint only the scalars and the frame series from here on:
+// the particle arrays (the whole scene, on every rank) go.
+void keepRunState(Checkpoint& c) {
+  for (auto it = c.arrays.begin(); it != c.arrays.end();)
+    it = it->first == "frame_times" || it->first == "frame_counts" ? std::next(it)
+                                                                   : c.arrays.erase(it);
+}
+
+#ifdef MPSK_ENABLE_MPI
+// The slabs a checkpoint written a piece a rank was cut into, or none.
+std::optional<SlabLayout> checkpointedSlabs(const Checkpoint& c) {
+  if (!c.has("slab_cuts"))
+    return std::nullopt;
+  SlabLayout s;
+  s.axis = int(c.scalar("slab_axis"));
+  s.ring = c.scalar("slab_ring") != 0.0;
+  s.cuts = c.array("slab_cuts");
+  s.halo = c.scalar("slab_halo");
+  s.lo = c.scalar("slab_lo");
+  s.hi = c.scalar("slab_hi");
+  s.tolerance = c.scalar("slab_tolerance");
+  return s;
+}
+
+// A rank's start from `own`, a checkpoint of its particles only (with their seed indices).
+template <int Dim>
+std::unique_ptr<Simulation<Dim>> continueOwnParticles(const Deck& deck, const Checkpoint& own,
+                                                      const SlabLayout& layout,
+                                                      const RunOptions& options, const char* how) {
+  Deck d = deck;
+  ParticleSeed mine = seedOf(own, d);
+  std::vector<int> ids;
+  for (double i : own.array("seed_index"))
+    ids.push_back(int(i));
+  std::printf("mpsk: %s%s\n", describe(layout).c_str(), how);
+  auto sim = std::make_unique<Simulation<Dim>>(
+      d, mine,
+      std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks(),
+                                      options.halo_transfer),
+      ids);
+  sim->restoreState(own, true);
+  return sim;
+}
+
+// A checkpoint in as many pieces as there are ranks, cut along the axis asked for: each rank
+// continues from its own piece, in the slabs and the order the run had (the run goes on as if
+// it had not stopped), reading nothing of the others'.
+template <int Dim>
+std::unique_ptr<Simulation<Dim>> continueOwnPiece(const Deck& deck, const Checkpoint& c,
+                                                  const RunOptions& options) {
+  const std::optional<SlabLayout> layout = checkpointedSlabs(c);
+  if (!layout || int(c.scalar("pieces")) != Runtime::ranks() ||
+      (options.slab_axis >= 0 && options.slab_axis != layout->axis))
+    return nullptr;
+  Checkpoint own = c; // the scalars and the frame series, then this rank's particles
+  {
+    Checkpoint piece = readCheckpointPiece(c, Runtime::rank());
+    for (auto& [key, values] : piece.arrays)
+      own.arrays[key] = std::move(values);
+    own.scalars["particles"] = piece.scalar("particles");
+  }
+  return continueOwnParticles<Dim>(deck, own, *layout, options, " (as checkpointed)");
+}
+
+// A checkpoint in pieces continued on another number of ranks (or cut along another axis):
+// each rank reads the pieces one at a time, first to count their particles along each axis for
+// the cuts, then to keep those in its slab, in seed order; none holds the whole scene.
+template <int Dim>
+std::unique_ptr<Simulation<Dim>> continueFromPieces(const Deck& deck, const Checkpoint& c,
+                                                    const RunOptions& options) {
+  const SlabLayout layout = [&] {
+    AxisCounts counts;
+    counts.dim = c.dim;
+    for (int k = 0; k < int(c.scalar("pieces")); ++k) {
+      const Checkpoint piece = readCheckpointPiece(c, k, {"position", "type"}); // all the cuts need
+      const std::vector<double>& x = piece.array("position");
+      const std::vector<double>& type = piece.array("type");
+      for (std::size_t i = 0; i < type.size(); ++i)
+        counts.add(&x[i * c.dim], int(type[i]));
+    }
+    const auto& box = c.array("domain");
+    const std::array<Vec3, 2> domain{Vec3{box[0], box[1], box[2]}, Vec3{box[3], box[4], box[5]}};
+    return chooseSlabs(counts, Runtime::ranks(), domain, deck.periodic,
+                       deck.largestRadius() * deck.l0, options.slab_axis);
+  }();
+  Checkpoint own = c;
+  joinCheckpointPieces(own,
+                       [&](const double* x) { return slabOwning(layout, x) == Runtime::rank(); });
+  return continueOwnParticles<Dim>(deck, own, layout, options, "");
+}
+#endif
+
+// One rank's part of a decomposed run, new or restarted from a checkpoint of the whole scene
+// (written on any number of ranks).
+template <int Dim>
+RunSummary runDecomposed(const Deck& deck, Checkpoint* restart, RunOptions options) {
+#ifdef MPSK_ENABLE_MPI
+  Deck d = deck;
+  std::unique_ptr<Simulation<Dim>> continued;
+  if (restart && restart->has("pieces") && !restart->has("position")) {
+    continued = continueOwnPiece<Dim>(deck, *restart, options);
+    if (!continued) // another rank count or axis
+      continued = continueFromPieces<Dim>(deck, *restart, options);
+  }
+  auto sim = continued ? std::move(continued) : [&] {
+    const double halo = d.largestRadius() * d.l0;
+    SlabStart start;
+    if (restart) { // one file: the whole scene lives only while this rank takes its slab
+      const ParticleSeed seed = seedOf(*restart, d);
+      start.layout =
+          chooseSlabs(seed, Runtime::ranks(), *d.domain, d.periodic, halo, options.slab_axis);
+      start.seed = slabSeed(seed, start.layout, Runtime::rank(), start.ids);
+    } else { // made twice, kept only where it lies in this rank's slab
+      start = startSlab(deck, Runtime::rank(), Runtime::ranks(), halo, options.slab_axis);
+      d.domain = start.domain; // every rank bins the whole scene's domain
+    }
+    std::printf("mpsk: %s\n", describe(start.layout).c_str()); // other ranks' stdout is closed
+    return std::make_unique<Simulation<Dim>>(
+        d, start.seed,
+        std::make_unique<SlabHalo<Dim>>(start.layout, Runtime::rank(), Runtime::ranks(),
+                                        options.halo_transfer),
+        start.ids);
+  }();
+  if (restart) {
+    if (restart->has("position")) // not yet restored from the piece of its own
+      sim->restoreState(*restart);
+    keepRunState(*restart);
+    options.restart = restart;
+  }
+  options.progress = options.progress && Runtime::rank() == 0;
+  return sim->run(options);
+#else
+  (void)deck, (void)restart, (void)options;
+  throw std::logic_error("a decomposed run needs an MPI build");
+#endif
+}
+
+template <int Dim>
+RunSummary runOneRank(const Deck& deck, Checkpoint* restart, RunOptions options) {
+  Deck d = deck;
+  auto sim = [&] { // the seed lives only while the simulation copies it
+    const ParticleSeed seed = restart ? seedOf(*restart, d) : buildParticles(deck);
+    return std::make_unique<Simulation<Dim>>(d, seed);
+  }();
+  if (restart) {
+    sim->restoreState(*restart);
+    keepRunState(*restart);
+    options.restart = restart;
+  }
+  return sim->run(options);
+}
+
+} // namespace detail
+
+RunSummary restartRun(const Deck& deck, Checkpoint c, const RunOptions& options) {
+  if (Runtime::ranks() > 1)
+    return c.dim == 2 ? detail::runDecomposed<2>(deck, &c, options)
+                      : detail::runDecomposed<3>(deck, &c, options);
+  return c.dim == 2 ? detail::runOneRank<2>(deck, &c, options)
+                    : detail::runOneRank<3>(deck, &c, options);
+}
+
+RunSummary runDeck(const Deck& deck, const RunOptions& options) {
+  if (Runtime::ranks() > 1)
+    return deck.dim == 2 ? detail::runDecomposed<2>(deck, nullptr, options)
+                         : detail::runDecomposed<3>(deck, nullptr, options);
+  return deck.dim == 2 ? detail::runOneRank<2>(deck, nullptr, options)
+                       : detail::runOneRank<3>(deck, nullptr, options);
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+} // namespace mpsk
