@@ -1,6 +1,7 @@
 #include "mpsk/core/operators.hpp"
 
 #include "mpsk/core/gradient_kernels.hpp"
+#include "mpsk/core/neighbour_loop.hpp"
 
 namespace mpsk {
 
@@ -8,15 +9,11 @@ using Policy = Kokkos::RangePolicy<ExecSpace>;
 
 template <int Dim>
 void numberDensity(const Particles<Dim>& p, const NeighbourList& nl, const Weight& w, Scalars out) {
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
+  const NeighbourLoop<Dim> loop(p, nl);
   Kokkos::parallel_for(
       "mpsk::Operators::numberDensity", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
         double n = 0.0;
-        for (int k = off(i); k < off(i + 1); ++k)
-          n += w(math::sqrt(separation<Dim>(x, i, nb(k), per).norm2()));
+        loop.forEach(i, [&](int, const Vec<Dim>&, double r2) { n += w(math::sqrt(r2)); });
         out(i) = n;
       });
 }
@@ -24,14 +21,10 @@ void numberDensity(const Particles<Dim>& p, const NeighbourList& nl, const Weigh
 template <int Dim>
 int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl, double re,
                     int min_neighbours) {
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
+  const NeighbourLoop<Dim> loop(p, nl, re);
   auto n = p.number_density;
   auto type = p.type;
   auto surface = p.free_surface;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
-  const double re2 = re * re;
   const int owned = p.owned;
   int count = 0;
   Kokkos::parallel_reduce(
@@ -40,8 +33,7 @@ int markFreeSurface(Particles<Dim>& p, double threshold, const NeighbourList& nl
         int s = type(i) != Dummy && n(i) < threshold ? 1 : 0;
         if (!s && type(i) == Fluid && min_neighbours > 0) {
           int within = 0;
-          for (int k = off(i); k < off(i + 1); ++k)
-            within += separation<Dim>(x, i, nb(k), per).norm2() < re2 ? 1 : 0;
+          loop.forEachWithin(i, [&](int, const Vec<Dim>&, double) { ++within; });
           s = within < min_neighbours ? 1 : 0;
         }
         surface(i) = s;
@@ -55,12 +47,9 @@ template <int Dim>
 void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                             const LatticeConstants& lap, double l0, double nu, Vectors<Dim> acc,
                             const Scalars& face_distance) {
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
+  const NeighbourLoop<Dim> loop(p, nl);
   auto u = p.velocity;
   auto type = p.type;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
   const Weight w(lap.re, l0);
   const double coef = nu * 2.0 * Dim / (lap.lambda * lap.n0);
   const bool mirror = face_distance.extent(0) > 0;
@@ -70,9 +59,8 @@ void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
         if (type(i) != Fluid)
           return;
         Vec<Dim> lap_u = Vec<Dim>::zero();
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const int j = nb(k);
-          const double wij = w(math::sqrt(separation<Dim>(x, i, j, per).norm2()));
+        loop.forEach(i, [&](int j, const Vec<Dim>&, double r2) {
+          const double wij = w(math::sqrt(r2));
           if (mirror && type(j) != Fluid) {
             // u_j - u_i = -(1 + ratio) u_i: u_i's profile continued linearly through zero at the
             // face (fluid outside every tank has d_i = 1e300, ratio 0: the wall at rest).
@@ -80,11 +68,11 @@ void addViscousAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                 math::min(dist(j) / math::max(dist(i), 1e-3 * l0), mirror_ratio_cap);
             for (int d = 0; d < Dim; ++d)
               lap_u[d] -= (1.0 + ratio) * u(i, d) * wij;
-            continue;
+            return;
           }
           for (int d = 0; d < Dim; ++d)
             lap_u[d] += (u(j, d) - u(i, d)) * wij;
-        }
+        });
         for (int d = 0; d < Dim; ++d)
           acc(i, d) += coef * lap_u[d];
       });

@@ -1,5 +1,6 @@
 #include "mpsk/physics/effects.hpp"
 
+#include "mpsk/core/neighbour_loop.hpp"
 #include "mpsk/core/operators.hpp"
 #include "mpsk/core/weight.hpp"
 #include "mpsk/physics/surface_curvature.hpp"
@@ -70,13 +71,9 @@ template <int Dim> double SurfaceTension<Dim>::timeStepLimit() const {
 template <int Dim>
 void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                                           Vectors<Dim> acc) {
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
   auto type = p.type;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
   const SurfacePotential pot = _pot;
-  const double re2 = pot.re * pot.re;
+  const NeighbourLoop<Dim> loop(p, nl, pot.re);
   const double scale = 1.0 / (_density * std::pow(pot.l0, Dim));
   const double c_fluid = _c * scale, c_wall = _c_wall * scale;
   Kokkos::parallel_for(
@@ -84,18 +81,16 @@ void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const Neighbo
         if (type(i) != Fluid)
           return;
         Vec<Dim> f = Vec<Dim>::zero();
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const int j = nb(k);
-          const double c = type(j) == Fluid ? c_fluid : type(j) == Wall ? c_wall : 0.0;
-          if (c == 0.0)
-            continue;
-          const Vec<Dim> r = separation<Dim>(x, i, j, per);
-          const double r2 = r.norm2();
-          if (r2 >= re2 || r2 == 0.0)
-            continue;
+        const auto coefficient = [&](int j) {
+          return type(j) == Fluid ? c_fluid : type(j) == Wall ? c_wall : 0.0;
+        };
+        const auto attracts = [&](int j) { return coefficient(j) != 0.0; };
+        loop.forEachWithin(i, attracts, [&](int j, const Vec<Dim>& r, double r2) {
+          if (r2 == 0.0)
+            return;
           const double dist = math::sqrt(r2);
-          f += r * (-c * pot.derivative(dist) / dist);
-        }
+          f += r * (-coefficient(j) * pot.derivative(dist) / dist);
+        });
         for (int d = 0; d < Dim; ++d)
           acc(i, d) += f[d];
       });
@@ -103,13 +98,10 @@ void SurfaceTension<Dim>::addAcceleration(const Particles<Dim>& p, const Neighbo
 
 template <int Dim>
 double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const {
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
   auto type = p.type;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
   const SurfacePotential pot = _pot;
-  const double re2 = pot.re * pot.re, bulk = _bulk;
+  const NeighbourLoop<Dim> loop(p, nl, pot.re);
+  const double bulk = _bulk;
   double missing = 0.0;
   Kokkos::parallel_reduce(
       "mpsk::SurfaceTension::energy", Policy(0, p.owned),
@@ -117,15 +109,9 @@ double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const Neighbo
         if (type(i) != Fluid)
           return;
         double s = 0.0;
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const int j = nb(k);
-          if (type(j) != Fluid)
-            continue;
-          const double r2 = separation<Dim>(x, i, j, per).norm2();
-          if (r2 >= re2)
-            continue;
-          s += pot.value(math::sqrt(r2));
-        }
+        const auto fluid = [&](int j) { return type(j) == Fluid; };
+        loop.forEachWithin(
+            i, fluid, [&](int, const Vec<Dim>&, double r2) { s += pot.value(math::sqrt(r2)); });
         acc += bulk - s;
       },
       missing);
@@ -135,13 +121,10 @@ double SurfaceTension<Dim>::surfaceEnergy(const Particles<Dim>& p, const Neighbo
 template <int Dim>
 void AirDrag<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList& nl,
                                    Vectors<Dim> acc) {
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
+  const NeighbourLoop<Dim> loop(p, nl);
   auto u = p.velocity;
   auto type = p.type;
   auto surface = p.free_surface;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
   const Weight w(_nd.re, _l0);
   const double rho_air = _s.density, mu_air = _s.viscosity, length = _s.length;
   const double scale = rho_air / (2.0 * _density * _l0); // l0^(d-1) / (rho l0^d) = 1 / (rho l0)
@@ -154,11 +137,10 @@ void AirDrag<Dim>::addAcceleration(const Particles<Dim>& p, const NeighbourList&
         if (speed == 0.0)
           return;
         Vec<Dim> normal = Vec<Dim>::zero(); // away from the neighbours
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const Vec<Dim> r = separation<Dim>(x, i, nb(k), per);
-          const double dist = math::sqrt(r.norm2());
+        loop.forEach(i, [&](int, const Vec<Dim>& r, double r2) {
+          const double dist = math::sqrt(r2);
           normal += r * (-w(dist) / dist);
-        }
+        });
         const double nn = math::sqrt(normal.norm2());
         if (nn == 0.0)
           return;
@@ -179,13 +161,10 @@ void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt
     _new_velocity = Vectors<Dim>(
         Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Collision::velocity"), p.count);
   auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
   auto u = p.velocity;
   auto type = p.type;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
   auto un = _new_velocity;
-  const double reach2 = (_s.distance * _l0) * (_s.distance * _l0);
+  const NeighbourLoop<Dim> loop(p, nl, _s.distance * _l0);
   const double e = _s.restitution;
   // Wall and dummy particles both take part, so fluid that reaches a dummy layer is turned back.
   Kokkos::parallel_for(
@@ -196,24 +175,21 @@ void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt
         const Vec<Dim> u0 = load<Dim>(u, i);
         Vec<Dim> ui = u0;
         if (type(i) == Fluid)
-          for (int k = off(i); k < off(i + 1); ++k) {
-            const int j = nb(k);
-            const Vec<Dim> r = separation<Dim>(x, i, j, per);
-            const double r2 = r.norm2();
-            if (r2 >= reach2 || r2 == 0.0)
-              continue;
+          loop.forEachWithin(i, [&](int j, const Vec<Dim>& r, double r2) {
+            if (r2 == 0.0)
+              return;
             const double inv_r = 1.0 / math::sqrt(r2);
             double approach = 0.0;
             for (int d = 0; d < Dim; ++d)
               approach += (u0[d] - u(j, d)) * r[d] * inv_r;
             if (approach <= 0.0)
-              continue;
+              return;
             // Fluid pairs share the impulse (equal masses); walls do not move, so the fluid
             // particle takes it all and leaves with -e times its approach speed.
             const double share = type(j) == Fluid ? 0.5 : 1.0;
             for (int d = 0; d < Dim; ++d)
               ui[d] -= share * (1.0 + e) * approach * r[d] * inv_r;
-          }
+          });
         for (int d = 0; d < Dim; ++d)
           un(i, d) = ui[d];
       });

@@ -3,6 +3,7 @@
 #include "mpsk/parallel/ghost_exchange.hpp"
 
 #include "mpsk/core/gradient_kernels.hpp"
+#include "mpsk/core/neighbour_loop.hpp"
 
 #include <array>
 #include <cmath>
@@ -79,16 +80,12 @@ void SurfaceCurvature<Dim>::colour(const Particles<Dim>& p, const NeighbourList&
     _kappa = Scalars(Kokkos::view_alloc(none, "mpsk::SurfaceCurvature::kappa"), p.count);
     _normal = Vectors<Dim>(Kokkos::view_alloc(none, "mpsk::SurfaceCurvature::normal"), p.count);
   }
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
   auto type = p.type;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
   auto c = _colour;
   auto gn = _gradient_norm;
   auto normal = _normal;
   const WendlandKernel w = _w;
-  const double h2 = w.h * w.h;
+  const NeighbourLoop<Dim> loop(p, nl, w.h);
   Kokkos::parallel_for(
       "mpsk::SurfaceCurvature::colour", Policy(0, p.count), KOKKOS_LAMBDA(int i) {
         if (type(i) != Fluid) { // walls carry no surface: zeros, so no force reads garbage
@@ -100,15 +97,13 @@ void SurfaceCurvature<Dim>::colour(const Particles<Dim>& p, const NeighbourList&
         }
         double ci = w.value(0.0);
         Vec<Dim> g = Vec<Dim>::zero();
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const Vec<Dim> r = separation<Dim>(x, i, nb(k), per); // from i to j
-          const double r2 = r.norm2();
-          if (r2 >= h2 || r2 == 0.0)
-            continue;
+        loop.forEachWithin(i, [&](int, const Vec<Dim>& r, double r2) { // r from i to j
+          if (r2 == 0.0)
+            return;
           const double dist = math::sqrt(r2);
           ci += w.value(dist);
           g += r * (-w.derivative(dist) / dist); // grad at i of W(|x - x_j|)
-        }
+        });
         const double norm = math::sqrt(g.norm2());
         c(i) = ci;
         gn(i) = norm;
@@ -125,17 +120,13 @@ void SurfaceCurvature<Dim>::curvature(const Particles<Dim>& p, const NeighbourLi
     this->_halo->refresh(_gradient_norm);
     this->_halo->refresh(_normal);
   }
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
   auto type = p.type;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
   auto c = _colour;
   auto gn = _gradient_norm;
   auto normal = _normal;
   auto kappa = _kappa;
   const WendlandKernel w = _w;
-  const double h2 = w.h * w.h;
+  const NeighbourLoop<Dim> loop(p, nl, w.h);
   const double near = surface_band * _bulk, half = 0.5 * _bulk;
   const double limit = (Dim - 1) / _l0; // a drop of radius l0
   Kokkos::parallel_for(
@@ -147,19 +138,15 @@ void SurfaceCurvature<Dim>::curvature(const Particles<Dim>& p, const NeighbourLi
         // Tangential divergence: the normal's change along the surface, over neighbours whose
         // normal is meaningful (the surface band, colour below 90 % of the bulk).
         double num = 0.0, den = 0.0;
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const int j = nb(k);
-          if (type(j) != Fluid || c(j) >= near || gn(j) == 0.0)
-            continue;
-          const Vec<Dim> r = separation<Dim>(x, i, j, per);
-          const double r2 = r.norm2();
-          if (r2 >= h2 || r2 == 0.0)
-            continue;
+        const auto in_band = [&](int j) { return type(j) == Fluid && c(j) < near && gn(j) != 0.0; };
+        loop.forEachWithin(i, in_band, [&](int j, const Vec<Dim>& r, double r2) {
+          if (r2 == 0.0)
+            return;
           const Vec<Dim> rt = r - ni * ni.dot(r);
           const double wij = w.value(math::sqrt(r2)) / r2;
           num += wij * (load<Dim>(normal, j) - ni).dot(rt);
           den += wij * rt.norm2();
-        }
+        });
         if (den == 0.0)
           return;
         double k = (Dim - 1) * num / den;
@@ -191,7 +178,7 @@ void SurfaceCurvature<Dim>::addBalancedForce(const Particles<Dim>& p, const Neig
   auto gn = _gradient_norm;
   auto surface = p.free_surface;
   const WendlandKernel w = _w;
-  const double h2 = w.h * w.h;
+  const NeighbourLoop<Dim> colour_loop(p, nl, w.h);
   const double sigma = _sigma, inv_rho = 1.0 / _density, min_det = _gradient.min_det;
   const bool minimum = _gradient.minimum, iribe = _gradient.iribe;
   Kokkos::parallel_for(
@@ -210,17 +197,12 @@ void SurfaceCurvature<Dim>::addBalancedForce(const Particles<Dim>& p, const Neig
         // within the colour kernel (weights W |grad c|): a particle's own kappa is too noisy.
         const double wi = w.value(0.0) * gn(i);
         double ksum = wi * kappa(i), wsum = kappa(i) != 0.0 ? wi : 0.0;
-        for (int k = s.off(i); k < s.off(i + 1); ++k) {
-          const int j = s.nb(k);
-          if (s.type(j) != Fluid || kappa(j) == 0.0)
-            continue;
-          const double r2 = separation<Dim>(s.x, i, j, s.per).norm2();
-          if (r2 >= h2)
-            continue;
+        const auto curved = [&](int j) { return s.type(j) == Fluid && kappa(j) != 0.0; };
+        colour_loop.forEachWithin(i, curved, [&](int j, const Vec<Dim>&, double r2) {
           const double wj = w.value(math::sqrt(r2)) * gn(j);
           ksum += wj * kappa(j);
           wsum += wj;
-        }
+        });
         if (wsum == 0.0)
           return;
         const double jump = sigma * (ksum / wsum);

@@ -1,5 +1,6 @@
 #include "mpsk/pressure/ppe.hpp"
 
+#include "mpsk/core/neighbour_loop.hpp"
 #include "mpsk/core/weight.hpp"
 
 namespace mpsk {
@@ -58,13 +59,9 @@ int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const Nei
   const int n = p.count;
   auto type = p.type;
   auto surface = p.free_surface;
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
+  const NeighbourLoop<Dim> loop(p, nl, _s.laplacian.re);
   auto parent = _parent;
   auto connected = _connected;
-  const double re2 = _s.laplacian.re * _s.laplacian.re;
   Kokkos::parallel_for(
       "mpsk::PPE::initComponents", Policy(0, n), KOKKOS_LAMBDA(int i) {
         parent(i) = i;
@@ -74,11 +71,9 @@ int PressurePoissonSystem<Dim>::markConnected(const Particles<Dim>& p, const Nei
       "mpsk::PPE::uniteNeighbours", Policy(0, n), KOKKOS_LAMBDA(int i) {
         if (type(i) == Dummy)
           return;
-        for (int m = off(i); m < off(i + 1); ++m) {
-          const int j = nb(m);
-          if (j > i && type(j) != Dummy && separation<Dim>(x, i, j, per).norm2() < re2)
-            detail::unite(parent, i, j);
-        }
+        const auto later_non_dummy = [&](int j) { return j > i && type(j) != Dummy; };
+        loop.forEachWithin(i, later_non_dummy,
+                           [&](int j, const Vec<Dim>&, double) { detail::unite(parent, i, j); });
       });
   // A component is linked when any of its particles is a Dirichlet one: flag its root.
   Kokkos::parallel_for(
@@ -160,27 +155,19 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
 
   auto type = p.type;
   auto surface = p.free_surface;
-  auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
+  const NeighbourLoop<Dim> loop(p, nl, _s.laplacian.re);
   auto row_map = _row_map;
   auto rhs = _rhs;
   auto connected = _connected;
-  const double re2 = _s.laplacian.re * _s.laplacian.re;
   const Weight w(_s.laplacian.re, _s.l0);
 
   // Row lengths: the diagonal plus every unknown neighbour inside the Laplacian radius.
   Kokkos::parallel_for(
       "mpsk::PPE::countRow", Policy(0, n), KOKKOS_LAMBDA(int i) {
         int len = 1;
-        if (detail::isUnknown(type(i), surface(i)))
-          for (int k = off(i); k < off(i + 1); ++k) {
-            const int j = nb(k);
-            if (detail::isUnknown(type(j), surface(j)) &&
-                separation<Dim>(x, i, j, per).norm2() < re2)
-              ++len;
-          }
+        const auto unknown = [&](int j) { return detail::isUnknown(type(j), surface(j)); };
+        if (unknown(i))
+          loop.forEachWithin(i, unknown, [&](int, const Vec<Dim>&, double) { ++len; });
         row_map(i) = len;
       });
   int nnz = 0;
@@ -217,13 +204,8 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
           return;
         }
         double diag = 0.0;
-        for (int m = off(i); m < off(i + 1); ++m) {
-          const int j = nb(m);
-          if (type(j) == Dummy)
-            continue;
-          const double r2 = separation<Dim>(x, i, j, per).norm2();
-          if (r2 >= re2)
-            continue;
+        const auto non_dummy = [&](int j) { return type(j) != Dummy; };
+        loop.forEachWithin(i, non_dummy, [&](int j, const Vec<Dim>&, double r2) {
           const double a = coef * w(math::sqrt(r2));
           diag += a;
           if (detail::isUnknown(type(j), surface(j))) {
@@ -231,7 +213,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
             entries(k) = j;
             values(k) = -a;
           }
-        }
+        });
         // Textbook remedy for a singular block: strengthen the diagonal of unlinked particles
         // (a compressibility already makes the block regular: a closed periodic channel).
         if (!connected(i) && !(compress > 0.0))

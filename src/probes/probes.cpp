@@ -1,6 +1,7 @@
 #include "mpsk/probes/probes.hpp"
 
 #include "mpsk/config/deck_error.hpp"
+#include "mpsk/core/neighbour_loop.hpp"
 #include "mpsk/core/weight.hpp"
 
 #include <cmath>
@@ -66,11 +67,9 @@ CraterSample CraterProbe<Dim>::sample(const Particles<Dim>& p, const NeighbourLi
 template <int Dim>
 int CraterProbe<Dim>::collectCandidates(const Particles<Dim>& p, const NeighbourList& nl) const {
   auto x = p.position;
-  const Periodic<Dim> per = p.periodic;
+  const NeighbourLoop<Dim> loop(p, nl);
   auto type = p.type;
   auto surface = p.free_surface;
-  auto off = nl.offsets;
-  auto nb = nl.indices;
   auto out = _candidates;
   auto found = _count;
   const int capacity = int(out.extent(0));
@@ -94,17 +93,15 @@ int CraterProbe<Dim>::collectCandidates(const Particles<Dim>& p, const Neighbour
           return;
         Vec<Dim> normal = Vec<Dim>::zero();
         bool near_wall = false, covered = false;
-        for (int k = off(i); k < off(i + 1); ++k) {
-          const int j = nb(k);
-          const Vec<Dim> r = separation<Dim>(x, i, j, per);
-          const double dist = math::sqrt(r.norm2());
+        loop.forEach(i, [&](int j, const Vec<Dim>& r, double r2) {
+          const double dist = math::sqrt(r2);
           const double wij = w(dist);
           near_wall = near_wall || (type(j) != Fluid && wij > 0.0);
           // Fluid within re and 30 degrees of the vertical above: i is under the surface layer
           // or borders a small void, not the floor (the column test below starts 1.5 l0 up).
           covered = covered || (type(j) == Fluid && wij > 0.0 && r[Dim - 1] > 0.87 * dist);
           normal += r * (-wij / dist);
-        }
+        });
         // Fluid squeezed against the tank floor reads as surface (low n), but is no crater floor.
         if (near_wall || covered)
           return;

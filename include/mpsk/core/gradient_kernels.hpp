@@ -2,36 +2,28 @@
 // Per-particle MPS gradients of any field, for the pressure gradient and for forces written as
 // the gradient of a field (the balanced capillary force): one formula, so the two cancel exactly.
 #include "mpsk/core/lattice.hpp"
+#include "mpsk/core/neighbour_loop.hpp"
 #include "mpsk/core/neighbours.hpp"
 #include "mpsk/core/particles.hpp"
 #include "mpsk/core/weight.hpp"
 
 namespace mpsk::detail {
 
-// What a gradient reads: positions, types, the neighbour list and the gradient's radius.
+// What a gradient reads: types, the neighbour loop within the gradient's radius, its weight.
 template <int Dim> struct GradientStencil {
-  Vectors<Dim> x;
-  Periodic<Dim> per;
-  Indices type, off, nb;
-  double re2 = 0.0, inv_n0 = 0.0;
+  NeighbourLoop<Dim> loop;
+  Indices type;
+  double inv_n0 = 0.0;
   Weight w;
 
   GradientStencil(const Particles<Dim>& p, const NeighbourList& nl, const LatticeConstants& g,
                   double l0)
-      : x(p.position), per(p.periodic), type(p.type), off(nl.offsets), nb(nl.indices),
-        re2(g.re * g.re), inv_n0(1.0 / g.n0), w(g.re, l0) {}
+      : loop(p, nl, g.re), type(p.type), inv_n0(1.0 / g.n0), w(g.re, l0) {}
 
   // Calls f(j, r_ij, |r_ij|^2) for the neighbours a gradient uses: fluid and wall within re.
   template <class F> KOKKOS_INLINE_FUNCTION void forNeighbours(int i, F&& f) const {
-    for (int k = off(i); k < off(i + 1); ++k) {
-      const int j = nb(k);
-      if (type(j) == Dummy)
-        continue;
-      const Vec<Dim> r = separation<Dim>(x, i, j, per);
-      const double r2 = r.norm2();
-      if (r2 < re2)
-        f(j, r, r2);
-    }
+    loop.forEachWithin(
+        i, [&](int j) { return type(j) != Dummy; }, f);
   }
 
   // f^_i: the minimum of f over i and its gradient neighbours (tensile stability), or f_i.
