@@ -1,15 +1,36 @@
 #include "mpsk/core/particles.hpp"
 
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 namespace mpsk {
 
-template <int Dim>
-Particles<Dim>::Particles(int n)
-    : count(n), owned(n), position("mpsk::Particles::position", n),
-      velocity("mpsk::Particles::velocity", n), pressure("mpsk::Particles::pressure", n),
-      number_density("mpsk::Particles::number_density", n), type("mpsk::Particles::type", n),
-      free_surface("mpsk::Particles::free_surface", n) {}
+template <int Dim> Particles<Dim>::Particles(int n) : count(n), owned(n) {
+  forEachField([&](const char* name, auto& v, unsigned roles) {
+    if (!(roles & OnDemand))
+      v = std::decay_t<decltype(v)>(std::string("mpsk::Particles::") + name, n);
+  });
+}
+
+template <int Dim> double Particles<Dim>::bytesPerParticle(bool on_demand) {
+  double bytes = 0.0;
+  Particles<Dim>().forEachField([&](const char*, const auto& v, unsigned roles) {
+    using V = std::decay_t<decltype(v)>;
+    if (on_demand || !(roles & OnDemand))
+      bytes += components<V>() * sizeof(typename V::value_type);
+  });
+  return bytes;
+}
+
+template <int Dim> int Particles<Dim>::travellingComponents() {
+  int width = 0;
+  Particles<Dim>().forEachField([&](const char*, const auto& v, unsigned roles) {
+    if (roles & Travels)
+      width += components<std::decay_t<decltype(v)>>();
+  });
+  return width;
+}
 
 template <int Dim> Particles<Dim> Particles<Dim>::fromSeed(const ParticleSeed& seed) {
   if (seed.dim != Dim)
@@ -120,24 +141,14 @@ template Vectors<2> permuted<2>(const Vectors<2>&, const Indices&);
 template Vectors<3> permuted<3>(const Vectors<3>&, const Indices&);
 
 template <int Dim> void Particles<Dim>::permute(const Indices& perm) {
-  position = permuted(position, perm);
-  velocity = permuted(velocity, perm);
-  pressure = permuted(pressure, perm);
-  number_density = permuted(number_density, perm);
-  type = permuted(type, perm);
-  free_surface = permuted(free_surface, perm);
-  if (id.data())
-    id = permuted(id, perm);
+  forEachField([&](const char*, auto& v, unsigned) {
+    if (v.data())
+      v = permuted(v, perm);
+  });
 }
 
 template <int Dim> void Particles<Dim>::reserve(int n) {
-  growKeeping(position, n, count);
-  growKeeping(velocity, n, count);
-  growKeeping(pressure, n, count);
-  growKeeping(number_density, n, count);
-  growKeeping(type, n, count);
-  growKeeping(free_surface, n, count);
-  growKeeping(id, n, count);
+  forEachField([&](const char*, auto& v, unsigned) { growKeeping(v, n, count); });
 }
 
 template <int Dim> int Particles<Dim>::countOfType(ParticleType t) const {

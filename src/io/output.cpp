@@ -96,6 +96,21 @@ template <class Fill> void writeHdf5Atomically(const std::string& path, Fill&& f
 
 } // namespace
 
+void FrameData::setContractField(const std::string& name, std::vector<double> values) {
+  if (name == "position")
+    position = std::move(values);
+  else if (name == "velocity")
+    velocity = std::move(values);
+  else if (name == "pressure")
+    pressure = std::move(values);
+  else if (name == "number_density")
+    number_density = std::move(values);
+  else if (name == "type")
+    type.assign(values.begin(), values.end());
+  else
+    throw std::invalid_argument("no frame dataset '" + name + "' in the output contract");
+}
+
 void writeFrameHdf5(const std::string& path, const FrameData& f) {
   writeHdf5Atomically(path, [&](hid_t file) {
     const std::size_t n = f.count();

@@ -16,6 +16,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace mpsk {
 
@@ -312,9 +313,10 @@ struct Stopwatch {
   }
 };
 
-// A particle as it travels: position, velocity, pressure, number density, type, free-surface
-// flag, seed index, then the carried model state.
-template <int Dim> constexpr int record_fields = 2 * Dim + 5;
+// A particle as it travels: the fields of the table that travel, then the carried model state.
+template <int Dim> int recordFields() {
+  return Particles<Dim>::travellingComponents();
+}
 
 using HostDoubles = Kokkos::View<double*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>;
 
@@ -361,30 +363,26 @@ void ensure(Scalars& v, std::size_t n, const char* label) {
 template <int Dim>
 void packRecords(const Particles<Dim>& p, const Indices& which, int count, int width,
                  const std::vector<Scalars*>& carried, const Scalars& buf) {
-  auto x = p.position;
-  auto u = p.velocity;
-  auto P = p.pressure;
-  auto n = p.number_density;
-  auto type = p.type;
-  auto fs = p.free_surface;
-  auto id = p.id;
   Kokkos::parallel_for(
       "mpsk::Halo::pack", Policy(0, count), KOKKOS_LAMBDA(int k) {
         const int i = which(k);
         double* r = &buf(std::size_t(k) * width);
-        for (int d = 0; d < Dim; ++d) {
-          r[d] = x(i, d);
-          r[Dim + d] = u(i, d);
-        }
-        r[2 * Dim] = P(i);
-        r[2 * Dim + 1] = n(i);
-        r[2 * Dim + 2] = type(i);
-        r[2 * Dim + 3] = fs(i);
-        r[2 * Dim + 4] = id(i);
+        int at = 0; // the fields that travel, in the table's order
+        p.forEachField([&](const char*, const auto& v, unsigned roles) {
+          using V = std::decay_t<decltype(v)>;
+          if (!(roles & Travels))
+            return;
+          if constexpr (V::rank == 1)
+            r[at] = v(i);
+          else
+            for (int d = 0; d < Dim; ++d)
+              r[at + d] = v(i, d);
+          at += Particles<Dim>::template components<V>();
+        });
       });
   for (std::size_t e = 0; e < carried.size(); ++e) {
     auto c = *carried[e];
-    const int f = record_fields<Dim> + int(e);
+    const int f = recordFields<Dim>() + int(e);
     Kokkos::parallel_for(
         "mpsk::Halo::packCarried", Policy(0, count),
         KOKKOS_LAMBDA(int k) { buf(std::size_t(k) * width + f) = c(which(k)); });
@@ -394,30 +392,28 @@ void packRecords(const Particles<Dim>& p, const Indices& which, int count, int w
 template <int Dim>
 void unpackRecords(Particles<Dim>& p, int at, int count, int width,
                    const std::vector<Scalars*>& carried, const Scalars& buf) {
-  auto x = p.position;
-  auto u = p.velocity;
-  auto P = p.pressure;
-  auto n = p.number_density;
-  auto type = p.type;
-  auto fs = p.free_surface;
-  auto id = p.id;
+  const Particles<Dim> q = p; // a kernel's copy of the arrays
   Kokkos::parallel_for(
       "mpsk::Halo::unpack", Policy(0, count), KOKKOS_LAMBDA(int k) {
         const int i = at + k;
         const double* r = &buf(std::size_t(k) * width);
-        for (int d = 0; d < Dim; ++d) {
-          x(i, d) = r[d];
-          u(i, d) = r[Dim + d];
-        }
-        P(i) = r[2 * Dim];
-        n(i) = r[2 * Dim + 1];
-        type(i) = int(r[2 * Dim + 2]);
-        fs(i) = int(r[2 * Dim + 3]);
-        id(i) = int(r[2 * Dim + 4]);
+        int f = 0;
+        q.forEachField([&](const char*, const auto& v, unsigned roles) {
+          using V = std::decay_t<decltype(v)>;
+          using T = typename V::non_const_value_type;
+          if (!(roles & Travels))
+            return;
+          if constexpr (V::rank == 1)
+            v(i) = T(r[f]);
+          else
+            for (int d = 0; d < Dim; ++d)
+              v(i, d) = T(r[f + d]);
+          f += Particles<Dim>::template components<V>();
+        });
       });
   for (std::size_t e = 0; e < carried.size(); ++e) {
     auto c = *carried[e];
-    const int f = record_fields<Dim> + int(e);
+    const int f = recordFields<Dim>() + int(e);
     Kokkos::parallel_for(
         "mpsk::Halo::unpackCarried", Policy(0, count),
         KOKKOS_LAMBDA(int k) { c(at + k) = buf(std::size_t(k) * width + f); });
@@ -477,7 +473,7 @@ template <int Dim>
 int tradeRecords(Particles<Dim>& p, const std::vector<Scalars*>& carried,
                  const std::vector<int>& which, int to_left, int left, int right, int at,
                  int* arrived_left, HaloTransfer transfer) {
-  const int width = record_fields<Dim> + int(carried.size());
+  const int width = recordFields<Dim>() + int(carried.size());
   const int to_right = int(which.size()) - to_left;
   int from_left = 0, from_right = 0;
   swapCounts(left, right, to_left, to_right, from_left, from_right);
@@ -599,7 +595,7 @@ template <int Dim> void SlabHalo<Dim>::migrate(Particles<Dim>& p, const Carried&
   }
   std::vector<int> from(_ranks, 0);
   MPI_Alltoall(to.data(), 1, MPI_INT, from.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  const int width = detail::record_fields<Dim> + int(carried.size());
+  const int width = detail::recordFields<Dim>() + int(carried.size());
   const int kept = int(stay.size()), sent = int(leave.size());
   int got = 0;
   std::vector<int> send_counts(_ranks), send_starts(_ranks), recv_counts(_ranks),

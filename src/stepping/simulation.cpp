@@ -599,12 +599,10 @@ template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
   c.deck_text = _deck.text;
   c.deck_source = _deck.source;
   c.overrides = _deck.overrides;
-  c.arrays["position"] = hostCopy(_p.position, n);
-  c.arrays["velocity"] = hostCopy(_p.velocity, n);
-  c.arrays["pressure"] = hostCopy(_p.pressure, n);
-  c.arrays["number_density"] = hostCopy(_p.number_density, n);
-  c.arrays["type"] = hostCopy(_p.type, n);
-  c.arrays["free_surface"] = hostCopy(_p.free_surface, n);
+  _p.forEachField([&](const char* name, const auto& v, unsigned roles) {
+    if (roles & Checkpointed)
+      c.arrays[name] = hostCopy(v, n);
+  });
   // The binning domain, so that a restart bins (and sums neighbours) in the same order.
   std::vector<double> domain(6, 0.0);
   for (int d = 0; d < Dim; ++d) {
@@ -636,9 +634,11 @@ template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
 // The per-particle arrays of a checkpoint and their widths.
 template <int Dim>
 std::vector<std::pair<std::string, int>> Simulation<Dim>::particleArrays() const {
-  std::vector<std::pair<std::string, int>> keys = {{"position", Dim}, {"velocity", Dim},
-                                                   {"pressure", 1},   {"number_density", 1},
-                                                   {"type", 1},       {"free_surface", 1}};
+  std::vector<std::pair<std::string, int>> keys;
+  _p.forEachField([&](const char* name, const auto& v, unsigned roles) {
+    if (roles & Checkpointed)
+      keys.push_back({name, Particles<Dim>::template components<std::decay_t<decltype(v)>>()});
+  });
   for (const auto& k : _source->particleArrays())
     keys.push_back({k, 1});
   return keys;
@@ -670,12 +670,10 @@ template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole, b
     throw OutputError("checkpoint holds " + std::to_string(int(c.scalar("particles"))) +
                       " particles in " + std::to_string(c.dim) + "D, the scene " +
                       std::to_string(n) + " in " + std::to_string(Dim) + "D");
-  deviceCopy(c.array("position"), _p.position);
-  deviceCopy(c.array("velocity"), _p.velocity);
-  deviceCopy(c.array("pressure"), _p.pressure);
-  deviceCopy(c.array("number_density"), _p.number_density);
-  deviceCopy(c.array("type"), _p.type);
-  deviceCopy(c.array("free_surface"), _p.free_surface);
+  _p.forEachField([&](const char* name, const auto& v, unsigned roles) {
+    if (roles & Checkpointed)
+      deviceCopy(c.array(name), v);
+  });
   _step = int(c.scalar("step"));
   _time = c.scalar("time");
   _max_speed = c.scalar("max_speed");
@@ -700,12 +698,10 @@ template <int Dim> FrameData Simulation<Dim>::frame() {
   f.time = _time;
   f.l0 = _deck.l0;
   const int n = _p.owned;
-  f.position = hostCopy(_p.position, n);
-  f.velocity = hostCopy(_p.velocity, n);
-  f.pressure = hostCopy(_p.pressure, n);
-  f.number_density = hostCopy(_p.number_density, n);
-  auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
-  f.type.assign(t.data(), t.data() + n);
+  _p.forEachField([&](const char* name, const auto& v, unsigned roles) {
+    if (roles & Framed)
+      f.setContractField(name, hostCopy(v, n));
+  });
   for (const auto& name : _deck.extra_fields) {
     FrameData::Extra e{name, std::vector<double>(n)};
     if (name == "free_surface") { // the flags of the last pressure solve
@@ -1087,12 +1083,16 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   const double lap = latticeConstants(d, deck.re_laplacian, deck.l0).neighbours + 1.0;
   const double nnz = c.fluid * lap + c.wall * 0.5 * lap + c.dummy;
   double bytes = 0.0;
-  bytes += n * (3 * d * 8);         // position, velocity, work vector
-  bytes += n * (8 + 8 + 8 + 4 + 4); // pressure, number density, source, type, surface flag
-  bytes += n * (4 * 4);             // cell of, cell members, neighbour offsets, PPE row map
-  bytes += n * (4 + 4 + 8);         // PPE connectivity and component parents, right-hand side
-  bytes += n * 8 * d;               // the largest array once more while particles are permuted
-  bytes += pairs * 4 * slack;       // neighbour indices
+  // The particle arrays (with the seed index on a rank of a decomposed run), a work vector, the
+  // pressure source.
+  const bool decomposed = ghosts >= 0;
+  bytes += n * (d == 2 ? Particles<2>::bytesPerParticle(decomposed)
+                       : Particles<3>::bytesPerParticle(decomposed));
+  bytes += n * (d * 8 + 8);
+  bytes += n * (4 * 4);       // cell of, cell members, neighbour offsets, PPE row map
+  bytes += n * (4 + 4 + 8);   // PPE connectivity and component parents, right-hand side
+  bytes += n * 8 * d;         // the largest array once more while particles are permuted
+  bytes += pairs * 4 * slack; // neighbour indices
   bytes += n * (1.25 * nb + 4) * 4 * slack; // fixed-capacity rows of the one-pass pair search
   bytes += nnz * 12 * slack;                // PPE column indices and values
   if (deck.solver == "cg") {
@@ -1118,11 +1118,12 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
     cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));
   bytes += cells * 8; // cell starts and fill counters
   if (ghosts >= 0) {
-    bytes += n * 4; // seed indices
-    // Ghost records sent and received (position, velocity, pressure, number density, type,
-    // surface flag, index, the source's history) and the send list.
+    // Ghost records sent and received (the fields that travel, the source's history) and the
+    // send list.
     const int carried = deck.source_model == SourceModel::Kondo2011 ? 2 : 0;
-    bytes += double(ghosts) * (2 * (2 * d + 5 + carried) * 8 + 4) * slack;
+    const int fields =
+        d == 2 ? Particles<2>::travellingComponents() : Particles<3>::travellingComponents();
+    bytes += double(ghosts) * (2 * (fields + carried) * 8 + 4) * slack;
   }
   return bytes;
 }

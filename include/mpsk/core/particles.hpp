@@ -51,6 +51,14 @@ template <class V> void growKeeping(V& v, int n, int keep) {
   v = bigger;
 }
 
+// What a run does with a per-particle field besides computing with it (flags of the field table).
+enum FieldRole : unsigned {
+  Checkpointed = 1u, // saved and restored by checkpoints, under its name
+  Framed = 2u,       // a dataset of every output frame (the output contract)
+  Travels = 4u,      // sent with its particle to another rank: migration and ghosts
+  OnDemand = 8u,     // allocated only where needed (the seed index: a decomposition)
+};
+
 template <int Dim> struct Particles {
   int count = 0; // live entries: the owned particles, then the ghosts of other ranks
   int owned = 0; // equals count on one rank; reductions sum and compare owned particles only
@@ -66,6 +74,22 @@ template <int Dim> struct Particles {
   // Lengths of the periodic axes, for the nearest-image separations of every pair kernel.
   Periodic<Dim> periodic;
 
+  // The table of per-particle fields, the one place a field is listed: f(name, view, roles) for
+  // each, in the order of checkpoints, frames and halo records. Allocation, permute, reserve,
+  // halo records, checkpoints, frames and the memory estimate go through it.
+  template <class F> KOKKOS_INLINE_FUNCTION void forEachField(F&& f) const {
+    visitFields(*this, f);
+  }
+  template <class F> void forEachField(F&& f) { visitFields(*this, f); }
+  // Values per particle of a field (a View of the table).
+  template <class V> KOKKOS_INLINE_FUNCTION static constexpr int components() {
+    return V::rank == 1 ? 1 : Dim;
+  }
+  // Bytes per particle of the fields allocated (with the OnDemand ones: a decomposed run's).
+  static double bytesPerParticle(bool on_demand);
+  // Values per particle of a halo record: the fields that travel.
+  static int travellingComponents();
+
   Particles() = default;
   explicit Particles(int n);
   static Particles fromSeed(const ParticleSeed& seed);
@@ -76,6 +100,20 @@ template <int Dim> struct Particles {
   void reserve(int n);
   int capacity() const { return static_cast<int>(type.extent(0)); }
   int countOfType(ParticleType t) const;
+
+private:
+#if defined(__CUDACC__)
+#pragma nv_exec_check_disable
+#endif
+  template <class Self, class F> KOKKOS_INLINE_FUNCTION static void visitFields(Self& p, F& f) {
+    f("position", p.position, Checkpointed | Framed | Travels);
+    f("velocity", p.velocity, Checkpointed | Framed | Travels);
+    f("pressure", p.pressure, Checkpointed | Framed | Travels);
+    f("number_density", p.number_density, Checkpointed | Framed | Travels);
+    f("type", p.type, Checkpointed | Framed | Travels);
+    f("free_surface", p.free_surface, Checkpointed | Travels);
+    f("id", p.id, Travels | OnDemand);
+  }
 };
 
 } // namespace mpsk

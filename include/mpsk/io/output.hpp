@@ -22,6 +22,9 @@ struct FrameData {
   };
   std::vector<Extra> extras;
   std::size_t count() const { return type.size(); }
+  // Sets a dataset of the output contract by name (position, velocity, pressure,
+  // number_density, type); throws std::invalid_argument for any other name.
+  void setContractField(const std::string& name, std::vector<double> values);
 };
 
 // Thrown when output cannot be written; the run stops with the I/O exit code.
