@@ -39,7 +39,10 @@ add_library(mpsk_core STATIC
   src/pressure/ppe.cpp
   src/pressure/pressure_source.cpp
   src/stepping/simulation.cpp
-  src/app/cost_model.cpp)
+  src/run/run_loop.cpp
+  src/run/start.cpp
+  src/app/cost_model.cpp
+  src/app/memory_estimate.cpp)
 target_include_directories(mpsk_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpsk_core PUBLIC Kokkos::kokkos Kokkos::kokkoskernels)
 target_link_libraries(mpsk_core PRIVATE tomlplusplus::tomlplusplus)

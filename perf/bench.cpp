@@ -2,6 +2,7 @@
 // and per particle-step, the share of each phase, CG iterations, measured device memory, and the
 // bandwidth of the PPE's SpMV and of a plain copy kernel run in the same process (the roof).
 // Each phase also gets a floor: the bytes it must move (perf/README.md) over the copy bandwidth.
+#include "mpsk/app/memory_estimate.hpp"
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/memory_meter.hpp"
 #include "mpsk/io/deck_parser.hpp"

@@ -1,5 +1,6 @@
 // mpsk command line: run, check, --version. Kokkos consumes its --kokkos-* flags first.
 #include "mpsk/app/cost_model.hpp"
+#include "mpsk/app/memory_estimate.hpp"
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/lattice.hpp"
 #include "mpsk/core/version.hpp"
@@ -7,8 +8,8 @@
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/run/start.hpp"
 #include "mpsk/scene/geometry.hpp"
-#include "mpsk/stepping/simulation.hpp"
 
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>

@@ -1,5 +1,6 @@
 // Device memory: `mpsk check`'s estimate holds against what a run really allocates (counted by
 // Kokkos Tools callbacks) within a stated margin, and the study scene fits a 12 GB TITAN X.
+#include "mpsk/app/memory_estimate.hpp"
 #include "mpsk/core/memory_meter.hpp"
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/parallel/runtime.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// One semi-implicit MPS time step (MPS_SPEC.md section 2) and the run loop around it.
+// One semi-implicit MPS time step (MPS_SPEC.md section 2); the run loop is in run/.
 #include "mpsk/boundary/wall_guard.hpp"
 #include "mpsk/config/deck.hpp"
 #include "mpsk/core/lattice.hpp"
@@ -38,34 +38,6 @@ struct StepReport {
   std::optional<CraterSample> crater;
 };
 
-struct RunSummary {
-  int steps = 0;
-  double time = 0.0;
-  double wall_seconds = 0.0;
-  double seconds_per_particle_step = 0.0;
-  double mean_cg_iterations = 0.0;
-  int max_cg_iterations = 0;
-  int frames = 0;
-  int solver_failures = 0;      // non-converged solves accepted under on_failure = "warn"
-  long removed = 0;             // fluid particles removed on leaving the domain
-  int rebalances = 0;           // re-cuts of the slabs of a decomposed run
-  int balance_checks = 0;       // the checks that decide on a re-cut, and the fullest rank's
-  double worst_imbalance = 1.0; // largest share over the mean they saw
-  double halo_seconds = 0;      // its particle moves and ghost refreshes, on the busiest rank
-  std::string halo_transfer;    // how those reached MPI (describe(HaloTransfer))
-  std::optional<double> max_crater_depth, max_crater_time;
-  std::string directory;
-  PhaseTimes phases; // wall time per phase over the whole run
-};
-
-struct RunOptions {
-  std::string output_directory; // overrides the deck's when non-empty
-  bool progress = true;
-  const Checkpoint* restart = nullptr; // continue from this state (the simulation restored it)
-  HaloTransfer halo_transfer = HaloTransfer::Host; // on several ranks (chooseHaloTransfer)
-  int slab_axis = -1;                              // the axis cut on several ranks (-1: auto)
-};
-
 template <int Dim> class Simulation {
 public:
 #ifdef MPSK_ENABLE_MPI
@@ -82,7 +54,6 @@ public:
 
   // Advances one step; throws RunError for instability, solver failure or escaping particles.
   StepReport step();
-  RunSummary run(const RunOptions& options);
 
   Particles<Dim>& particles() {
     return _p;
@@ -117,6 +88,34 @@ public:
   const PressureSolver& ppeSolver() const {
     return *_solver;
   }
+  const Deck& deck() const {
+    return _deck;
+  }
+  // This rank's part of a decomposition (none on one rank).
+  const Halo* halo() const {
+    return _halo.get();
+  }
+  double maxSpeed() const {
+    return _max_speed;
+  }
+  int solverFailures() const {
+    return _solver_failures;
+  }
+  // Fluid particles this rank removed on leaving the domain, and the slabs' re-cuts.
+  long removedHere() const {
+    return _removed;
+  }
+  int rebalances() const {
+    return _rebalances;
+  }
+  bool hasSurfaceTension() const {
+    return _surface_tension != nullptr;
+  }
+  // Sums and extrema over the ranks (the value itself on one rank).
+  long globalSum(long v) const;
+  double globalSum(double v) const;
+  double globalMax(double v) const;
+  double globalMin(double v) const;
   // Wall time per phase since construction or the last reset.
   PhaseTimes& phaseTimes() {
     return _times;
@@ -164,10 +163,6 @@ public:
 private:
   // Ghost values from their owners (no-ops on one rank), and sums and extrema over the ranks.
   template <class V> void refreshGhosts(const V& v) const;
-  long globalSum(long v) const;
-  double globalSum(double v) const;
-  double globalMax(double v) const;
-  double globalMin(double v) const;
   void ensureCapacity();
   std::unique_ptr<Halo> _halo;
   Deck _deck;
@@ -193,20 +188,5 @@ private:
   int _rebalances = 0;
   PhaseTimes _times;
 };
-
-// Estimated device memory of a scene in bytes (what `mpsk check` reports), from its particle
-// counts by type and its domain; tests hold it against what a run allocates. `ghosts` >= 0: one
-// rank of a decomposed run, whose counts include that many ghosts and whose domain is what it bins.
-double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
-                           const std::array<Vec3, 2>& domain, long ghosts = -1);
-
-// Runs a deck of either dimension.
-RunSummary runDeck(const Deck& deck, const RunOptions& options);
-// Continues the run saved in `c`; `deck` is the checkpoint's deck (with any new overrides). The
-// particle arrays of `c` are dropped once restored.
-RunSummary restartRun(const Deck& deck, Checkpoint c, const RunOptions& options);
-
-// Set from SIGINT/SIGTERM: the run loop finishes its step, writes a checkpoint and stops.
-void requestStop(int signal);
 
 } // namespace mpsk

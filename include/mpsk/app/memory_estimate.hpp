@@ -1,0 +1,16 @@
+#pragma once
+// What `mpsk check` says a scene will hold in device memory, before anything is allocated.
+#include "mpsk/config/deck.hpp"
+#include "mpsk/core/particles.hpp"
+
+#include <array>
+
+namespace mpsk {
+
+// Estimated device memory of a scene in bytes (what `mpsk check` reports), from its particle
+// counts by type and its domain; tests hold it against what a run allocates. `ghosts` >= 0: one
+// rank of a decomposed run, whose counts include that many ghosts and whose domain is what it bins.
+double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
+                           const std::array<Vec3, 2>& domain, long ghosts = -1);
+
+} // namespace mpsk

@@ -1,0 +1,69 @@
+#include "mpsk/app/memory_estimate.hpp"
+
+#include "mpsk/core/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpsk {
+
+double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
+                           const std::array<Vec3, 2>& domain, long ghosts) {
+  const int d = deck.dim;
+  const double n = double(c.total());
+  const double slack = 1.125; // capacity growth of the lists and CG vectors
+  // Neighbour pairs: a full sphere for fluid and wall particles, about 3/4 of one for dummy
+  // particles (the outer layers see nothing beyond the tank).
+  const double nb = latticeConstants(d, deck.largestRadius(), deck.l0).neighbours;
+  const double pairs = nb * (c.fluid + c.wall + 0.75 * c.dummy);
+  // PPE entries: fluid rows hold the Laplacian stencil, wall rows about half of it (their dummy
+  // neighbours carry no unknown), dummy and free-surface rows only the diagonal.
+  const double lap = latticeConstants(d, deck.re_laplacian, deck.l0).neighbours + 1.0;
+  const double nnz = c.fluid * lap + c.wall * 0.5 * lap + c.dummy;
+  double bytes = 0.0;
+  // The particle arrays (with the seed index on a rank of a decomposed run), a work vector, the
+  // pressure source.
+  const bool decomposed = ghosts >= 0;
+  bytes += n * (d == 2 ? Particles<2>::bytesPerParticle(decomposed)
+                       : Particles<3>::bytesPerParticle(decomposed));
+  bytes += n * (d * 8 + 8);
+  bytes += n * (4 * 4);       // cell of, cell members, neighbour offsets, PPE row map
+  bytes += n * (4 + 4 + 8);   // PPE connectivity and component parents, right-hand side
+  bytes += n * 8 * d;         // the largest array once more while particles are permuted
+  bytes += pairs * 4 * slack; // neighbour indices
+  bytes += n * (1.25 * nb + 4) * 4 * slack; // fixed-capacity rows of the one-pass pair search
+  bytes += nnz * 12 * slack;                // PPE column indices and values
+  if (deck.solver == "cg") {
+    bytes += n * 4 * 8 * slack; // CG vectors r, z, p, Ap
+    if (deck.preconditioner == "jacobi" || deck.preconditioner == "polynomial")
+      bytes += n * 8 * slack * (deck.preconditioner == "polynomial" ? 2 : 1);
+    // SGS sweeps the owned rows and columns only: on a rank of a decomposed run a block of them
+    // is cut out, and Kokkos Kernels keeps a permuted copy of what it sweeps, and colours.
+    const double swept = ghosts >= 0 ? (n - double(ghosts)) / std::max(n, 1.0) : 1.0;
+    if (deck.preconditioner == "sgs")
+      bytes += (nnz * 12 * slack + n * 16) * swept + (ghosts >= 0 ? nnz * 12 * swept : 0.0);
+  } else
+    bytes += n * 8; // the true residual; HYPRE's own copy and hierarchy live in host memory
+  if (deck.collision)
+    bytes += n * 8 * d;
+  if (deck.surface_tension &&
+      deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
+    bytes += n * 8 * (d + 3); // colour, its gradient norm and normal, curvature
+  if (deck.source_model == SourceModel::Kondo2011 || deck.source_model == SourceModel::Mixed)
+    bytes += n * 2 * 8; // n^k and n^{k-1}, or n^k and div u*
+  double cells = 1.0;
+  for (int k = 0; k < d; ++k)
+    cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));
+  bytes += cells * 8; // cell starts and fill counters
+  if (ghosts >= 0) {
+    // Ghost records sent and received (the fields that travel, the source's history) and the
+    // send list.
+    const int carried = deck.source_model == SourceModel::Kondo2011 ? 2 : 0;
+    const int fields =
+        d == 2 ? Particles<2>::travellingComponents() : Particles<3>::travellingComponents();
+    bytes += double(ghosts) * (2 * (fields + carried) * 8 + 4) * slack;
+  }
+  return bytes;
+}
+
+} // namespace mpsk
