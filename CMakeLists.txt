@@ -36,6 +36,7 @@ add_library(mpsk_core STATIC
   src/physics/surface_curvature.cpp
   src/pressure/solvers/preconditioner.cpp
   src/pressure/solvers/pressure_solver.cpp
+  src/pressure/solvers/solver_choice.cpp
   src/pressure/ppe.cpp
   src/pressure/pressure_source.cpp
   src/stepping/simulation.cpp

@@ -9,6 +9,9 @@
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
 #include "mpsk/run/start.hpp"
+#ifdef MPSK_ENABLE_MPI
+#include "mpsk/parallel/halo.hpp" // the slabs `mpsk check` shows
+#endif
 #include "mpsk/scene/geometry.hpp"
 
 #include <CLI/CLI.hpp>

@@ -196,7 +196,6 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
       sim.globalSum(0L); // every piece is on disk before checkpoint.h5 names them
       c.scalars["pieces"] = Runtime::ranks();
       c.scalars["pieces_step"] = sim.stepIndex();
-#ifdef MPSK_ENABLE_MPI
       // The slabs, so that a restart on as many ranks continues each from its own piece.
       const SlabLayout& slabs = halo->layout();
       c.arrays["slab_cuts"] = slabs.cuts;
@@ -206,7 +205,6 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
       c.scalars["slab_lo"] = slabs.lo;
       c.scalars["slab_hi"] = slabs.hi;
       c.scalars["slab_tolerance"] = slabs.tolerance;
-#endif
     }
     if (!writer)
       return;
@@ -324,14 +322,12 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
   sum.solver_failures = sim.solverFailures();
   sum.removed = sim.globalSum(sim.removedHere());
   sum.rebalances = sim.rebalances();
-#ifdef MPSK_ENABLE_MPI
   if (halo) {
     sum.halo_seconds = sim.globalMax(halo->seconds());
     sum.balance_checks = halo->balanceChecks();
     sum.worst_imbalance = halo->worstImbalance();
-    sum.halo_transfer = describe(halo->transfer());
+    sum.halo_transfer = halo->transferName();
   }
-#endif
   sum.phases = sim.phaseTimes();
   return sum;
 }

@@ -1,6 +1,7 @@
 #include "mpsk/run/start.hpp"
 
 #ifdef MPSK_ENABLE_MPI
+#include "mpsk/parallel/halo.hpp"
 #include "mpsk/scene/slab_start.hpp"
 #endif
 

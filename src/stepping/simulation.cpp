@@ -1,14 +1,11 @@
 #include "mpsk/stepping/simulation.hpp"
 
-#ifdef MPSK_ENABLE_MPI
-#include "mpsk/pressure/solvers/hypre_solver.hpp"
-#endif
-
 #include "mpsk/config/deck_error.hpp"
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/operators.hpp"
 #include "mpsk/core/weight.hpp"
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/pressure/solvers/solver_choice.hpp"
 #include "mpsk/scene/geometry.hpp"
 
 #include <algorithm>
@@ -59,15 +56,6 @@ double referenceSpeed(const Deck& d, double initial, double height) {
   return initial + std::sqrt(2.0 * d.gravityMagnitude() * height);
 }
 
-std::unique_ptr<PressureSolver> makeSolver(const Deck& d) {
-#ifdef MPSK_ENABLE_MPI
-  if (d.solver == "hypre-amg")
-    return makeHypreAmgSolver({d.amg_strong_threshold, d.amg_aggressive_levels}, d.tolerance,
-                              d.max_iterations);
-#endif
-  return makeCgSolver({d.preconditioner, d.polynomial_degree}, d.tolerance, d.max_iterations);
-}
-
 template <int Dim> double maxFluidSpeed(const Particles<Dim>& p) {
   auto u = p.velocity;
   auto type = p.type;
@@ -106,7 +94,7 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
       _forces(makeForceEffects<Dim>(deck, _lap)), _source(makePressureSource(deck, _nd, _grad)),
       _source_values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::source"),
                      _p.count),
-      _ppe(detail::ppeSettings(deck, _lap)), _solver(detail::makeSolver(deck)),
+      _ppe(detail::ppeSettings(deck, _lap)), _solver(makePressureSolver(deck)),
       _work(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::work"), _p.count) {
   _p.periodic = _search.periodic();
   if (deck.collision)
@@ -119,7 +107,6 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
       _surface_tension = st;
   if (deck.crater)
     _crater.emplace(*deck.crater, craterSurfaceLevel(deck), deck.re_number_density, deck.l0);
-#ifdef MPSK_ENABLE_MPI
   if (_halo) {
     _p.id = Indices("mpsk::Particles::id", _p.capacity());
     deviceCopy(std::vector<double>(ids.begin(), ids.end()), _p.id);
@@ -131,9 +118,6 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
     _halo->buildGhosts(_p, _source->carried());
     ensureCapacity();
   }
-#else
-  (void)ids;
-#endif
   // Free-surface flags of the initial state, for effects that act on the surface (air drag).
   buildNeighbours();
   numberDensity(_p, _search.list(), Weight(_nd.re, deck.l0), _p.number_density);
@@ -182,7 +166,6 @@ template <int Dim> void Simulation<Dim>::ensureCapacity() {
 }
 
 template <int Dim> void Simulation<Dim>::exchangeParticles() {
-#ifdef MPSK_ENABLE_MPI
   _p.count = _p.owned;
   if (_p.periodic.any())
     wrapPeriodic();
@@ -204,7 +187,6 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
   }
   _halo->buildGhosts(_p, _source->carried());
   ensureCapacity();
-#endif
 }
 
 template <int Dim> int Simulation<Dim>::removeEscaped() {
@@ -617,7 +599,6 @@ template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
   c.scalars["solver_failures"] = _solver_failures;
   c.scalars["removed"] = double(globalSum(_removed)); // every rank's count
   _source->save(c, n);
-#ifdef MPSK_ENABLE_MPI
   if (_halo && _deck.per_rank_checkpoints) { // this rank's piece, with what orders the pieces
     c.arrays["seed_index"] = hostCopy(_p.id, n);
     c.scalars["particles"] = double(globalSum(long(n)));
@@ -627,7 +608,6 @@ template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
         c.arrays[key] = _halo->gatherInSeedOrder(c.arrays[key], width, _p.id);
     c.scalars["particles"] = double(globalSum(long(n)));
   }
-#endif
 }
 
 // The per-particle arrays of a checkpoint and their widths.
@@ -646,7 +626,6 @@ std::vector<std::pair<std::string, int>> Simulation<Dim>::particleArrays() const
 template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole, bool own) {
   const int n = _p.owned;
   Checkpoint mine;
-#ifdef MPSK_ENABLE_MPI
   // This rank's particles of the whole scene's checkpoint, by their seed indices.
   if (_halo && !own) {
     mine = whole;
@@ -663,7 +642,6 @@ template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole, b
     }
     mine.scalars["particles"] = n;
   }
-#endif
   const Checkpoint& c = _halo && !own ? mine : whole;
   if (c.dim != Dim || int(c.scalar("particles")) != n)
     throw OutputError("checkpoint holds " + std::to_string(int(c.scalar("particles"))) +
@@ -680,12 +658,10 @@ template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole, b
   _solver_failures = int(c.scalar("solver_failures"));
   _removed = !_halo || Runtime::rank() == 0 ? long(c.scalar("removed")) : 0; // counted once
   _source->restore(c, n);
-#ifdef MPSK_ENABLE_MPI
   if (_halo) { // ghosts of the restored state
     _halo->buildGhosts(_p, _source->carried());
     ensureCapacity();
   }
-#endif
 }
 
 template <int Dim> FrameData Simulation<Dim>::frame() {
@@ -714,21 +690,18 @@ template <int Dim> FrameData Simulation<Dim>::frame() {
     }
     f.extras.push_back(std::move(e));
   }
-#ifdef MPSK_ENABLE_MPI
   if (_halo && _deck.per_rank_frames) { // this rank's piece, with what orders the pieces
     f.extras.push_back({"seed_index", hostCopy(_p.id, n)});
     return f;
   }
   if (_halo)
     return _halo->gather(f, _p.id); // rank 0 writes the whole scene, in seed order
-#endif
   return f;
 }
 
 template <int Dim>
 void Simulation<Dim>::writePiece(const FrameData& f, int index, const std::string& directory,
                                  FrameSeries* series) {
-#ifdef MPSK_ENABLE_MPI
   const int rank = Runtime::rank();
   writeFrameHdf5((std::filesystem::path(directory) / framePieceName(index, rank)).string(), f);
   const std::vector<long> counts = _halo->gatherCounts(long(f.count())); // after every write
@@ -741,9 +714,6 @@ void Simulation<Dim>::writePiece(const FrameData& f, int index, const std::strin
   for (const auto& e : f.extras)
     extras.push_back(e.name);
   series->addPieces(f.time, Dim, pieces, extras);
-#else
-  (void)f, (void)index, (void)directory, (void)series;
-#endif
 }
 
 template class Simulation<2>;

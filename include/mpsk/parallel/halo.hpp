@@ -7,7 +7,7 @@
 #include "mpsk/config/deck.hpp"
 #include "mpsk/core/particles.hpp"
 #include "mpsk/io/output.hpp"
-#include "mpsk/parallel/ghost_exchange.hpp"
+#include "mpsk/parallel/decomposition.hpp"
 
 #include <array>
 #include <string>
@@ -15,28 +15,6 @@
 #include <vector>
 
 namespace mpsk {
-
-// How halo messages reach MPI. Direct: MPI reads and writes the buffers where the kernels pack
-// them (host backends, or device memory under a CUDA-aware MPI). Host: each message is copied
-// between the device and host memory on both sides.
-enum class HaloTransfer { Direct, Host };
-// "auto" (direct where this MPI library can read this build's memory, else host), "direct" or
-// "host"; throws std::invalid_argument when "direct" cannot work or the name is unknown.
-HaloTransfer chooseHaloTransfer(const std::string& requested);
-// "in place" or "staged through the host", for the run summary.
-const char* describe(HaloTransfer t);
-
-// Slab bounds along `axis`: rank r owns cuts[r] <= x < cuts[r + 1]. The outer bounds are open,
-// or, on a periodic axis (a ring), the domain's faces, and the last slab borders the first.
-struct SlabLayout {
-  int axis = 0;
-  bool ring = false;
-  std::vector<double> cuts;
-  double halo = 0.0;      // ghost width: the neighbour cutoff
-  double lo = 0.0;        // the domain along the axis
-  double hi = 0.0;        //
-  double tolerance = 0.1; // re-cut when the fullest rank holds this much more than the mean
-};
 
 // How many particles of each type lie at each coordinate of each axis: all that cutting a scene
 // into slabs needs of it (a lattice has few distinct coordinates an axis).
@@ -79,23 +57,22 @@ std::array<Vec3, 2> slabBinned(const SlabLayout& s, int rank, const std::array<V
 ParticleSeed slabSeed(const ParticleSeed& seed, const SlabLayout& s, int rank,
                       std::vector<int>& ids);
 
-template <int Dim> class SlabHalo final : public GhostExchange {
+template <int Dim> class SlabHalo final : public Decomposition<Dim> {
 public:
   SlabHalo(SlabLayout layout, int rank, int ranks, HaloTransfer transfer = HaloTransfer::Host);
 
-  // Per-particle state of an enabled model that travels with its particles (unallocated: none).
-  using Carried = std::vector<Scalars*>;
+  using Carried = typename Decomposition<Dim>::Carried;
   // Drops the ghosts and hands owned particles that left the slab to the rank they entered.
-  void migrate(Particles<Dim>& p, const Carried& carried);
+  void migrate(Particles<Dim>& p, const Carried& carried) override;
   // Re-cuts the slabs so that every rank holds about as many particles, when the fullest rank
   // holds more than `tolerance` above the mean, and migrates; returns whether it did.
-  bool rebalance(Particles<Dim>& p, const Carried& carried);
+  bool rebalance(Particles<Dim>& p, const Carried& carried) override;
   // The largest share of the fullest rank over the mean seen by rebalance's checks (1: none),
   // and how many checks there were.
-  double worstImbalance() const { return _worst_imbalance; }
-  int balanceChecks() const { return _balance_checks; }
+  double worstImbalance() const override { return _worst_imbalance; }
+  int balanceChecks() const override { return _balance_checks; }
   // Appends the neighbours' particles within the halo of this slab's faces as ghosts.
-  void buildGhosts(Particles<Dim>& p, const Carried& carried);
+  void buildGhosts(Particles<Dim>& p, const Carried& carried) override;
 
   int owned() const override { return _owned; }
   int ghosts() const { return _ghosts_left + _ghosts_right; }
@@ -110,21 +87,22 @@ public:
 
   // Rank 0 receives every rank's owned particles of a frame, in seed order; other ranks get an
   // empty frame.
-  FrameData gather(const FrameData& local, const Indices& ids) const;
+  FrameData gather(const FrameData& local, const Indices& ids) const override;
   // Rank 0 receives every rank's `n` (a frame's pieces); the others get nothing.
-  std::vector<long> gatherCounts(long n) const;
+  std::vector<long> gatherCounts(long n) const override;
   // Rank 0 receives every rank's values (`width` per owned particle) in seed order; the others
   // get nothing.
   std::vector<double> gatherInSeedOrder(const std::vector<double>& local, int width,
-                                        const Indices& ids) const;
-  const SlabLayout& layout() const { return _layout; }
+                                        const Indices& ids) const override;
+  const SlabLayout& layout() const override { return _layout; }
   // The stretch of the cut axis this rank's particles and ghosts lie in (its slab, a halo each
   // side and a neighbour cell to spare): all that its neighbour search bins. The end slabs of a
   // ring hold ghosts from both ends of the axis: they bin it whole (-inf, inf).
-  std::array<double, 2> binned() const { return slabBinned(_layout, _rank); }
+  std::array<double, 2> binned() const override { return slabBinned(_layout, _rank); }
   HaloTransfer transfer() const { return _transfer; }
+  std::string transferName() const override { return describe(_transfer); }
   // Wall time spent moving particles and refreshing ghosts (packing, host staging, MPI).
-  double seconds() const { return _seconds; }
+  double seconds() const override { return _seconds; }
 
 private:
   template <class V> void exchange(const V& v) const;

@@ -3,7 +3,7 @@
 // signals and failure reports.
 #include "mpsk/core/phase_timer.hpp"
 #include "mpsk/io/checkpoint.hpp"
-#include "mpsk/parallel/halo.hpp"
+#include "mpsk/parallel/decomposition.hpp"
 #include "mpsk/stepping/simulation.hpp"
 
 #include <optional>

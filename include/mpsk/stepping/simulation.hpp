@@ -8,7 +8,7 @@
 #include "mpsk/core/phase_timer.hpp"
 #include "mpsk/io/checkpoint.hpp"
 #include "mpsk/io/output.hpp"
-#include "mpsk/parallel/halo.hpp"
+#include "mpsk/parallel/decomposition.hpp"
 #include "mpsk/physics/effects.hpp"
 #include "mpsk/pressure/ppe.hpp"
 #include "mpsk/pressure/pressure_source.hpp"
@@ -40,11 +40,7 @@ struct StepReport {
 
 template <int Dim> class Simulation {
 public:
-#ifdef MPSK_ENABLE_MPI
-  using Halo = SlabHalo<Dim>;
-#else
-  using Halo = GhostExchange; // a build without MPI never decomposes
-#endif
+  using Halo = Decomposition<Dim>; // only a decomposed run (an MPI build) has one
 
   // With a halo, one rank's part of a decomposed run: `seed` holds its slab's particles, `ids`
   // their seed indices, and the deck the whole scene's domain.
@@ -55,71 +51,33 @@ public:
   // Advances one step; throws RunError for instability, solver failure or escaping particles.
   StepReport step();
 
-  Particles<Dim>& particles() {
-    return _p;
-  }
-  const Particles<Dim>& particles() const {
-    return _p;
-  }
-  double time() const {
-    return _time;
-  }
-  int stepIndex() const {
-    return _step;
-  }
-  double speedLimit() const {
-    return _speed_limit;
-  }
-  const LatticeConstants& numberDensityConstants() const {
-    return _nd;
-  }
-  const LatticeConstants& gradientConstants() const {
-    return _grad;
-  }
-  const LatticeConstants& laplacianConstants() const {
-    return _lap;
-  }
-  const NeighbourSearch<Dim>& neighbours() const {
-    return _search;
-  }
-  const PressurePoissonSystem<Dim>& ppe() const {
-    return _ppe;
-  }
-  const PressureSolver& ppeSolver() const {
-    return *_solver;
-  }
-  const Deck& deck() const {
-    return _deck;
-  }
+  Particles<Dim>& particles() { return _p; }
+  const Particles<Dim>& particles() const { return _p; }
+  double time() const { return _time; }
+  int stepIndex() const { return _step; }
+  double speedLimit() const { return _speed_limit; }
+  const LatticeConstants& numberDensityConstants() const { return _nd; }
+  const LatticeConstants& gradientConstants() const { return _grad; }
+  const LatticeConstants& laplacianConstants() const { return _lap; }
+  const NeighbourSearch<Dim>& neighbours() const { return _search; }
+  const PressurePoissonSystem<Dim>& ppe() const { return _ppe; }
+  const PressureSolver& ppeSolver() const { return *_solver; }
+  const Deck& deck() const { return _deck; }
   // This rank's part of a decomposition (none on one rank).
-  const Halo* halo() const {
-    return _halo.get();
-  }
-  double maxSpeed() const {
-    return _max_speed;
-  }
-  int solverFailures() const {
-    return _solver_failures;
-  }
+  const Halo* halo() const { return _halo.get(); }
+  double maxSpeed() const { return _max_speed; }
+  int solverFailures() const { return _solver_failures; }
   // Fluid particles this rank removed on leaving the domain, and the slabs' re-cuts.
-  long removedHere() const {
-    return _removed;
-  }
-  int rebalances() const {
-    return _rebalances;
-  }
-  bool hasSurfaceTension() const {
-    return _surface_tension != nullptr;
-  }
+  long removedHere() const { return _removed; }
+  int rebalances() const { return _rebalances; }
+  bool hasSurfaceTension() const { return _surface_tension != nullptr; }
   // Sums and extrema over the ranks (the value itself on one rank).
   long globalSum(long v) const;
   double globalSum(double v) const;
   double globalMax(double v) const;
   double globalMin(double v) const;
   // Wall time per phase since construction or the last reset.
-  PhaseTimes& phaseTimes() {
-    return _times;
-  }
+  PhaseTimes& phaseTimes() { return _times; }
 
   // The state a restart needs, and putting it back (same deck, same particles; on several ranks
   // this rank's of the whole scene's, or with `own` the arrays of this rank's particles as they
@@ -135,12 +93,8 @@ public:
   std::pair<double, double> energies() const;
   // Surface energy of the surface-tension model (only with surface tension).
   std::optional<double> surfaceEnergy() const;
-  const PressureSource& pressureSource() const {
-    return *_source;
-  }
-  const std::optional<CraterProbe<Dim>>& craterProbe() const {
-    return _crater;
-  }
+  const PressureSource& pressureSource() const { return *_source; }
+  const std::optional<CraterProbe<Dim>>& craterProbe() const { return _crater; }
 
   // The phases of a step; public only because CUDA lambdas may not live in private members.
   void buildNeighbours();
