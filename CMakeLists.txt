@@ -34,6 +34,7 @@ add_library(mpsk_core STATIC
   src/probes/probes.cpp
   src/physics/effects.cpp
   src/physics/surface_curvature.cpp
+  src/physics/force_registry.cpp
   src/pressure/solvers/preconditioner.cpp
   src/pressure/solvers/pressure_solver.cpp
   src/pressure/solvers/solver_choice.cpp

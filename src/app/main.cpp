@@ -8,6 +8,7 @@
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/physics/force_registry.hpp"
 #include "mpsk/run/start.hpp"
 #ifdef MPSK_ENABLE_MPI
 #include "mpsk/parallel/halo.hpp" // the slabs `mpsk check` shows
@@ -55,23 +56,12 @@ std::vector<std::string> timeStepWarnings(const Deck& deck, double speed) {
   if (deck.courant)
     return w;
   char line[256];
-  if (deck.viscosity_enabled) {
-    const double limit = deck.diffusion_number * deck.l0 * deck.l0 * deck.density / deck.viscosity;
-    if (deck.dt > limit) {
-      std::snprintf(line, sizeof line,
-                    "fixed dt = %g s exceeds the viscous limit %g s (diffusion number %g)", deck.dt,
-                    limit, deck.diffusion_number);
+  for (const ForceEffectModel& m : forceEffectModels()) // each effect's own limit
+    if (m.enabled(deck) && m.timeStepLimit && deck.dt > m.timeStepLimit(deck)) {
+      std::snprintf(line, sizeof line, "fixed dt = %g s exceeds the %s limit %g s (%s)", deck.dt,
+                    m.limit_name, m.timeStepLimit(deck), m.limitBasis(deck).c_str());
       w.push_back(line);
     }
-  }
-  if (deck.surface_tension) {
-    const double limit = capillaryTimeStep(deck.density, deck.l0, deck.surface_tension->sigma);
-    if (deck.dt > limit) {
-      std::snprintf(line, sizeof line, "fixed dt = %g s exceeds the capillary limit %g s", deck.dt,
-                    limit);
-      w.push_back(line);
-    }
-  }
   const double courant = speed * deck.dt / deck.l0;
   if (courant > 0.5) {
     std::snprintf(line, sizeof line,
@@ -147,13 +137,10 @@ int check(const Deck& deck, int slab_axis) {
   std::printf("Courant     %.3g at the initial speed %.3g m/s; %.3g at %.3g m/s (free fall "
               "across the domain)\n",
               u0 * deck.dt / deck.l0, u0, fall * deck.dt / deck.l0, fall);
-  if (deck.viscosity_enabled)
-    std::printf("viscous     dt limit %g s (diffusion number %.2g)\n",
-                deck.diffusion_number * deck.l0 * deck.l0 * deck.density / deck.viscosity,
-                deck.diffusion_number);
-  if (deck.surface_tension)
-    std::printf("capillary   dt limit %g s (sqrt(rho l0^3 / (2 pi sigma)))\n",
-                capillaryTimeStep(deck.density, deck.l0, deck.surface_tension->sigma));
+  for (const ForceEffectModel& m : forceEffectModels())
+    if (m.enabled(deck) && m.timeStepLimit)
+      std::printf("%-11s dt limit %g s (%s)\n", m.limit_name, m.timeStepLimit(deck),
+                  m.limitBasis(deck).c_str());
   std::string periodic;
   for (int k = 0; k < deck.dim; ++k)
     if (deck.periodic[k])
@@ -209,22 +196,9 @@ int check(const Deck& deck, int slab_axis) {
     std::printf("            expected wall time: %s\n", cost.basis.c_str());
   std::string on, off;
   auto effect = [&](bool enabled, const std::string& text) { (enabled ? on : off) += " " + text; };
-  effect(deck.gravity.has_value(),
-         deck.gravity ? "gravity" + vec(*deck.gravity, deck.dim) : std::string("gravity"));
-  effect(deck.viscosity_enabled, deck.viscous_wall == Deck::WallVelocity::Mirror
-                                     ? "viscosity(mirrored no-slip walls)"
-                                     : "viscosity");
+  for (const ForceEffectModel& m : forceEffectModels())
+    effect(m.enabled(deck), m.enabled(deck) ? m.describe(deck) : std::string(m.name));
   effect(deck.collision.has_value(), "collision");
-  effect(
-      deck.surface_tension.has_value(),
-      deck.surface_tension
-          ? "surface_tension(" +
-                std::string(deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature
-                                ? "curvature"
-                                : "kondo2007") +
-                ", sigma " + std::to_string(deck.surface_tension->sigma) + " N/m)"
-          : std::string("surface_tension"));
-  effect(deck.air_drag.has_value(), "air_drag");
   effect(deck.gradient == GradientModel::Iribe, "iribe_gradient");
   effect(deck.source_model == SourceModel::Kondo2011, "kondo2011_source");
   effect(deck.source_model == SourceModel::Mixed, "mixed_source");

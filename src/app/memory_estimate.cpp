@@ -1,6 +1,7 @@
 #include "mpsk/app/memory_estimate.hpp"
 
 #include "mpsk/core/lattice.hpp"
+#include "mpsk/physics/force_registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -46,9 +47,9 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
     bytes += n * 8; // the true residual; HYPRE's own copy and hierarchy live in host memory
   if (deck.collision)
     bytes += n * 8 * d;
-  if (deck.surface_tension &&
-      deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
-    bytes += n * 8 * (d + 3); // colour, its gradient norm and normal, curvature
+  for (const ForceEffectModel& m : forceEffectModels()) // what each enabled effect holds
+    if (m.enabled(deck))
+      bytes += n * m.bytesPerParticle(deck);
   if (deck.source_model == SourceModel::Kondo2011 || deck.source_model == SourceModel::Mixed)
     bytes += n * 2 * 8; // n^k and n^{k-1}, or n^k and div u*
   double cells = 1.0;

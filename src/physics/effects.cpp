@@ -3,7 +3,6 @@
 #include "mpsk/core/neighbour_loop.hpp"
 #include "mpsk/core/operators.hpp"
 #include "mpsk/core/weight.hpp"
-#include "mpsk/physics/surface_curvature.hpp"
 
 #include <cmath>
 #include <limits>
@@ -202,35 +201,6 @@ void Collision<Dim>::apply(Particles<Dim>& p, const NeighbourList& nl, double dt
       });
 }
 
-template <int Dim>
-std::vector<std::unique_ptr<ForceEffect<Dim>>> makeForceEffects(const Deck& deck,
-                                                                const LatticeConstants& lap) {
-  std::vector<std::unique_ptr<ForceEffect<Dim>>> effects;
-  if (deck.gravity)
-    effects.push_back(std::make_unique<Gravity<Dim>>(*deck.gravity));
-  if (deck.viscosity_enabled && deck.viscous_wall == Deck::WallVelocity::Mirror)
-    effects.push_back(std::make_unique<Viscosity<Dim>>(lap, deck.l0, deck.viscosity / deck.density,
-                                                       deck.diffusion_number, deck.tanks,
-                                                       deck.periodic));
-  else if (deck.viscosity_enabled)
-    effects.push_back(std::make_unique<Viscosity<Dim>>(lap, deck.l0, deck.viscosity / deck.density,
-                                                       deck.diffusion_number));
-  if (deck.surface_tension &&
-      deck.surface_tension->model == SurfaceTensionSettings::Model::Curvature)
-    effects.push_back(std::make_unique<SurfaceCurvature<Dim>>(
-        *deck.surface_tension, deck.l0, deck.density,
-        GradientChoice{latticeConstants(Dim, deck.re_gradient, deck.l0), deck.gradient_minimum,
-                       deck.gradient == GradientModel::Iribe, deck.iribe_min_det}));
-  else if (deck.surface_tension)
-    effects.push_back(
-        std::make_unique<SurfaceTension<Dim>>(*deck.surface_tension, deck.l0, deck.density));
-  if (deck.air_drag)
-    effects.push_back(std::make_unique<AirDrag<Dim>>(
-        *deck.air_drag, latticeConstants(Dim, deck.re_number_density, deck.l0), deck.l0,
-        deck.density));
-  return effects;
-}
-
 template class ForceEffect<2>;
 template class ForceEffect<3>;
 template class Gravity<2>;
@@ -243,9 +213,5 @@ template class AirDrag<2>;
 template class AirDrag<3>;
 template class Collision<2>;
 template class Collision<3>;
-template std::vector<std::unique_ptr<ForceEffect<2>>> makeForceEffects<2>(const Deck&,
-                                                                          const LatticeConstants&);
-template std::vector<std::unique_ptr<ForceEffect<3>>> makeForceEffects<3>(const Deck&,
-                                                                          const LatticeConstants&);
 
 } // namespace mpsk

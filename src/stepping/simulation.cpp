@@ -5,6 +5,7 @@
 #include "mpsk/core/operators.hpp"
 #include "mpsk/core/weight.hpp"
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/physics/force_registry.hpp"
 #include "mpsk/pressure/solvers/solver_choice.hpp"
 #include "mpsk/scene/geometry.hpp"
 
@@ -103,8 +104,8 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
     _wall_guard.emplace(deck.tanks, deck.l0, deck.collision ? deck.collision->restitution : 0.0,
                         deck.periodic);
   for (const auto& f : _forces)
-    if (auto* st = dynamic_cast<const SurfaceTensionModel<Dim>*>(f.get()))
-      _surface_tension = st;
+    if (f->storesSurfaceEnergy())
+      _surface_tension = f.get();
   if (deck.crater)
     _crater.emplace(*deck.crater, craterSurfaceLevel(deck), deck.re_number_density, deck.l0);
   if (_halo) {
@@ -557,7 +558,7 @@ template <int Dim> std::pair<double, double> Simulation<Dim>::energies() const {
 template <int Dim> std::optional<double> Simulation<Dim>::surfaceEnergy() const {
   if (!_surface_tension)
     return std::nullopt;
-  return globalSum(_surface_tension->surfaceEnergy(_p, _search.list()));
+  return globalSum(_surface_tension->storedSurfaceEnergy(_p, _search.list()));
 }
 
 template <int Dim> CraterSample Simulation<Dim>::sampleCrater() const {

@@ -1,6 +1,7 @@
 // A scene pays only for what it enables: with Kokkos Tools callbacks installed, a minimal deck
 // launches and allocates nothing labelled for an effect it does not enable; a full deck does.
 #include "mpsk/io/deck_parser.hpp"
+#include "mpsk/physics/force_registry.hpp"
 #include "mpsk/scene/geometry.hpp"
 #include "mpsk/stepping/simulation.hpp"
 
@@ -136,6 +137,37 @@ TEST(EffectsCost, EachSurfaceTensionModelRunsAlone) {
   const auto with_kondo = record(kondo);
   EXPECT_TRUE(anyContains(with_kondo, "mpsk::SurfaceTension::force"));
   EXPECT_FALSE(anyContains(with_kondo, "mpsk::SurfaceCurvature"));
+}
+
+} // namespace
+
+namespace {
+
+// The force-effect registry makes exactly the effects a deck enables, in its order, and every
+// enabled model's time-step limit is the one its effect enforces in the step.
+TEST(EffectsCost, TheRegistryMakesWhatTheDeckEnablesInItsOrder) {
+  for (const char* text : {minimal, full}) {
+    const Deck deck = parseDeck(text, "registry.toml");
+    const LatticeConstants lap = latticeConstants(2, deck.re_laplacian, deck.l0);
+    const auto effects = makeForceEffects<2>(deck, lap);
+    std::vector<std::string> made, expected;
+    for (const auto& e : effects)
+      made.push_back(e->name());
+    for (const ForceEffectModel& m : forceEffectModels()) {
+      if (!m.enabled(deck))
+        continue;
+      expected.push_back(m.name);
+      if (m.timeStepLimit) // the step's limit and `mpsk check`'s are one number
+        EXPECT_DOUBLE_EQ(effects[expected.size() - 1]->timeStepLimit(), m.timeStepLimit(deck))
+            << m.name;
+    }
+    EXPECT_EQ(made, expected);
+  }
+  const Deck none = parseDeck(minimal, "registry.toml");
+  EXPECT_TRUE(makeForceEffects<2>(none, latticeConstants(2, none.re_laplacian, none.l0)).empty());
+  const Deck all = parseDeck(full, "registry.toml");
+  EXPECT_EQ(makeForceEffects<2>(all, latticeConstants(2, all.re_laplacian, all.l0)).size(),
+            forceEffectModels().size()); // the full deck enables every registered effect
 }
 
 } // namespace

@@ -24,6 +24,11 @@ public:
                                Vectors<Dim> acc) = 0;
   // The largest stable time step this effect allows (infinity when it sets none).
   virtual double timeStepLimit() const;
+  // Whether it stores a surface energy (surface tension), and that energy, for the probes.
+  virtual bool storesSurfaceEnergy() const { return false; }
+  virtual double storedSurfaceEnergy(const Particles<Dim>&, const NeighbourList&) const {
+    return 0.0;
+  }
   // On a decomposed run: an effect whose neighbour sums chain refreshes its ghosts between them.
   void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
 
@@ -67,6 +72,10 @@ template <int Dim> class SurfaceTensionModel : public ForceEffect<Dim> {
 public:
   const char* name() const override { return "surface_tension"; }
   virtual double surfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const = 0;
+  bool storesSurfaceEnergy() const override { return true; }
+  double storedSurfaceEnergy(const Particles<Dim>& p, const NeighbourList& nl) const override {
+    return surfaceEnergy(p, nl);
+  }
 };
 
 // Kondo, Koshizuka, Takimoto 2007 (JSCES): surface tension from an inter-particle potential,
@@ -114,9 +123,5 @@ private:
   double _l0;
   Vectors<Dim> _new_velocity;
 };
-
-template <int Dim>
-std::vector<std::unique_ptr<ForceEffect<Dim>>> makeForceEffects(const Deck& deck,
-                                                                const LatticeConstants& lap);
 
 } // namespace mpsk

@@ -128,7 +128,7 @@ private:
   std::optional<WallGuard<Dim>> _wall_guard;
   std::unique_ptr<PressureSource> _source;
   Scalars _source_values;
-  const SurfaceTensionModel<Dim>* _surface_tension = nullptr; // owned by _forces
+  const ForceEffect<Dim>* _surface_tension = nullptr; // owned by _forces: the surface energy
   std::optional<CraterProbe<Dim>> _crater;
   PressurePoissonSystem<Dim> _ppe;
   std::unique_ptr<PressureSolver> _solver;
