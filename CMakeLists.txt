@@ -40,6 +40,7 @@ add_library(mpsk_core STATIC
   src/pressure/solvers/solver_choice.cpp
   src/pressure/ppe.cpp
   src/pressure/pressure_source.cpp
+  src/pressure/source_registry.cpp
   src/stepping/simulation.cpp
   src/run/run_loop.cpp
   src/run/start.cpp

@@ -9,6 +9,7 @@
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
 #include "mpsk/physics/force_registry.hpp"
+#include "mpsk/pressure/source_registry.hpp"
 #include "mpsk/run/start.hpp"
 #ifdef MPSK_ENABLE_MPI
 #include "mpsk/parallel/halo.hpp" // the slabs `mpsk check` shows
@@ -200,8 +201,9 @@ int check(const Deck& deck, int slab_axis) {
     effect(m.enabled(deck), m.enabled(deck) ? m.describe(deck) : std::string(m.name));
   effect(deck.collision.has_value(), "collision");
   effect(deck.gradient == GradientModel::Iribe, "iribe_gradient");
-  effect(deck.source_model == SourceModel::Kondo2011, "kondo2011_source");
-  effect(deck.source_model == SourceModel::Mixed, "mixed_source");
+  for (const PressureSourceModel& m : pressureSourceModels())
+    if (m.effect)
+      effect(m.model == deck.source_model, m.effect);
   std::printf("effects     on:%s\n            off:%s\n", on.empty() ? " none" : on.c_str(),
               off.empty() ? " none" : off.c_str());
   std::ostringstream relaxation;

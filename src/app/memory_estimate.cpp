@@ -2,6 +2,7 @@
 
 #include "mpsk/core/lattice.hpp"
 #include "mpsk/physics/force_registry.hpp"
+#include "mpsk/pressure/source_registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,8 +51,7 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   for (const ForceEffectModel& m : forceEffectModels()) // what each enabled effect holds
     if (m.enabled(deck))
       bytes += n * m.bytesPerParticle(deck);
-  if (deck.source_model == SourceModel::Kondo2011 || deck.source_model == SourceModel::Mixed)
-    bytes += n * 2 * 8; // n^k and n^{k-1}, or n^k and div u*
+  bytes += n * 8.0 * pressureSourceModel(deck).arrays; // the source's own arrays
   double cells = 1.0;
   for (int k = 0; k < d; ++k)
     cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));
@@ -59,7 +59,7 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   if (ghosts >= 0) {
     // Ghost records sent and received (the fields that travel, the source's history) and the
     // send list.
-    const int carried = deck.source_model == SourceModel::Kondo2011 ? 2 : 0;
+    const int carried = pressureSourceModel(deck).carried;
     const int fields =
         d == 2 ? Particles<2>::travellingComponents() : Particles<3>::travellingComponents();
     bytes += double(ghosts) * (2 * (fields + carried) * 8 + 4) * slack;

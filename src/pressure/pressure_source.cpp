@@ -93,15 +93,6 @@ void MixedSource::compute(const Scalars&, const Indices&, int count, double dt, 
       KOKKOS_LAMBDA(int i) { source(i) = -a * div(i) + k * (nk(i) - n0) / n0; });
 }
 
-std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd,
-                                                   const LatticeConstants& grad) {
-  if (deck.source_model == SourceModel::Kondo2011)
-    return std::make_unique<KondoSource>(deck.kondo_beta, deck.kondo_gamma, nd, deck.l0);
-  if (deck.source_model == SourceModel::Mixed)
-    return std::make_unique<MixedSource>(deck.gamma, deck.relaxation_time, nd, grad, deck.l0);
-  return std::make_unique<StandardSource>(deck.gamma, nd.n0);
-}
-
 template void KondoSource::advance<2>(const Particles<2>&, const NeighbourList&);
 template void KondoSource::advance<3>(const Particles<3>&, const NeighbourList&);
 template void MixedSource::density<2>(const Particles<2>&, const NeighbourList&);

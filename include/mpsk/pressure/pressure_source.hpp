@@ -106,6 +106,7 @@ private:
   Scalars _n_k, _div;
 };
 
+// The deck's source, made by its entry in the registry (pressure/source_registry.hpp).
 std::unique_ptr<PressureSource> makePressureSource(const Deck& deck, const LatticeConstants& nd,
                                                    const LatticeConstants& grad);
 
