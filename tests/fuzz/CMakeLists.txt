@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(tomlplusplus REQUIRED)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-add_executable(mpsk_deck_fuzzer deck_fuzzer.cpp ${root}/src/deck_parser.cpp)
+add_executable(mpsk_deck_fuzzer deck_fuzzer.cpp ${root}/src/io/deck_parser.cpp)
 target_include_directories(mpsk_deck_fuzzer PRIVATE ${root}/include)
 target_link_libraries(mpsk_deck_fuzzer PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(mpsk_deck_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
