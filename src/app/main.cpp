@@ -41,15 +41,6 @@ std::string versionText() {
   return s.str();
 }
 
-std::string vec(const Vec3& v, int dim) {
-  std::ostringstream s;
-  s << "(" << v[0] << ", " << v[1];
-  if (dim == 3)
-    s << ", " << v[2];
-  s << ")";
-  return s.str();
-}
-
 // A fixed time step above a stability limit (adaptive steps honour them): warned by `mpsk check`
 // and at the start of a run. `speed`: the largest initial speed, where known.
 std::vector<std::string> timeStepWarnings(const Deck& deck, double speed) {
@@ -146,8 +137,8 @@ int check(const Deck& deck, int slab_axis) {
   for (int k = 0; k < deck.dim; ++k)
     if (deck.periodic[k])
       periodic += std::string(periodic.empty() ? "" : ", ") + "xyz"[k];
-  std::printf("domain      %s - %s m%s\n", vec(dom[0], deck.dim).c_str(),
-              vec(dom[1], deck.dim).c_str(),
+  std::printf("domain      %s - %s m%s\n", vectorText(dom[0], deck.dim).c_str(),
+              vectorText(dom[1], deck.dim).c_str(),
               periodic.empty() ? "" : (", periodic along " + periodic).c_str());
   std::printf("memory      %.1f MiB estimated on the device\n",
               estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));

@@ -367,18 +367,7 @@ void packRecords(const Particles<Dim>& p, const Indices& which, int count, int w
       "mpsk::Halo::pack", Policy(0, count), KOKKOS_LAMBDA(int k) {
         const int i = which(k);
         double* r = &buf(std::size_t(k) * width);
-        int at = 0; // the fields that travel, in the table's order
-        p.forEachField([&](const char*, const auto& v, unsigned roles) {
-          using V = std::decay_t<decltype(v)>;
-          if (!(roles & Travels))
-            return;
-          if constexpr (V::rank == 1)
-            r[at] = v(i);
-          else
-            for (int d = 0; d < Dim; ++d)
-              r[at + d] = v(i, d);
-          at += Particles<Dim>::template components<V>();
-        });
+        p.forEachTravellingValue(i, [&](int c, const auto& value) { r[c] = value; });
       });
   for (std::size_t e = 0; e < carried.size(); ++e) {
     auto c = *carried[e];
@@ -397,19 +386,8 @@ void unpackRecords(Particles<Dim>& p, int at, int count, int width,
       "mpsk::Halo::unpack", Policy(0, count), KOKKOS_LAMBDA(int k) {
         const int i = at + k;
         const double* r = &buf(std::size_t(k) * width);
-        int f = 0;
-        q.forEachField([&](const char*, const auto& v, unsigned roles) {
-          using V = std::decay_t<decltype(v)>;
-          using T = typename V::non_const_value_type;
-          if (!(roles & Travels))
-            return;
-          if constexpr (V::rank == 1)
-            v(i) = T(r[f]);
-          else
-            for (int d = 0; d < Dim; ++d)
-              v(i, d) = T(r[f + d]);
-          f += Particles<Dim>::template components<V>();
-        });
+        q.forEachTravellingValue(
+            i, [&](int c, auto& value) { value = std::decay_t<decltype(value)>(r[c]); });
       });
   for (std::size_t e = 0; e < carried.size(); ++e) {
     auto c = *carried[e];

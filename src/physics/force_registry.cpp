@@ -8,16 +8,6 @@ namespace mpsk {
 
 namespace {
 
-std::string vectorText(const Vec3& v, int dim) {
-  std::string s = "(";
-  char b[32];
-  for (int d = 0; d < dim; ++d) {
-    std::snprintf(b, sizeof b, "%s%g", d ? ", " : "", v[d]);
-    s += b;
-  }
-  return s + ")";
-}
-
 template <int Dim>
 std::unique_ptr<ForceEffect<Dim>> makeGravity(const Deck& d, const LatticeConstants&) {
   return std::make_unique<Gravity<Dim>>(*d.gravity);

@@ -15,7 +15,7 @@ namespace {
 using namespace mpsk;
 
 // Field k, particle i, component d holds 1000 k + 10 i + d (exact in every value type).
-template <int Dim> double tag(int k, int i, int d) {
+double tag(int k, int i, int d) {
   return 1000.0 * k + 10.0 * i + d;
 }
 
@@ -26,9 +26,9 @@ template <int Dim> void fill(Particles<Dim>& p) {
     for (int i = 0; i < int(v.extent(0)); ++i)
       for (int d = 0; d < Particles<Dim>::template components<std::decay_t<decltype(v)>>(); ++d) {
         if constexpr (std::decay_t<decltype(v)>::rank == 1)
-          h(i) = typename std::decay_t<decltype(v)>::non_const_value_type(tag<Dim>(k, i, d));
+          h(i) = typename std::decay_t<decltype(v)>::non_const_value_type(tag(k, i, d));
         else
-          h(i, d) = tag<Dim>(k, i, d);
+          h(i, d) = tag(k, i, d);
       }
     Kokkos::deep_copy(v, h);
     ++k;
@@ -63,7 +63,7 @@ template <int Dim> void permuteMovesEveryField() {
     ++fields;
     for (int i = 0; i < n; ++i)
       for (int d = 0; d < width; ++d)
-        EXPECT_EQ(h[i * width + d], tag<Dim>(k, order[i], d)) << name << " entry " << i;
+        EXPECT_EQ(h[i * width + d], tag(k, order[i], d)) << name << " entry " << i;
   });
   EXPECT_EQ(fields, 7);
 }
@@ -76,7 +76,7 @@ template <int Dim> void reserveKeepsEveryField() {
   readBack(p, n, [&](int k, const std::string& name, const std::vector<double>& h, int width) {
     for (int i = 0; i < n; ++i)
       for (int d = 0; d < width; ++d)
-        EXPECT_EQ(h[i * width + d], tag<Dim>(k, i, d)) << name << " entry " << i;
+        EXPECT_EQ(h[i * width + d], tag(k, i, d)) << name << " entry " << i;
   });
   p.forEachField([&](const char* name, const auto& v, unsigned) {
     EXPECT_EQ(int(v.extent(0)), 4 * n) << name;

@@ -2,12 +2,23 @@
 // The validated content of an input deck: plain data, no parser types (kernel code may include it).
 #include <array>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace mpsk {
 
 using Vec3 = std::array<double, 3>; // unused trailing components are 0 in 2D
+
+// "(x, y)" or "(x, y, z)", as `mpsk check` prints vectors.
+inline std::string vectorText(const Vec3& v, int dim) {
+  std::ostringstream s;
+  s << "(" << v[0] << ", " << v[1];
+  if (dim == 3)
+    s << ", " << v[2];
+  s << ")";
+  return s.str();
+}
 
 struct FluidShape {
   enum class Kind { Box, Sphere };

@@ -21,8 +21,6 @@ template <int Dim> struct NeighbourLoop {
   NeighbourLoop(const Particles<Dim>& p, const NeighbourList& nl, double radius = 0.0)
       : x(p.position), per(p.periodic), off(nl.offsets), nb(nl.indices), radius2(radius * radius) {}
 
-  KOKKOS_INLINE_FUNCTION int count(int i) const { return off(i + 1) - off(i); }
-
   // pair(j, r_ij, |r_ij|^2) for every listed neighbour j of i (the list holds the pairs within
   // the search cutoff: a weight that vanishes at its radius needs no filter).
   template <class Pair> KOKKOS_INLINE_FUNCTION void forEach(int i, Pair&& pair) const {

@@ -3,6 +3,7 @@
 #include "mpsk/core/types.hpp"
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace mpsk {
@@ -84,6 +85,22 @@ template <int Dim> struct Particles {
   // Values per particle of a field (a View of the table).
   template <class V> KOKKOS_INLINE_FUNCTION static constexpr int components() {
     return V::rank == 1 ? 1 : Dim;
+  }
+  // f(column, value) for each value of particle i that travels, columns counted in the table's
+  // order (a halo record's layout); value refers into the field's View.
+  template <class F> KOKKOS_INLINE_FUNCTION void forEachTravellingValue(int i, F&& f) const {
+    int column = 0;
+    forEachField([&](const char*, const auto& v, unsigned roles) {
+      using V = std::decay_t<decltype(v)>;
+      if (!(roles & Travels))
+        return;
+      if constexpr (V::rank == 1)
+        f(column, v(i));
+      else
+        for (int d = 0; d < Dim; ++d)
+          f(column + d, v(i, d));
+      column += components<V>();
+    });
   }
   // Bytes per particle of the fields allocated (with the OnDemand ones: a decomposed run's).
   static double bytesPerParticle(bool on_demand);

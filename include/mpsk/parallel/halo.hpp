@@ -99,7 +99,6 @@ public:
   // side and a neighbour cell to spare): all that its neighbour search bins. The end slabs of a
   // ring hold ghosts from both ends of the axis: they bin it whole (-inf, inf).
   std::array<double, 2> binned() const override { return slabBinned(_layout, _rank); }
-  HaloTransfer transfer() const { return _transfer; }
   std::string transferName() const override { return describe(_transfer); }
   // Wall time spent moving particles and refreshing ghosts (packing, host staging, MPI).
   double seconds() const override { return _seconds; }
