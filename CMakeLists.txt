@@ -36,8 +36,14 @@ add_library(mpsk_core STATIC
   src/physics/surface_curvature.cpp
   src/physics/force_registry.cpp
   src/pressure/solvers/preconditioner.cpp
+  src/pressure/solvers/preconditioners/jacobi.cpp
+  src/pressure/solvers/preconditioners/none.cpp
+  src/pressure/solvers/preconditioners/polynomial.cpp
+  src/pressure/solvers/preconditioners/sgs.cpp
   src/pressure/solvers/pressure_solver.cpp
-  src/pressure/solvers/solver_choice.cpp
+  src/pressure/solvers/cg_solver.cpp
+  src/pressure/solvers/hypre_solver.cpp
+  src/pressure/solvers/solver_registry.cpp
   src/pressure/ppe.cpp
   src/pressure/pressure_source.cpp
   src/pressure/source_registry.cpp
@@ -55,8 +61,7 @@ target_link_libraries(mpsk_core PRIVATE ${HDF5_C_LIBRARIES})
 if(MPSK_ENABLE_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   find_package(HYPRE REQUIRED)
-  target_sources(mpsk_core PRIVATE src/parallel/halo.cpp src/scene/slab_start.cpp
-                                   src/pressure/solvers/hypre_solver.cpp)
+  target_sources(mpsk_core PRIVATE src/parallel/halo.cpp src/scene/slab_start.cpp)
   # The C API only: OpenMPI's C++ bindings would need libmpi_cxx on every link line.
   target_compile_definitions(mpsk_core PUBLIC MPSK_ENABLE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
   target_link_libraries(mpsk_core PUBLIC MPI::MPI_C HYPRE::HYPRE)

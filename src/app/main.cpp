@@ -9,6 +9,7 @@
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
 #include "mpsk/physics/force_registry.hpp"
+#include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
 #include "mpsk/run/start.hpp"
 #ifdef MPSK_ENABLE_MPI
@@ -202,15 +203,11 @@ int check(const Deck& deck, int slab_axis) {
     relaxation << "gamma = dt / " << deck.relaxation_time << " s";
   else
     relaxation << "gamma " << deck.gamma;
-  std::ostringstream solver;
-  if (deck.solver == "hypre-amg")
-    solver << "HYPRE PCG + BoomerAMG (strong threshold " << deck.amg_strong_threshold << ")";
-  else
-    solver << "CG (" << deck.preconditioner << ")";
+  const std::string solver = pressureSolverModel(deck.solver).describe(deck);
   std::printf("pressure    %s source, %s, compressibility %g 1/Pa, %s, tolerance %g, "
               "at most %d iterations, on failure %s\n",
               sourceName(deck.source_model), relaxation.str().c_str(), deck.compressibility,
-              solver.str().c_str(), deck.tolerance, deck.max_iterations,
+              solver.c_str(), deck.tolerance, deck.max_iterations,
               deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
   std::printf("output      %s every %g s (%ld frames)\n", deck.output_directory.c_str(),
               deck.output_interval, std::lround(deck.end_time / deck.output_interval) + 1);

@@ -2,6 +2,7 @@
 
 #include "mpsk/core/lattice.hpp"
 #include "mpsk/physics/force_registry.hpp"
+#include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
 
 #include <algorithm>
@@ -35,17 +36,13 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   bytes += pairs * 4 * slack; // neighbour indices
   bytes += n * (1.25 * nb + 4) * 4 * slack; // fixed-capacity rows of the one-pass pair search
   bytes += nnz * 12 * slack;                // PPE column indices and values
-  if (deck.solver == "cg") {
-    bytes += n * 4 * 8 * slack; // CG vectors r, z, p, Ap
-    if (deck.preconditioner == "jacobi" || deck.preconditioner == "polynomial")
-      bytes += n * 8 * slack * (deck.preconditioner == "polynomial" ? 2 : 1);
-    // SGS sweeps the owned rows and columns only: on a rank of a decomposed run a block of them
-    // is cut out, and Kokkos Kernels keeps a permuted copy of what it sweeps, and colours.
-    const double swept = ghosts >= 0 ? (n - double(ghosts)) / std::max(n, 1.0) : 1.0;
-    if (deck.preconditioner == "sgs")
-      bytes += (nnz * 12 * slack + n * 16) * swept + (ghosts >= 0 ? nnz * 12 * swept : 0.0);
-  } else
-    bytes += n * 8; // the true residual; HYPRE's own copy and hierarchy live in host memory
+  LinearSystemSize system;                  // what the solver and its preconditioner hold
+  system.rows = n;
+  system.nonzeros = nnz;
+  system.decomposed = decomposed;
+  system.owned = decomposed ? (n - double(ghosts)) / std::max(n, 1.0) : 1.0;
+  system.slack = slack;
+  bytes += pressureSolverModel(deck.solver).bytes(deck, system);
   if (deck.collision)
     bytes += n * 8 * d;
   for (const ForceEffectModel& m : forceEffectModels()) // what each enabled effect holds

@@ -6,7 +6,7 @@
 #include "mpsk/core/weight.hpp"
 #include "mpsk/parallel/runtime.hpp"
 #include "mpsk/physics/force_registry.hpp"
-#include "mpsk/pressure/solvers/solver_choice.hpp"
+#include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/scene/geometry.hpp"
 
 #include <algorithm>

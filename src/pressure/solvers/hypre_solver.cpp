@@ -1,6 +1,14 @@
-#include "mpsk/pressure/solvers/hypre_solver.hpp"
+// HYPRE PCG + BoomerAMG. The solver needs MPI and HYPRE (MPSK_ENABLE_MPI); its registry entry is
+// in every build, so that `mpsk check` and the estimates know it and the parser can say what it
+// needs.
+#include "mpsk/pressure/solvers/solver_registry.hpp"
 
+#include <algorithm>
+#include <sstream>
+
+#ifdef MPSK_ENABLE_MPI
 #include "mpsk/parallel/ghost_exchange.hpp"
+#include "mpsk/pressure/solvers/hypre_solver.hpp"
 
 #include <HYPRE.h>
 #include <HYPRE_krylov.h>
@@ -10,8 +18,11 @@
 #include <cmath>
 #include <numeric>
 #include <vector>
+#endif
 
 namespace mpsk {
+
+#ifdef MPSK_ENABLE_MPI
 
 namespace detail {
 
@@ -212,6 +223,62 @@ private:
 std::unique_ptr<PressureSolver> makeHypreAmgSolver(const AmgSettings& amg, double tolerance,
                                                    int max_iterations) {
   return std::make_unique<detail::HypreAmgPcg>(amg, tolerance, max_iterations);
+}
+#endif
+
+namespace {
+
+// HYPRE PCG + BoomerAMG (one rank, one thread, on the host whatever the backend), per fluid
+// particle (free-surface and dummy rows are solved directly, outside the AMG; per particle of any
+// type the coarse drop, 36 % fluid, cost half what the tanks, 55-73 %, did): hydrostatic 3D
+// 1.2e5-7.0e5 particles and the coarse drop on the 2-core machine (perf/README.md, 2026-12-16):
+// 7.6-11.5 iterations, set-up 4.7-6.6 us, one iteration 1.05-1.64 us per fluid particle; 2D tanks
+// 5-7 iterations.
+constexpr double amg_setup = 5.7e-6;
+constexpr double amg_iteration = 1.5e-6;
+
+SolveCost amgCost(const Deck& deck, const SolveCostQuery& q) {
+  SolveCost c;
+  c.iterations = deck.dim == 3 ? 11.0 : 6.0;
+  c.one_host_thread_a_rank = true;
+  const double fluid_share = double(q.counts.fluid) / double(std::max(1L, q.counts.total()));
+  c.seconds = fluid_share * (amg_setup + c.iterations * amg_iteration);
+  std::ostringstream s;
+  s << "HYPRE PCG + BoomerAMG on one host thread a rank, measured on the 2-core machine "
+       "(perf/README.md): "
+    << amg_setup * 1e6 << " us per fluid particle a step of set-up, " << amg_iteration * 1e6
+    << " us per fluid particle per iteration, about " << c.iterations
+    << " iterations whatever the size";
+  c.basis = s.str();
+  return c;
+}
+
+} // namespace
+
+PressureSolverModel hypreAmgSolver() {
+  return {"hypre-amg",
+#ifdef MPSK_ENABLE_MPI
+          true,
+#else
+          false,
+#endif
+          "MPSK_ENABLE_MPI, so without HYPRE",
+          [](const Deck& d) {
+            std::ostringstream s;
+            s << "HYPRE PCG + BoomerAMG (strong threshold " << d.amg_strong_threshold << ")";
+            return s.str();
+          },
+          // The true residual; HYPRE's own copy and hierarchy live in host memory.
+          [](const Deck&, const LinearSystemSize& s) { return s.rows * 8; }, amgCost,
+          [](const Deck& d) -> std::unique_ptr<PressureSolver> {
+#ifdef MPSK_ENABLE_MPI
+            return makeHypreAmgSolver({d.amg_strong_threshold, d.amg_aggressive_levels},
+                                      d.tolerance, d.max_iterations);
+#else
+            (void)d;
+            return nullptr; // the parser refuses the name in a build without MPI
+#endif
+          }};
 }
 
 } // namespace mpsk

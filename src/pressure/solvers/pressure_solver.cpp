@@ -2,7 +2,6 @@
 
 #include "mpsk/parallel/ghost_exchange.hpp"
 
-#include <KokkosBlas1_axpby.hpp>
 #include <KokkosBlas1_dot.hpp>
 #include <KokkosBlas1_nrm2.hpp>
 #include <KokkosSparse_spmv.hpp>
@@ -36,99 +35,6 @@ SolveResult trueResidualResult(const CrsMatrix& a, const Scalars& b, const Scala
   return result;
 }
 
-class ConjugateGradient final : public PressureSolver {
-public:
-  ConjugateGradient(std::unique_ptr<Preconditioner> m, double tolerance, int max_iterations)
-      : _m(std::move(m)), _tolerance(tolerance), _max_iterations(max_iterations) {}
-
-  std::string name() const override { return "cg+" + _m->name(); }
-  int spmvPerIteration() const override { return 1 + _m->spmvPerApply(); }
-
-  void compute(const CrsMatrix& a) override {
-    resize(a.numRows());
-    _m->setGhostExchange(_halo);
-    _m->compute(a);
-  }
-
-  // On several ranks every rank holds its owned rows first and ghost rows after them (other
-  // ranks' rows, cut at the halo): dot products run over owned rows and are summed over ranks,
-  // and a vector's ghost entries take their owners' values before each product with A.
-  SolveResult solve(const CrsMatrix& a, const Scalars& b, Scalars& x) override {
-    const int n = a.numRows();
-    resize(n);
-    auto r = sub(_r, n), z = sub(_z, n), p = sub(_p, n), ap = sub(_ap, n);
-    auto xs = sub(x, n), bs = sub(b, n);
-    SolveResult result;
-    const double b_norm = norm(bs);
-    if (b_norm == 0.0) {
-      Kokkos::deep_copy(xs, 0.0);
-      result.converged = true;
-      return result;
-    }
-    refresh(xs);
-    Kokkos::deep_copy(r, bs);
-    KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r); // r = b - A x
-    _m->apply(a, r, z);
-    Kokkos::deep_copy(p, z);
-    double rz = dot(r, z);
-    double r_norm = norm(r);
-    int it = 0;
-    while (r_norm > _tolerance * b_norm && it < _max_iterations) {
-      refresh(p);
-      KokkosSparse::spmv("N", 1.0, a, p, 0.0, ap);
-      const double pap = dot(p, ap);
-      if (!(pap > 0.0))
-        break; // not positive definite along p, or NaN: report non-convergence
-      const double alpha = rz / pap;
-      KokkosBlas::axpby(alpha, p, 1.0, xs);  // x += alpha p
-      KokkosBlas::axpby(-alpha, ap, 1.0, r); // r -= alpha A p
-      _m->apply(a, r, z);
-      const double rz_new = dot(r, z);
-      KokkosBlas::axpby(1.0, z, rz_new / rz, p); // p = z + beta p
-      rz = rz_new;
-      r_norm = norm(r);
-      ++it;
-    }
-    refresh(xs); // the ghosts' pressures, which the gradient reads
-    // The recursive residual drifts: report the true one.
-    return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, it, _halo);
-  }
-
-private:
-  static Scalars sub(const Scalars& v, int n) {
-    return Kokkos::subview(v, Kokkos::make_pair(0, n));
-  }
-  double dot(const Scalars& u, const Scalars& v) const { return detail::dot(u, v, _halo); }
-  double norm(const Scalars& v) const { return detail::norm(v, _halo); }
-  void refresh(const Scalars& v) const {
-    if (_halo)
-      _halo->refresh(v);
-  }
-  void resize(int n) {
-    if (static_cast<int>(_r.extent(0)) >= n)
-      return;
-    auto alloc = [n](const char* label) {
-      return Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)),
-                     n + n / 8);
-    };
-    _r = alloc("mpsk::PressureSolver::r");
-    _z = alloc("mpsk::PressureSolver::z");
-    _p = alloc("mpsk::PressureSolver::p");
-    _ap = alloc("mpsk::PressureSolver::Ap");
-  }
-
-  std::unique_ptr<Preconditioner> _m;
-  double _tolerance;
-  int _max_iterations;
-  Scalars _r, _z, _p, _ap;
-};
-
 } // namespace detail
-
-std::unique_ptr<PressureSolver> makeCgSolver(const PreconditionerSettings& preconditioner,
-                                             double tolerance, int max_iterations) {
-  return std::make_unique<detail::ConjugateGradient>(makePreconditioner(preconditioner), tolerance,
-                                                     max_iterations);
-}
 
 } // namespace mpsk

@@ -8,6 +8,7 @@
 //               z = 0 (Kokkos Kernels); the colouring is redone for every new matrix graph;
 //               on several ranks each rank sweeps the block of its owned rows and columns
 //   none        z = r
+// Each is one file in src/pressure/solvers/preconditioners/ with its registry entry.
 #include "mpsk/core/types.hpp"
 
 #include <KokkosSparse_CrsMatrix.hpp>
@@ -39,7 +40,7 @@ protected:
 };
 
 struct PreconditionerSettings {
-  std::string kind = "jacobi"; // jacobi, polynomial, sgs, none
+  std::string kind = "jacobi"; // a name in preconditionerModels() (solver_registry.hpp)
   int degree = 2;              // polynomial degree (even)
 };
 
@@ -47,5 +48,12 @@ std::unique_ptr<Preconditioner> makePreconditioner(const PreconditionerSettings&
 
 // Inverse of the diagonal of a CRS matrix whose rows hold their diagonal entry (public for CUDA).
 void inverseDiagonal(const CrsMatrix& a, Scalars inv_diag);
+
+namespace detail {
+// The first n entries of a work vector.
+Scalars head(const Scalars& v, int n);
+// Grows a work vector with some slack: particle counts change little from step to step.
+void reserve(Scalars& v, int n, const char* label);
+} // namespace detail
 
 } // namespace mpsk

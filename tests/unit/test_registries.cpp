@@ -1,0 +1,101 @@
+// The registries and the deck parser agree: every registered model is a name the parser takes,
+// the parser's list of names for an option family is the registry's, and what the step makes
+// from a deck is the registered model of that name. (The parser stays free of Kokkos so that the
+// fuzzer and the host-only compile of a CUDA build hold; these tests keep its names in step.)
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/pressure/solvers/solver_registry.hpp"
+#include "mpsk/pressure/source_registry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace mpsk;
+
+const char* tank = R"(
+[simulation]
+dim = 2
+l0 = 0.01
+dt = 1e-3
+end_time = 1.0
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0]
+max = [0.2, 0.1]
+)";
+
+// The quoted names of the parser's "one of ..." message for `key` given a name it cannot know.
+std::set<std::string> namesTheParserTakes(const std::string& key) {
+  try {
+    parseDeck(tank, "registry.toml", {key + "=\"no-such-model\""});
+  } catch (const DeckError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(key.substr(key.find('.') + 1)), std::string::npos) << message;
+    std::set<std::string> names;
+    const std::regex quoted("\"([^\"]+)\"");
+    const std::string listed = message.substr(message.find("one of"));
+    for (std::sregex_iterator m(listed.begin(), listed.end(), quoted), end; m != end; ++m)
+      names.insert((*m)[1]);
+    return names;
+  }
+  ADD_FAILURE() << key << " = \"no-such-model\" was accepted";
+  return {};
+}
+
+TEST(Registries, TheParserTakesExactlyTheRegisteredSolvers) {
+  std::set<std::string> registered;
+  for (const PressureSolverModel& m : pressureSolverModels())
+    registered.insert(m.name);
+  EXPECT_EQ(namesTheParserTakes("pressure.solver"), registered);
+  for (const PressureSolverModel& m : pressureSolverModels()) {
+    if (!m.built) { // named, and refused with what the build lacks
+      try {
+        parseDeck(tank, "registry.toml", {std::string("pressure.solver=\"") + m.name + "\""});
+        ADD_FAILURE() << m.name << " accepted by a build without it";
+      } catch (const DeckError& e) {
+        EXPECT_NE(std::string(e.what()).find(m.missing), std::string::npos) << e.what();
+      }
+      continue;
+    }
+    const Deck d =
+        parseDeck(tank, "registry.toml", {std::string("pressure.solver=\"") + m.name + "\""});
+    EXPECT_EQ(d.solver, m.name);
+    EXPECT_FALSE(m.describe(d).empty());
+  }
+}
+
+TEST(Registries, TheParserTakesExactlyTheRegisteredPreconditioners) {
+  std::set<std::string> registered;
+  for (const PreconditionerModel& m : preconditionerModels())
+    registered.insert(m.name);
+  EXPECT_EQ(namesTheParserTakes("pressure.preconditioner"), registered);
+  for (const PreconditionerModel& m : preconditionerModels()) {
+    const Deck d = parseDeck(tank, "registry.toml",
+                             {std::string("pressure.preconditioner=\"") + m.name + "\""});
+    const auto made = makePressureSolver(d);
+    // The CG solver names itself after its preconditioner: the deck's model is the one made.
+    EXPECT_EQ(made->name().rfind(std::string("cg+") + m.name, 0), 0u) << made->name();
+    // The figures the estimates use are the measured ones: positive, Jacobi's the unit.
+    for (const RelativeCost c : {m.host(d), m.gpu(d)}) {
+      EXPECT_GT(c.iterations, 0.0) << m.name;
+      EXPECT_GT(c.cost, 0.0) << m.name;
+    }
+  }
+  const Deck d = parseDeck(tank, "registry.toml", {"pressure.preconditioner=\"jacobi\""});
+  EXPECT_EQ(preconditionerModel("jacobi").host(d).iterations, 1.0);
+  EXPECT_THROW(preconditionerModel("no-such-model"), std::invalid_argument);
+}
+
+TEST(Registries, TheParserTakesExactlyTheRegisteredPressureSources) {
+  std::set<std::string> registered;
+  for (const PressureSourceModel& m : pressureSourceModels())
+    registered.insert(sourceName(m.model));
+  EXPECT_EQ(namesTheParserTakes("pressure.source"), registered);
+}
+
+} // namespace
