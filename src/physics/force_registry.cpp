@@ -66,7 +66,9 @@ const std::vector<ForceEffectModel>& forceEffectModels() {
          std::snprintf(b, sizeof b, "diffusion number %.2g", d.diffusion_number);
          return std::string(b);
        },
-       nothing, makeViscosity<2>, makeViscosity<3>},
+       // Mirrored walls: every particle's distance to its tank face.
+       [](const Deck& d) { return d.viscous_wall == Deck::WallVelocity::Mirror ? 8.0 : 0.0; },
+       makeViscosity<2>, makeViscosity<3>},
       {"surface_tension", [](const Deck& d) { return d.surface_tension.has_value(); },
        [](const Deck& d) {
          return "surface_tension(" + std::string(curvatureModel(d) ? "curvature" : "kondo2007") +

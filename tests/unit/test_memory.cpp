@@ -97,6 +97,11 @@ TEST(Memory, EstimateHoldsFor2dTank) {
   expectEstimateHolds<2>(scene2d, {});
 }
 
+// Mirrored no-slip walls hold every particle's distance to its tank face.
+TEST(Memory, EstimateHoldsWithMirroredWalls) {
+  expectEstimateHolds<3>(scene3d, {"effects.viscosity={wall=\"mirror\"}"});
+}
+
 #ifdef MPSK_ENABLE_MPI
 // On several ranks `mpsk check` estimates the busiest rank's share (its owned and ghost particles,
 // the stretch it bins, the halo's buffers, SGS's owned block): each of two ranks' estimate holds
