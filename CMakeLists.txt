@@ -30,6 +30,9 @@ add_library(mpsk_core STATIC
   src/io/output.cpp
   src/parallel/runtime.cpp
   src/scene/geometry.cpp
+  src/boundary/boundaries.cpp
+  src/boundary/outflow.cpp
+  src/boundary/periodic_axes.cpp
   src/boundary/wall_guard.cpp
   src/probes/probes.cpp
   src/physics/effects.cpp
@@ -48,7 +51,10 @@ add_library(mpsk_core STATIC
   src/pressure/pressure_source.cpp
   src/pressure/source_registry.cpp
   src/stepping/simulation.cpp
+  src/stepping/failure_report.cpp
   src/run/run_loop.cpp
+  src/run/frames.cpp
+  src/run/state.cpp
   src/run/start.cpp
   src/app/cost_model.cpp
   src/app/memory_estimate.cpp)

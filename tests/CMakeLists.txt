@@ -17,7 +17,8 @@ add_executable(mpsk_unit_tests
   unit/test_models.cpp
   unit/test_memory.cpp
   unit/test_cost_model.cpp
-  unit/test_registries.cpp)
+  unit/test_registries.cpp
+  unit/test_boundaries.cpp)
 if(MPSK_ENABLE_MPI)
   target_sources(mpsk_unit_tests PRIVATE unit/test_hypre.cpp unit/test_decomposition.cpp)
 endif()

@@ -1,6 +1,7 @@
 // mpsk command line: run, check, --version. Kokkos consumes its --kokkos-* flags first.
 #include "mpsk/app/cost_model.hpp"
 #include "mpsk/app/memory_estimate.hpp"
+#include "mpsk/boundary/boundary.hpp"
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/lattice.hpp"
 #include "mpsk/core/version.hpp"
@@ -198,6 +199,7 @@ int check(const Deck& deck, int slab_axis) {
       effect(m.model == deck.source_model, m.effect);
   std::printf("effects     on:%s\n            off:%s\n", on.empty() ? " none" : on.c_str(),
               off.empty() ? " none" : off.c_str());
+  std::printf("boundaries  %s\n", describeBoundaries(deck).c_str());
   std::ostringstream relaxation;
   if (deck.source_model == SourceModel::Mixed && deck.relaxation_time > 0.0)
     relaxation << "gamma = dt / " << deck.relaxation_time << " s";

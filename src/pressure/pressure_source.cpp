@@ -50,6 +50,16 @@ void KondoSource::permute(const Indices& perm) {
   _n_km1 = permuted(_n_km1, perm);
 }
 
+void KondoSource::added(int first, int count) {
+  if (_first) // no history yet: the first step starts every particle's
+    return;
+  growKeeping(_n_k, first + count, first);
+  growKeeping(_n_km1, first + count, first);
+  const auto fresh = Kokkos::make_pair(first, first + count);
+  Kokkos::deep_copy(Kokkos::subview(_n_k, fresh), _nd.n0);
+  Kokkos::deep_copy(Kokkos::subview(_n_km1, fresh), _nd.n0);
+}
+
 void KondoSource::save(Checkpoint& c, int count) const {
   c.scalars["kondo_first"] = _first ? 1.0 : 0.0;
   if (!_first) {

@@ -3,6 +3,8 @@
 #include "mpsk/core/errors.hpp"
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/run/frames.hpp"
+#include "mpsk/run/state.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -133,9 +135,9 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
 
   auto writeOutput = [&]() {
     auto t = sim.phaseTimes().scope(Phase::Output);
-    const FrameData f = sim.frame(); // collective on a decomposed run, as are the energies
+    const FrameData f = takeFrame(sim); // collective on a decomposed run, as are the energies
     if (in_pieces)
-      sim.writePiece(f, frame_index, sum.directory, frames ? &*frames : nullptr);
+      writeFramePiece(sim, f, frame_index, sum.directory, frames ? &*frames : nullptr);
     else if (frames)
       frames->write(f);
     ++frame_index;
@@ -177,12 +179,12 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
         crater->flush();
     }
     Checkpoint c;
-    sim.saveState(c); // collective on a decomposed run
+    saveState(sim, c); // collective on a decomposed run
     const bool in_pieces = halo && deck.per_rank_checkpoints;
     if (in_pieces) { // this rank's particles to its piece, the rest to rank 0's checkpoint.h5
       Checkpoint piece;
       piece.dim = Dim;
-      auto keys = sim.particleArrays();
+      auto keys = checkpointedArrays(sim);
       keys.push_back({"seed_index", 1});
       for (const auto& key : keys)
         if (auto it = c.arrays.find(key.first); it != c.arrays.end()) {

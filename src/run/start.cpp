@@ -6,6 +6,7 @@
 #endif
 
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/run/state.hpp"
 #include "mpsk/scene/geometry.hpp"
 
 #include <cstdio>
@@ -71,7 +72,7 @@ std::unique_ptr<Simulation<Dim>> continueOwnParticles(const Deck& deck, const Ch
       std::make_unique<SlabHalo<Dim>>(layout, Runtime::rank(), Runtime::ranks(),
                                       options.halo_transfer),
       ids);
-  sim->restoreState(own, true);
+  restoreState(*sim, own, true);
   return sim;
 }
 
@@ -156,7 +157,7 @@ RunSummary runDecomposed(const Deck& deck, Checkpoint* restart, RunOptions optio
   }();
   if (restart) {
     if (restart->has("position")) // not yet restored from the piece of its own
-      sim->restoreState(*restart);
+      restoreState(*sim, *restart);
     keepRunState(*restart);
     options.restart = restart;
   }
@@ -176,7 +177,7 @@ RunSummary runOneRank(const Deck& deck, Checkpoint* restart, RunOptions options)
     return std::make_unique<Simulation<Dim>>(d, seed);
   }();
   if (restart) {
-    sim->restoreState(*restart);
+    restoreState(*sim, *restart);
     keepRunState(*restart);
     options.restart = restart;
   }

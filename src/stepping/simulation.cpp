@@ -1,5 +1,7 @@
 #include "mpsk/stepping/simulation.hpp"
 
+#include "mpsk/stepping/failure_report.hpp"
+
 #include "mpsk/config/deck_error.hpp"
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/operators.hpp"
@@ -71,16 +73,6 @@ template <int Dim> double maxFluidSpeed(const Particles<Dim>& p) {
   return std::sqrt(std::max(max_u2, 0.0)); // no fluid (a rank's slab of wall): the lowest double
 }
 
-std::string describe(double x, double y, double z, int dim) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(" << x << ", " << y;
-  if (dim == 3)
-    s << ", " << z;
-  s << ")";
-  return s.str();
-}
-
 } // namespace detail
 
 template <int Dim>
@@ -100,9 +92,8 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
   _p.periodic = _search.periodic();
   if (deck.collision)
     _collision.emplace(*deck.collision, deck.l0);
-  if (!deck.tanks.empty())
-    _wall_guard.emplace(deck.tanks, deck.l0, deck.collision ? deck.collision->restitution : 0.0,
-                        deck.periodic);
+  for (auto& b : makeBoundaries<Dim>(deck))
+    addBoundary(std::move(b));
   for (const auto& f : _forces)
     if (f->storesSurfaceEnergy())
       _surface_tension = f.get();
@@ -166,10 +157,25 @@ template <int Dim> void Simulation<Dim>::ensureCapacity() {
     growKeeping(*c, cap, _p.count);
 }
 
+template <int Dim> void Simulation<Dim>::setCounters(const Counters& k) {
+  _step = k.step;
+  _time = k.time;
+  _max_speed = k.max_speed;
+  _speed_limit = k.speed_limit;
+  _solver_failures = k.solver_failures;
+  _removed = k.removed;
+}
+
+template <int Dim> void Simulation<Dim>::rebuildGhosts() {
+  if (!_halo)
+    return;
+  _halo->buildGhosts(_p, _source->carried());
+  ensureCapacity();
+}
+
 template <int Dim> void Simulation<Dim>::exchangeParticles() {
   _p.count = _p.owned;
-  if (_p.periodic.any())
-    wrapPeriodic();
+  moveAcrossBoundaries();
   // The slabs are re-cut at the locality sorts' cadence when the ranks' shares drifted apart.
   const bool sort_now =
       _deck.reorder_interval > 0 && _step > 0 && _step % _deck.reorder_interval == 0;
@@ -179,8 +185,7 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
     _search.binOnly(_halo->layout().axis, lo, hi);
   } else
     _halo->migrate(_p, _source->carried());
-  if (_deck.remove_escaped)
-    removeEscaped();
+  removeLeaving();
   if (sort_now && _search.build(_p.position, _p.count) < 0) {
     const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
     _p.permute(perm);
@@ -190,64 +195,58 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
   ensureCapacity();
 }
 
-template <int Dim> int Simulation<Dim>::removeEscaped() {
-  const int n = _p.count;
-  auto x = _p.position;
-  auto type = _p.type;
-  const Box<Dim> dom = _search.domain();
-  Indices keep(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::keep"), n);
-  int kept = 0;
-  Kokkos::parallel_reduce(
-      "mpsk::Step::findEscaped", Policy(0, n),
-      KOKKOS_LAMBDA(int i, int& k) {
-        bool inside = true;
-        for (int d = 0; d < Dim; ++d)
-          inside = inside && x(i, d) >= dom.lo[d] && x(i, d) < dom.hi[d]; // false for NaN
-        keep(i) = inside || type(i) != Fluid ? 1 : 0; // walls outside still stop the run
-        k += keep(i);
-      },
-      kept);
-  if (kept == n)
-    return 0;
-  // A stable partition: kept particles first, in their order, then the escaped ones.
-  Indices perm(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Step::perm"), n);
-  Kokkos::parallel_scan(
-      "mpsk::Step::partitionEscaped", Policy(0, n), KOKKOS_LAMBDA(int i, int& before, bool final) {
-        if (final)
-          perm(keep(i) ? before : kept + i - before) = i;
-        before += keep(i);
-      });
-  _p.permute(perm);
-  _source->permute(perm);
-  _p.count = _p.owned = kept; // before the ghosts are appended on a decomposed run
-  _removed += n - kept;
-  _removed_this_step += n - kept;
-  return n - kept;
+template <int Dim> void Simulation<Dim>::addBoundary(std::unique_ptr<Boundary<Dim>> b) {
+  if (_halo && (b->hooks() & Boundary<Dim>::Adds))
+    throw std::invalid_argument(std::string("boundary ") + b->name() +
+                                " adds particles, which a decomposed run cannot yet number");
+  _boundary_hooks |= b->hooks();
+  _boundaries.push_back(std::move(b));
 }
 
-// Particles that crossed a periodic face re-enter through the opposite one.
-template <int Dim> void Simulation<Dim>::wrapPeriodic() {
-  auto x = _p.position;
-  const Periodic<Dim> per = _p.periodic;
-  const Box<Dim> dom = _search.domain();
-  Kokkos::parallel_for(
-      "mpsk::Step::wrapPeriodic", Policy(0, _p.count), KOKKOS_LAMBDA(int i) {
-        for (int d = 0; d < Dim; ++d) {
-          const double L = per.length[d];
-          if (!(L > 0.0))
-            continue;
-          double s = x(i, d) - dom.lo[d];
-          s -= L * math::floor(s / L);
-          x(i, d) = dom.lo[d] + (s < L ? s : 0.0); // s == L after rounding: the lower face
-        }
-      });
+template <int Dim> void Simulation<Dim>::moveAcrossBoundaries() {
+  for (auto& b : _boundaries)
+    if (b->hooks() & Boundary<Dim>::BeforeSearch)
+      b->beforeSearch(_p, _search.domain());
+}
+
+template <int Dim> int Simulation<Dim>::removeLeaving() {
+  int removed = 0;
+  for (auto& b : _boundaries) {
+    if (!(b->hooks() & Boundary<Dim>::Removes))
+      continue;
+    const ParticleRemoval r = b->leaving(_p, _search.domain());
+    if (!r.order.data() || r.kept == _p.count)
+      continue;
+    _p.permute(r.order);
+    _source->permute(r.order);
+    removed += _p.count - r.kept;
+    _p.count = _p.owned = r.kept; // before the ghosts are appended on a decomposed run
+  }
+  _removed += removed;
+  _removed_this_step += removed;
+  return removed;
+}
+
+template <int Dim> int Simulation<Dim>::addEntering() {
+  int added = 0;
+  for (auto& b : _boundaries) {
+    if (!(b->hooks() & Boundary<Dim>::Adds))
+      continue;
+    const int first = _p.count;
+    const int n = b->entering(_p, _search.domain());
+    if (n > 0) {
+      _source->added(first, n); // before the scratch arrays grow, keeping every particle's
+      ensureCapacity();
+      added += n;
+    }
+  }
+  return added;
 }
 
 template <int Dim> void Simulation<Dim>::buildNeighbours() {
-  if (_p.periodic.any())
-    wrapPeriodic();
+  moveAcrossBoundaries();
   int outside = _search.build(_p.position, _p.count);
-  if (outside >= 0 && _deck.remove_escaped && removeEscaped() > 0)
+  if (outside >= 0 && removeLeaving() > 0)
     outside = _search.build(_p.position, _p.count);
   if (outside < 0)
     return;
@@ -257,10 +256,10 @@ template <int Dim> void Simulation<Dim>::buildNeighbours() {
   std::ostringstream s;
   s << "step " << _step << ", t = " << _time << " s: particle " << outside << " (type "
     << t(outside) << ") at "
-    << detail::describe(x(outside, 0), x(outside, 1), Dim == 3 ? x(outside, Dim - 1) : 0.0, Dim)
+    << describePoint(x(outside, 0), x(outside, 1), Dim == 3 ? x(outside, Dim - 1) : 0.0, Dim)
     << " left the domain "
-    << detail::describe(dom.lo[0], dom.lo[1], Dim == 3 ? dom.lo[Dim - 1] : 0.0, Dim) << " - "
-    << detail::describe(dom.hi[0], dom.hi[1], Dim == 3 ? dom.hi[Dim - 1] : 0.0, Dim)
+    << describePoint(dom.lo[0], dom.lo[1], Dim == 3 ? dom.lo[Dim - 1] : 0.0, Dim) << " - "
+    << describePoint(dom.hi[0], dom.hi[1], Dim == 3 ? dom.hi[Dim - 1] : 0.0, Dim)
     << " (enlarge simulation.domain_min/domain_max, reduce the time step, or set "
        "simulation.leave_domain = \"remove\")";
   throw RunError(ExitLeftDomain, s.str());
@@ -371,61 +370,6 @@ template <int Dim> int Simulation<Dim>::markSurface() {
   return markFreeSurface(_p, _deck.surface_beta * _nd.n0, _search.list(), _nd.re, min_neighbours);
 }
 
-// The state of particle i and of its nearest neighbours (from this step's list), for a failure
-// report: what went wrong where.
-template <int Dim> std::string Simulation<Dim>::describeNeighbourhood(int i) const {
-  const auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.position);
-  const auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.velocity);
-  const auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.pressure);
-  const auto hn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.number_density);
-  const auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.type);
-  const auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.free_surface);
-  const auto& nl = _search.list();
-  const auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
-  const auto nb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.indices);
-  static const char* const kind[] = {"fluid", "wall", "dummy"};
-  auto distance2 = [&](int j) { return separation<Dim>(hx, i, j, _p.periodic).norm2(); };
-  auto line = [&](std::ostringstream& s, int j) {
-    const double r2 = distance2(j);
-    double u2 = 0.0;
-    for (int d = 0; d < Dim; ++d)
-      u2 += hu(j, d) * hu(j, d);
-    s << "  " << j << " " << kind[ht(j) % 3] << " at "
-      << detail::describe(hx(j, 0), hx(j, 1), Dim == 3 ? hx(j, Dim - 1) : 0.0, Dim)
-      << ", r = " << std::sqrt(r2) / _deck.l0 << " l0, speed " << std::sqrt(u2) << " m/s, p "
-      << hp(j) << " Pa, n/n0 " << hn(j) / _nd.n0 << (hs(j) ? ", free surface" : "") << "\n";
-  };
-  std::ostringstream s;
-  s.precision(6);
-  s << "particle:\n";
-  line(s, i);
-  const bool listed = i < nl.particles;
-  std::vector<std::pair<double, int>> near;
-  if (listed)
-    for (int k = off(i); k < off(i + 1); ++k) {
-      const int j = nb(k);
-      if (j >= _p.count)
-        continue;
-      const double r2 = distance2(j);
-      near.push_back({std::isfinite(r2) ? r2 : std::numeric_limits<double>::max(), j});
-    }
-  std::sort(near.begin(), near.end());
-  int fluid = 0, wall = 0, non_finite = 0;
-  for (const auto& [r2, j] : near) {
-    fluid += ht(j) == Fluid;
-    wall += ht(j) != Fluid;
-    bool ok = std::isfinite(hp(j));
-    for (int d = 0; d < Dim; ++d)
-      ok = ok && std::isfinite(hx(j, d)) && std::isfinite(hu(j, d));
-    non_finite += !ok;
-  }
-  s << near.size() << " neighbours at the start of the step (" << fluid << " fluid, " << wall
-    << " wall or dummy, " << non_finite << " non-finite); the nearest:\n";
-  for (std::size_t k = 0; k < std::min<std::size_t>(near.size(), 8); ++k)
-    line(s, near[k].second);
-  return s.str();
-}
-
 template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
   auto x = _p.position;
   auto u = _p.velocity;
@@ -474,7 +418,7 @@ template <int Dim> void Simulation<Dim>::checkHealth(StepReport& r) {
     << (bad < n ? " has a non-finite position, velocity or pressure" : " exceeds the speed limit")
     << " (limit " << _speed_limit << " m/s); the run is unstable: reduce simulation.dt or set "
     << "simulation.courant\n"
-    << describeNeighbourhood(i);
+    << describeNeighbourhood(_p, _search.list(), i, _deck.l0, _nd.n0);
   throw RunError(ExitUnstable, s.str());
 }
 
@@ -492,6 +436,8 @@ template <int Dim> StepReport Simulation<Dim>::step() {
       _p.permute(perm);
       _source->permute(perm);
     }
+    if (_boundary_hooks & Boundary<Dim>::Adds)
+      addEntering();
     buildNeighbours();
   }
   double dt = 0.0;
@@ -512,8 +458,13 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   }
   auto t = _times.scope(Phase::Update);
   correctVelocity(dt, r);
-  if (_wall_guard)
-    r.wall_corrections = int(globalSum(long(_wall_guard->apply(_p))));
+  if (_boundary_hooks & Boundary<Dim>::AfterCorrection) {
+    long moved = 0;
+    for (auto& b : _boundaries)
+      if (b->hooks() & Boundary<Dim>::AfterCorrection)
+        moved += b->afterCorrection(_p);
+    r.wall_corrections = int(globalSum(moved));
+  }
   // Probes, frames and the next step's forces read neighbours' positions and velocities.
   refreshGhosts(_p.position);
   refreshGhosts(_p.velocity);
@@ -573,148 +524,6 @@ template <int Dim> CraterSample Simulation<Dim>::sampleCrater() const {
   s.z_min = s.found ? z : nan;
   s.depth = s.found ? _crater->level() - z : nan;
   return s;
-}
-
-template <int Dim> void Simulation<Dim>::saveState(Checkpoint& c) const {
-  const int n = _p.owned;
-  c.dim = Dim;
-  c.deck_text = _deck.text;
-  c.deck_source = _deck.source;
-  c.overrides = _deck.overrides;
-  _p.forEachField([&](const char* name, const auto& v, unsigned roles) {
-    if (roles & Checkpointed)
-      c.arrays[name] = hostCopy(v, n);
-  });
-  // The binning domain, so that a restart bins (and sums neighbours) in the same order.
-  std::vector<double> domain(6, 0.0);
-  for (int d = 0; d < Dim; ++d) {
-    domain[d] = _search.domain().lo[d];
-    domain[3 + d] = _search.domain().hi[d];
-  }
-  c.arrays["domain"] = domain;
-  c.scalars["particles"] = n;
-  c.scalars["step"] = _step;
-  c.scalars["time"] = _time;
-  c.scalars["max_speed"] = _max_speed;
-  c.scalars["speed_limit"] = _speed_limit;
-  c.scalars["solver_failures"] = _solver_failures;
-  c.scalars["removed"] = double(globalSum(_removed)); // every rank's count
-  _source->save(c, n);
-  if (_halo && _deck.per_rank_checkpoints) { // this rank's piece, with what orders the pieces
-    c.arrays["seed_index"] = hostCopy(_p.id, n);
-    c.scalars["particles"] = double(globalSum(long(n)));
-  } else if (_halo) { // one checkpoint of the whole scene, in seed order (rank 0 writes it)
-    for (const auto& [key, width] : particleArrays())
-      if (c.arrays.count(key))
-        c.arrays[key] = _halo->gatherInSeedOrder(c.arrays[key], width, _p.id);
-    c.scalars["particles"] = double(globalSum(long(n)));
-  }
-}
-
-// The per-particle arrays of a checkpoint and their widths.
-template <int Dim>
-std::vector<std::pair<std::string, int>> Simulation<Dim>::particleArrays() const {
-  std::vector<std::pair<std::string, int>> keys;
-  _p.forEachField([&](const char* name, const auto& v, unsigned roles) {
-    if (roles & Checkpointed)
-      keys.push_back({name, Particles<Dim>::template components<std::decay_t<decltype(v)>>()});
-  });
-  for (const auto& k : _source->particleArrays())
-    keys.push_back({k, 1});
-  return keys;
-}
-
-template <int Dim> void Simulation<Dim>::restoreState(const Checkpoint& whole, bool own) {
-  const int n = _p.owned;
-  Checkpoint mine;
-  // This rank's particles of the whole scene's checkpoint, by their seed indices.
-  if (_halo && !own) {
-    mine = whole;
-    const std::vector<double> ids = hostCopy(_p.id, n);
-    for (const auto& [key, width] : particleArrays()) {
-      if (!whole.arrays.count(key))
-        continue;
-      const std::vector<double>& all = whole.arrays.at(key);
-      std::vector<double>& part = mine.arrays[key];
-      part.resize(std::size_t(n) * width);
-      for (int i = 0; i < n; ++i)
-        for (int d = 0; d < width; ++d)
-          part[std::size_t(i) * width + d] = all[std::size_t(ids[i]) * width + d];
-    }
-    mine.scalars["particles"] = n;
-  }
-  const Checkpoint& c = _halo && !own ? mine : whole;
-  if (c.dim != Dim || int(c.scalar("particles")) != n)
-    throw OutputError("checkpoint holds " + std::to_string(int(c.scalar("particles"))) +
-                      " particles in " + std::to_string(c.dim) + "D, the scene " +
-                      std::to_string(n) + " in " + std::to_string(Dim) + "D");
-  _p.forEachField([&](const char* name, const auto& v, unsigned roles) {
-    if (roles & Checkpointed)
-      deviceCopy(c.array(name), v);
-  });
-  _step = int(c.scalar("step"));
-  _time = c.scalar("time");
-  _max_speed = c.scalar("max_speed");
-  _speed_limit = c.scalar("speed_limit");
-  _solver_failures = int(c.scalar("solver_failures"));
-  _removed = !_halo || Runtime::rank() == 0 ? long(c.scalar("removed")) : 0; // counted once
-  _source->restore(c, n);
-  if (_halo) { // ghosts of the restored state
-    _halo->buildGhosts(_p, _source->carried());
-    ensureCapacity();
-  }
-}
-
-template <int Dim> FrameData Simulation<Dim>::frame() {
-  buildNeighbours();
-  numberDensity(_p, _search.list(), Weight(_nd.re, _deck.l0), _p.number_density);
-  FrameData f;
-  f.dim = Dim;
-  f.step = _step;
-  f.time = _time;
-  f.l0 = _deck.l0;
-  const int n = _p.owned;
-  _p.forEachField([&](const char* name, const auto& v, unsigned roles) {
-    if (roles & Framed)
-      f.setContractField(name, hostCopy(v, n));
-  });
-  for (const auto& name : _deck.extra_fields) {
-    FrameData::Extra e{name, std::vector<double>(n)};
-    if (name == "free_surface") { // the flags of the last pressure solve
-      auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _p.free_surface);
-      for (int i = 0; i < n; ++i)
-        e.values[i] = s(i);
-    } else if (name == "neighbour_count") {
-      auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _search.list().offsets);
-      for (int i = 0; i < n; ++i)
-        e.values[i] = off(i + 1) - off(i);
-    }
-    f.extras.push_back(std::move(e));
-  }
-  if (_halo && _deck.per_rank_frames) { // this rank's piece, with what orders the pieces
-    f.extras.push_back({"seed_index", hostCopy(_p.id, n)});
-    return f;
-  }
-  if (_halo)
-    return _halo->gather(f, _p.id); // rank 0 writes the whole scene, in seed order
-  return f;
-}
-
-template <int Dim>
-void Simulation<Dim>::writePiece(const FrameData& f, int index, const std::string& directory,
-                                 FrameSeries* series) {
-  const int rank = Runtime::rank();
-  writeFrameHdf5((std::filesystem::path(directory) / framePieceName(index, rank)).string(), f);
-  const std::vector<long> counts = _halo->gatherCounts(long(f.count())); // after every write
-  if (!series)
-    return;
-  std::vector<FrameSeries::Piece> pieces;
-  for (int r = 0; r < int(counts.size()); ++r)
-    pieces.push_back({framePieceName(index, r), std::size_t(counts[r])});
-  std::vector<std::string> extras;
-  for (const auto& e : f.extras)
-    extras.push_back(e.name);
-  series->addPieces(f.time, Dim, pieces, extras);
 }
 
 template class Simulation<2>;

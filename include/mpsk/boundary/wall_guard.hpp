@@ -4,6 +4,7 @@
 // gaps are 0.7 l0 in 2D, 0.87 l0 in 3D, wider than the collision distance). Tanks are known boxes,
 // so a fluid particle found inside a wall is moved back out along the shortest way and loses the
 // velocity that carried it in (times -restitution).
+#include "mpsk/boundary/boundary.hpp"
 #include "mpsk/config/deck.hpp"
 #include "mpsk/core/particles.hpp"
 
@@ -16,10 +17,13 @@ template <int Dim> struct TankBox {
   bool open_top;
 };
 
-template <int Dim> class WallGuard {
+template <int Dim> class WallGuard final : public Boundary<Dim> {
 public:
   WallGuard(const std::vector<TankShape>& tanks, double l0, double restitution,
             const std::array<bool, 3>& periodic = {});
+  const char* name() const override { return "tank_walls"; }
+  unsigned hooks() const override { return Boundary<Dim>::AfterCorrection; }
+  int afterCorrection(Particles<Dim>& p) override { return apply(p); }
   // Returns how many fluid particles were moved out of a wall.
   int apply(Particles<Dim>& p);
   // Distance of every particle to the nearest tank face: from inside for fluid (to the closest

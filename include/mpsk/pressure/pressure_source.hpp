@@ -24,8 +24,10 @@ public:
   // S_i from the number density n* held in the particles.
   virtual void compute(const Scalars& n_star, const Indices& type, int count, double dt,
                        Scalars source) = 0;
-  // Per-particle state follows the particles when they are reordered.
+  // Per-particle state follows the particles when they are reordered, and starts for particles
+  // a boundary appended at [first, first + count).
   virtual void permute(const Indices&) {}
+  virtual void added(int /*first*/, int /*count*/) {}
   // Per-particle state that must travel with particles to another rank (none when stateless).
   virtual std::vector<Scalars*> carried() { return {}; }
   // State a restarted run needs (none for a source of the current state alone), and the names of
@@ -59,6 +61,8 @@ public:
   void compute(const Scalars& n_star, const Indices& type, int count, double dt,
                Scalars source) override;
   void permute(const Indices& perm) override;
+  // A new particle's history is the lattice's: n^k = n^{k-1} = n0.
+  void added(int first, int count) override;
   std::vector<Scalars*> carried() override {
     return _first ? std::vector<Scalars*>{} : std::vector<Scalars*>{&_n_k, &_n_km1};
   }

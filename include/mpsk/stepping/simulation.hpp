@@ -1,13 +1,11 @@
 #pragma once
 // One semi-implicit MPS time step (MPS_SPEC.md section 2); the run loop is in run/.
-#include "mpsk/boundary/wall_guard.hpp"
+#include "mpsk/boundary/boundary.hpp"
 #include "mpsk/config/deck.hpp"
 #include "mpsk/core/lattice.hpp"
 #include "mpsk/core/neighbours.hpp"
 #include "mpsk/core/particles.hpp"
 #include "mpsk/core/phase_timer.hpp"
-#include "mpsk/io/checkpoint.hpp"
-#include "mpsk/io/output.hpp"
 #include "mpsk/parallel/decomposition.hpp"
 #include "mpsk/physics/effects.hpp"
 #include "mpsk/pressure/ppe.hpp"
@@ -79,40 +77,47 @@ public:
   // Wall time per phase since construction or the last reset.
   PhaseTimes& phaseTimes() { return _times; }
 
-  // The state a restart needs, and putting it back (same deck, same particles; on several ranks
-  // this rank's of the whole scene's, or with `own` the arrays of this rank's particles as they
-  // are).
-  void saveState(Checkpoint& c) const;
-  void restoreState(const Checkpoint& c, bool own = false);
-
-  // Rebuilds neighbours and number density at the current positions and copies a frame out.
-  FrameData frame();
-  // This rank's piece of frame `index` (output.frames = "per_rank"); rank 0 lists the frame.
-  void writePiece(const FrameData& f, int index, const std::string& directory, FrameSeries* series);
+  // What a restart carries besides the particle fields (run/state saves and restores it).
+  struct Counters {
+    int step = 0;
+    double time = 0.0, max_speed = 0.0, speed_limit = 0.0;
+    int solver_failures = 0;
+    long removed = 0; // by this rank
+  };
+  Counters counters() const {
+    return {_step, _time, _max_speed, _speed_limit, _solver_failures, _removed};
+  }
+  void setCounters(const Counters& k);
+  // After the particles were replaced (a restart): the ghosts of a decomposed run.
+  void rebuildGhosts();
   // Kinetic and potential energy of the fluid (potential only with gravity).
   std::pair<double, double> energies() const;
   // Surface energy of the surface-tension model (only with surface tension).
   std::optional<double> surfaceEnergy() const;
   const PressureSource& pressureSource() const { return *_source; }
+  PressureSource& pressureSource() { return *_source; }
   const std::optional<CraterProbe<Dim>>& craterProbe() const { return _crater; }
 
   // The phases of a step; public only because CUDA lambdas may not live in private members.
   void buildNeighbours();
-  void wrapPeriodic();
-  // Drops fluid particles outside the domain (kept order otherwise); returns how many.
-  int removeEscaped();
+  // The boundaries' hooks (boundary/boundary.hpp): particles moved across periodic faces, taken
+  // out (returns how many) or added (returns how many).
+  void moveAcrossBoundaries();
+  int removeLeaving();
+  int addEntering();
+  // A boundary beyond the deck's (the deck's are made from it); one that adds particles only on
+  // one rank.
+  void addBoundary(std::unique_ptr<Boundary<Dim>> b);
   double chooseTimeStep() const;
   void explicitStep(double dt);
   void assemblePressure(double dt, StepReport& r);
   void solvePressure(StepReport& r);
   void correctVelocity(double dt, StepReport& r);
   void checkHealth(StepReport& r);
-  std::string describeNeighbourhood(int i) const;
   int markSurface();
   // Migration, re-ordering and the ghosts of a decomposed run, before the neighbour search.
   void exchangeParticles();
   CraterSample sampleCrater() const;
-  std::vector<std::pair<std::string, int>> particleArrays() const;
 
 private:
   // Ghost values from their owners (no-ops on one rank), and sums and extrema over the ranks.
@@ -125,7 +130,8 @@ private:
   NeighbourSearch<Dim> _search;
   std::vector<std::unique_ptr<ForceEffect<Dim>>> _forces;
   std::optional<Collision<Dim>> _collision;
-  std::optional<WallGuard<Dim>> _wall_guard;
+  std::vector<std::unique_ptr<Boundary<Dim>>> _boundaries;
+  unsigned _boundary_hooks = 0; // the union of their hooks
   std::unique_ptr<PressureSource> _source;
   Scalars _source_values;
   const ForceEffect<Dim>* _surface_tension = nullptr; // owned by _forces: the surface energy
