@@ -34,7 +34,6 @@ add_library(mpsk_core STATIC
   src/boundary/outflow.cpp
   src/boundary/periodic_axes.cpp
   src/boundary/wall_guard.cpp
-  src/probes/probes.cpp
   src/physics/effects.cpp
   src/physics/surface_curvature.cpp
   src/physics/force_registry.cpp
@@ -52,6 +51,9 @@ add_library(mpsk_core STATIC
   src/pressure/source_registry.cpp
   src/stepping/simulation.cpp
   src/stepping/failure_report.cpp
+  src/probes/crater_probe.cpp
+  src/probes/energies.cpp
+  src/probes/probe_registry.cpp
   src/run/run_loop.cpp
   src/run/frames.cpp
   src/run/state.cpp

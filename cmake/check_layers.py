@@ -14,11 +14,11 @@ LAYERS = [
     "parallel",  # runtime, ghost exchange, slabs and halos
     "scene",  # the deck's shapes made particles
     "boundary",  # tanks' faces, wall guard
-    "probes",  # measurements of the flow (crater depth)
     "physics",  # force effects and their models
     "pressure/solvers",  # CG, preconditioners, HYPRE
     "pressure",  # pressure sources, PPE assembly
     "stepping",  # the step
+    "probes",  # measurements of the flow (energies, crater depth) and their registry
     "run",  # run loop, output cadence, start-up and restart
     "app",  # command line, check, cost model
 ]

@@ -7,6 +7,7 @@
 #include "mpsk/core/memory_meter.hpp"
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/probes/probe.hpp"
 #include "mpsk/scene/geometry.hpp"
 #include "mpsk/stepping/simulation.hpp"
 
@@ -141,8 +142,18 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   const double copy_before = copyBandwidth(std::size_t(o.copy_mib * 1024 * 1024));
   DeviceMemoryMeter meter;
   Simulation<Dim> sim(deck, seed);
+  auto probes = makeProbes<Dim>(deck); // sampled after each step and timed with it, as a run does
+  for (auto& p : probes)
+    p->begin(sim);
+  auto step = [&]() {
+    const StepReport r = sim.step();
+    auto t = sim.phaseTimes().scope(Phase::Update);
+    for (auto& p : probes)
+      p->afterStep(sim);
+    return r;
+  };
   for (int s = 0; s < o.warmup; ++s)
-    sim.step();
+    step();
   sim.phaseTimes().reset();
   if (o.kernel_report)
     KernelClock::install();
@@ -150,7 +161,7 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   int cg_max = 0;
   const auto t0 = Clock::now();
   for (int s = 0; s < o.steps; ++s) {
-    const StepReport r = sim.step();
+    const StepReport r = step();
     cg += r.solve.iterations;
     cg_max = std::max(cg_max, r.solve.iterations);
   }

@@ -10,6 +10,7 @@
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
 #include "mpsk/physics/force_registry.hpp"
+#include "mpsk/probes/probe.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
 #include "mpsk/run/start.hpp"
@@ -200,6 +201,7 @@ int check(const Deck& deck, int slab_axis) {
   std::printf("effects     on:%s\n            off:%s\n", on.empty() ? " none" : on.c_str(),
               off.empty() ? " none" : off.c_str());
   std::printf("boundaries  %s\n", describeBoundaries(deck).c_str());
+  std::printf("probes      %s\n", describeProbes(deck).c_str());
   std::ostringstream relaxation;
   if (deck.source_model == SourceModel::Mixed && deck.relaxation_time > 0.0)
     relaxation << "gamma = dt / " << deck.relaxation_time << " s";
@@ -252,9 +254,8 @@ int run(const Deck& deck, const std::string& out_dir, Checkpoint* restart,
     split += item;
   }
   std::printf("mpsk: time per phase: %s\n", split.c_str());
-  if (s.max_crater_depth)
-    std::printf("mpsk: crater: maximum depth %.4g mm at t = %.4g s (crater.csv)\n",
-                1e3 * *s.max_crater_depth, *s.max_crater_time);
+  for (const std::string& line : s.probe_lines)
+    std::printf("mpsk: %s\n", line.c_str());
   if (s.removed > 0)
     std::printf("mpsk: %ld fluid particles left the domain and were removed (timeseries.csv: "
                 "removed_particles)\n",

@@ -3,6 +3,7 @@
 #include "mpsk/core/errors.hpp"
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/probes/probe.hpp"
 #include "mpsk/run/frames.hpp"
 #include "mpsk/run/state.hpp"
 
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -56,6 +58,11 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
   namespace fs = std::filesystem;
   auto csvPath = [&](const char* name) { return (fs::path(sum.directory) / name).string(); };
   const Checkpoint* restart = options.restart;
+  // The deck's probes, each with its own CSV (probes/probe.hpp).
+  auto probes = makeProbes<Dim>(deck);
+  std::vector<const char*> probeFiles;
+  for (const auto& p : probes)
+    probeFiles.push_back(p->file());
   std::optional<FrameSeries::Resume> resume;
   const bool writer = !halo || Runtime::rank() == 0;
   if (restart && writer) {
@@ -64,8 +71,8 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
                                  deck.extra_fields};
     // Rows written after the checkpoint (a run killed later) are dropped, then appended anew.
     truncateCsv(csvPath("timeseries.csv"), 0, sim.stepIndex() - 1);
-    truncateCsv(csvPath("probes.csv"), 1, sim.stepIndex());
-    truncateCsv(csvPath("crater.csv"), 1, sim.stepIndex());
+    for (const char* file : probeFiles)
+      truncateCsv(csvPath(file), 1, sim.stepIndex());
   }
   // On a decomposed run rank 0 writes every file (frames gathered to it) and the others none.
   std::optional<FrameSeries> frames;
@@ -94,19 +101,14 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
   std::optional<CsvSeries> steps;
   if (writer)
     steps.emplace(csvPath("timeseries.csv"), step_columns, restart);
-  std::vector<std::string> probe_columns = {"time", "step", "kinetic_energy", "potential_energy",
-                                            "max_speed"};
-  if (sim.hasSurfaceTension())
-    probe_columns.push_back("surface_energy");
-  std::optional<CsvSeries> probes;
+  std::vector<std::unique_ptr<CsvSeries>> probe_series;
   if (writer)
-    probes.emplace(csvPath("probes.csv"), probe_columns, restart);
-  std::optional<CsvSeries> crater;
-  if (sim.craterProbe() && writer)
-    crater.emplace(csvPath("crater.csv"),
-                   std::vector<std::string>{"time", "step", "crater_depth", "crater_floor_z"},
-                   restart);
-  std::optional<CraterSample> last_crater;
+    for (const auto& p : probes) {
+      std::vector<std::string> columns = {"time", "step"};
+      for (auto& c : p->columns())
+        columns.push_back(std::move(c));
+      probe_series.push_back(std::make_unique<CsvSeries>(csvPath(p->file()), columns, restart));
+    }
   double last_output = -1.0;
   double next_output = deck.output_interval;
   const double never = std::numeric_limits<double>::infinity();
@@ -122,16 +124,11 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
     particle_steps = long(restart->scalar("particle_steps"));
     sum.max_cg_iterations = int(restart->scalar("max_cg_iterations"));
     wall_before = restart->scalar("wall_seconds");
-    if (restart->has("max_crater_depth")) {
-      sum.max_crater_depth = restart->scalar("max_crater_depth");
-      sum.max_crater_time = restart->scalar("max_crater_time");
-    }
-    if (sim.craterProbe() && restart->has("crater_depth"))
-      last_crater = CraterSample{restart->scalar("crater_depth"), restart->scalar("crater_z_min"),
-                                 restart->scalar("crater_found") != 0.0};
-  } else if (sim.craterProbe()) {
-    last_crater = sim.sampleCrater();
-  }
+    for (auto& p : probes)
+      p->restore(*restart);
+  } else
+    for (auto& p : probes)
+      p->begin(sim);
 
   auto writeOutput = [&]() {
     auto t = sim.phaseTimes().scope(Phase::Output);
@@ -141,21 +138,21 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
     else if (frames)
       frames->write(f);
     ++frame_index;
-    const auto [ke, pe] = sim.energies();
-    std::vector<double> row = {sim.time(), double(sim.stepIndex()), ke, pe, sim.maxSpeed()};
-    if (auto es = sim.surfaceEnergy())
-      row.push_back(*es);
+    std::vector<std::vector<double>> rows; // collective, as the frame is
+    for (auto& p : probes)
+      rows.push_back(p->row(sim));
     last_output = sim.time();
     if (!writer)
       return;
-    probes->row(row);
-    probes->flush();
-    steps->flush();
-    if (crater && last_crater) {
-      crater->row({sim.time(), double(sim.stepIndex()), last_crater->depth, last_crater->z_min});
-      crater->flush();
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+      if (rows[k].empty())
+        continue;
+      std::vector<double> row = {sim.time(), double(sim.stepIndex())};
+      row.insert(row.end(), rows[k].begin(), rows[k].end());
+      probe_series[k]->row(row);
+      probe_series[k]->flush();
     }
-    last_output = sim.time();
+    steps->flush();
   };
 
   detail::Progress progress(options.progress ? deck.progress_interval : 0.0);
@@ -174,9 +171,8 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
     auto t = sim.phaseTimes().scope(Phase::Output);
     if (writer) {
       steps->flush(); // the checkpoint never refers to rows that are not on disk
-      probes->flush();
-      if (crater)
-        crater->flush();
+      for (auto& series : probe_series)
+        series->flush();
     }
     Checkpoint c;
     saveState(sim, c); // collective on a decomposed run
@@ -220,15 +216,8 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
     c.scalars["particle_steps"] = double(particle_steps);
     c.scalars["max_cg_iterations"] = sum.max_cg_iterations;
     c.scalars["wall_seconds"] = wall_before + progress.elapsed();
-    if (sum.max_crater_depth) {
-      c.scalars["max_crater_depth"] = *sum.max_crater_depth;
-      c.scalars["max_crater_time"] = *sum.max_crater_time;
-    }
-    if (last_crater) {
-      c.scalars["crater_depth"] = last_crater->depth;
-      c.scalars["crater_z_min"] = last_crater->z_min;
-      c.scalars["crater_found"] = last_crater->found ? 1.0 : 0.0;
-    }
+    for (const auto& p : probes)
+      p->save(c);
     writeCheckpoint(checkpoint_path, c);
     // The pieces of the checkpoint it replaced, unless these are the same files.
     if (named_pieces) {
@@ -281,12 +270,10 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
       row.push_back(r.removed);
     if (steps)
       steps->row(row);
-    if (r.crater) {
-      last_crater = r.crater;
-      if (r.crater->found && (!sum.max_crater_depth || r.crater->depth > *sum.max_crater_depth)) {
-        sum.max_crater_depth = r.crater->depth;
-        sum.max_crater_time = r.time;
-      }
+    if (!probes.empty()) { // timed with the update, where the step sampled its probes before
+      auto t = sim.phaseTimes().scope(Phase::Update);
+      for (auto& p : probes)
+        p->afterStep(sim);
     }
     if (sim.time() >= next_output - 1e-9 * r.dt) {
       writeOutput();
@@ -331,6 +318,9 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
     sum.halo_transfer = halo->transferName();
   }
   sum.phases = sim.phaseTimes();
+  for (const auto& p : probes)
+    if (std::string line = p->summary(); !line.empty())
+      sum.probe_lines.push_back(line);
   return sum;
 }
 

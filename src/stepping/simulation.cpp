@@ -94,11 +94,6 @@ Simulation<Dim>::Simulation(const Deck& deck, const ParticleSeed& seed, std::uni
     _collision.emplace(*deck.collision, deck.l0);
   for (auto& b : makeBoundaries<Dim>(deck))
     addBoundary(std::move(b));
-  for (const auto& f : _forces)
-    if (f->storesSurfaceEnergy())
-      _surface_tension = f.get();
-  if (deck.crater)
-    _crater.emplace(*deck.crater, craterSurfaceLevel(deck), deck.re_number_density, deck.l0);
   if (_halo) {
     _p.id = Indices("mpsk::Particles::id", _p.capacity());
     deviceCopy(std::vector<double>(ids.begin(), ids.end()), _p.id);
@@ -468,62 +463,12 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   // Probes, frames and the next step's forces read neighbours' positions and velocities.
   refreshGhosts(_p.position);
   refreshGhosts(_p.velocity);
-  if (_crater)
-    r.crater = sampleCrater();
   _time += dt;
   ++_step;
   r.time = _time;
   r.removed = int(globalSum(_removed_this_step));
   checkHealth(r);
   return r;
-}
-
-template <int Dim> std::pair<double, double> Simulation<Dim>::energies() const {
-  const double mass = _deck.density * std::pow(_deck.l0, Dim);
-  auto u = _p.velocity;
-  auto x = _p.position;
-  auto type = _p.type;
-  Vec<Dim> g = Vec<Dim>::zero();
-  if (_deck.gravity)
-    for (int d = 0; d < Dim; ++d)
-      g[d] = (*_deck.gravity)[d];
-  double ke = 0.0, pe = 0.0;
-  Kokkos::parallel_reduce(
-      "mpsk::Probes::kineticEnergy", Policy(0, _p.owned),
-      KOKKOS_LAMBDA(int i, double& k) {
-        if (type(i) == Fluid)
-          k += 0.5 * mass * load<Dim>(u, i).norm2();
-      },
-      ke);
-  if (_deck.gravity)
-    Kokkos::parallel_reduce(
-        "mpsk::Probes::potentialEnergy", Policy(0, _p.owned),
-        KOKKOS_LAMBDA(int i, double& v) {
-          if (type(i) == Fluid)
-            v -= mass * g.dot(load<Dim>(x, i));
-        },
-        pe);
-  return {globalSum(ke), globalSum(pe)};
-}
-
-template <int Dim> std::optional<double> Simulation<Dim>::surfaceEnergy() const {
-  if (!_surface_tension)
-    return std::nullopt;
-  return globalSum(_surface_tension->storedSurfaceEnergy(_p, _search.list()));
-}
-
-template <int Dim> CraterSample Simulation<Dim>::sampleCrater() const {
-  CraterSample s = _crater->sample(_p, _search.list());
-  if (!_halo)
-    return s;
-  // The lowest open floor over every rank (a rank without one offers +infinity).
-  const double inf = std::numeric_limits<double>::infinity();
-  const double z = globalMin(s.found ? s.z_min : inf);
-  s.found = z < inf;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  s.z_min = s.found ? z : nan;
-  s.depth = s.found ? _crater->level() - z : nan;
-  return s;
 }
 
 template class Simulation<2>;

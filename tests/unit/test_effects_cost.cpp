@@ -2,6 +2,7 @@
 // launches and allocates nothing labelled for an effect it does not enable; a full deck does.
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/physics/force_registry.hpp"
+#include "mpsk/probes/probe.hpp"
 #include "mpsk/scene/geometry.hpp"
 #include "mpsk/stepping/simulation.hpp"
 
@@ -36,8 +37,16 @@ std::set<std::string> record(const std::string& deck_text) {
   kt::set_allocate_data_callback(onAlloc);
   {
     Simulation<2> sim(deck, buildParticles(deck));
-    for (int s = 0; s < 3; ++s)
+    auto probes = makeProbes<2>(deck); // followed and written as the run loop does
+    for (auto& p : probes)
+      p->begin(sim);
+    for (int s = 0; s < 3; ++s) {
       sim.step();
+      for (auto& p : probes) {
+        p->afterStep(sim);
+        p->row(sim);
+      }
+    }
   }
   kt::set_begin_parallel_for_callback(nullptr);
   kt::set_begin_parallel_reduce_callback(nullptr);

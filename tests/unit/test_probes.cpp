@@ -1,7 +1,10 @@
 // Crater probe on a synthetic particle set with a known crater depth.
 #include "lattice_scene.hpp"
 #include "mpsk/core/operators.hpp"
-#include "mpsk/probes/probes.hpp"
+#include "mpsk/io/deck_parser.hpp"
+#include "mpsk/probes/crater_probe.hpp"
+#include "mpsk/probes/probe.hpp"
+#include "mpsk/scene/geometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -132,6 +135,55 @@ TEST(CraterProbe, DropAboveThePoolDoesNotHideIt) {
   const CraterSample c = CraterProbe<2>(cs, 19.5 * l0, 2.1, l0).sample(pool.p, pool.search.list());
   ASSERT_TRUE(c.found);
   EXPECT_NEAR(c.depth, 0.0, 1e-12);
+}
+
+// The probe registry makes what the deck asks for: the energies always, the crater with
+// [probes.crater], each with its file and columns.
+const char* moving_block = R"(
+[simulation]
+dim = 2
+l0 = 0.01
+dt = 1e-3
+end_time = 1.0
+[effects]
+gravity = [0.0, -9.81]
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0]
+max = [0.2, 0.1]
+velocity = [1.0, 0.0]
+)";
+
+TEST(Probes, TheDeckMakesOnlyTheProbesItAsksFor) {
+  const Deck plain = parseDeck(moving_block, "block.toml");
+  const auto made = makeProbes<2>(plain);
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_STREQ(made[0]->file(), "probes.csv");
+  EXPECT_EQ(made[0]->columns(),
+            (std::vector<std::string>{"kinetic_energy", "potential_energy", "max_speed"}));
+  const Deck crater =
+      parseDeck(std::string(moving_block) + "[probes.crater]\naxis = [0.1]\n", "block.toml");
+  const auto both = makeProbes<2>(crater);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_STREQ(both[1]->file(), "crater.csv");
+  EXPECT_EQ(both[1]->columns(), (std::vector<std::string>{"crater_depth", "crater_floor_z"}));
+  EXPECT_NE(describeProbes(crater).find("crater(axis 0.1"), std::string::npos)
+      << describeProbes(crater);
+}
+
+// A block of 20 x 10 particles of mass rho l0^2 = 0.1 kg moving at 1 m/s, centres at
+// z = (k + 1/2) l0, k = 0..9: kinetic energy N m u^2 / 2 = 10 J, potential energy
+// m g sum z = 0.1 kg * 9.81 m/s^2 * 20 * 0.5 m = 9.81 J, largest speed 1 m/s.
+TEST(Probes, EnergiesOfAMovingBlockAreTheAnalyticSums) {
+  const Deck deck = parseDeck(moving_block, "block.toml");
+  Simulation<2> sim(deck, buildParticles(deck));
+  ASSERT_EQ(sim.particles().countOfType(Fluid), 200);
+  auto probes = makeProbes<2>(deck);
+  const std::vector<double> row = probes[0]->row(sim);
+  ASSERT_EQ(row.size(), 3u);
+  EXPECT_NEAR(row[0], 10.0, 1e-12);
+  EXPECT_NEAR(row[1], 9.81, 1e-12);
+  EXPECT_DOUBLE_EQ(row[2], 1.0);
 }
 
 } // namespace

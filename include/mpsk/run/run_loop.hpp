@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mpsk {
 
@@ -26,7 +27,7 @@ struct RunSummary {
   double worst_imbalance = 1.0; // largest share over the mean they saw
   double halo_seconds = 0;      // its particle moves and ghost refreshes, on the busiest rank
   std::string halo_transfer;    // how those reached MPI (describe(HaloTransfer))
-  std::optional<double> max_crater_depth, max_crater_time;
+  std::vector<std::string> probe_lines; // the probes' summaries (the crater's maximum depth)
   std::string directory;
   PhaseTimes phases; // wall time per phase over the whole run
 };

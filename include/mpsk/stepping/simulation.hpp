@@ -11,7 +11,6 @@
 #include "mpsk/pressure/ppe.hpp"
 #include "mpsk/pressure/pressure_source.hpp"
 #include "mpsk/pressure/solvers/pressure_solver.hpp"
-#include "mpsk/probes/probes.hpp"
 #include "mpsk/scene/geometry.hpp"
 
 #include <memory>
@@ -33,7 +32,6 @@ struct StepReport {
   int wall_corrections = 0;   // fluid particles moved back out of a tank wall
   int gradient_fallbacks = 0; // corrected-gradient particles that used the standard gradient
   int removed = 0;            // fluid particles that left the domain (leave_domain = "remove")
-  std::optional<CraterSample> crater;
 };
 
 template <int Dim> class Simulation {
@@ -68,7 +66,8 @@ public:
   // Fluid particles this rank removed on leaving the domain, and the slabs' re-cuts.
   long removedHere() const { return _removed; }
   int rebalances() const { return _rebalances; }
-  bool hasSurfaceTension() const { return _surface_tension != nullptr; }
+  // The force effects the deck enabled, in the order the step adds them.
+  const std::vector<std::unique_ptr<ForceEffect<Dim>>>& forces() const { return _forces; }
   // Sums and extrema over the ranks (the value itself on one rank).
   long globalSum(long v) const;
   double globalSum(double v) const;
@@ -90,13 +89,8 @@ public:
   void setCounters(const Counters& k);
   // After the particles were replaced (a restart): the ghosts of a decomposed run.
   void rebuildGhosts();
-  // Kinetic and potential energy of the fluid (potential only with gravity).
-  std::pair<double, double> energies() const;
-  // Surface energy of the surface-tension model (only with surface tension).
-  std::optional<double> surfaceEnergy() const;
   const PressureSource& pressureSource() const { return *_source; }
   PressureSource& pressureSource() { return *_source; }
-  const std::optional<CraterProbe<Dim>>& craterProbe() const { return _crater; }
 
   // The phases of a step; public only because CUDA lambdas may not live in private members.
   void buildNeighbours();
@@ -117,7 +111,6 @@ public:
   int markSurface();
   // Migration, re-ordering and the ghosts of a decomposed run, before the neighbour search.
   void exchangeParticles();
-  CraterSample sampleCrater() const;
 
 private:
   // Ghost values from their owners (no-ops on one rank), and sums and extrema over the ranks.
@@ -134,8 +127,6 @@ private:
   unsigned _boundary_hooks = 0; // the union of their hooks
   std::unique_ptr<PressureSource> _source;
   Scalars _source_values;
-  const ForceEffect<Dim>* _surface_tension = nullptr; // owned by _forces: the surface energy
-  std::optional<CraterProbe<Dim>> _crater;
   PressurePoissonSystem<Dim> _ppe;
   std::unique_ptr<PressureSolver> _solver;
   Vectors<Dim> _work; // accelerations, then the pressure gradient

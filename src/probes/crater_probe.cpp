@@ -1,10 +1,13 @@
-#include "mpsk/probes/probes.hpp"
+#include "mpsk/probes/crater_probe.hpp"
+
+#include "mpsk/probes/probe.hpp"
 
 #include "mpsk/config/deck_error.hpp"
 #include "mpsk/core/neighbour_loop.hpp"
 #include "mpsk/core/weight.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace mpsk {
@@ -155,5 +158,87 @@ template <int Dim> void CraterProbe<Dim>::coverCandidates(const Particles<Dim>& 
 
 template class CraterProbe<2>;
 template class CraterProbe<3>;
+
+namespace detail {
+
+// The crater probe as the run sees it (crater.csv): sampled after every step, so that the run's
+// maximum depth is the per-step one, and written at every frame.
+template <int Dim> class CraterDepth final : public Probe<Dim> {
+public:
+  explicit CraterDepth(const Deck& d)
+      : _probe(*d.crater, craterSurfaceLevel(d), d.re_number_density, d.l0) {}
+  const char* file() const override { return "crater.csv"; }
+  std::vector<std::string> columns() const override { return {"crater_depth", "crater_floor_z"}; }
+  void begin(const Simulation<Dim>& sim) override { _last = sample(sim); }
+  void afterStep(const Simulation<Dim>& sim) override {
+    _last = sample(sim);
+    if (_last->found && (!_max_depth || _last->depth > *_max_depth)) {
+      _max_depth = _last->depth;
+      _max_time = sim.time();
+    }
+  }
+  std::vector<double> row(const Simulation<Dim>&) override {
+    if (!_last)
+      return {};
+    return {_last->depth, _last->z_min};
+  }
+  void save(Checkpoint& c) const override {
+    if (_max_depth) {
+      c.scalars["max_crater_depth"] = *_max_depth;
+      c.scalars["max_crater_time"] = _max_time;
+    }
+    if (_last) {
+      c.scalars["crater_depth"] = _last->depth;
+      c.scalars["crater_z_min"] = _last->z_min;
+      c.scalars["crater_found"] = _last->found ? 1.0 : 0.0;
+    }
+  }
+  void restore(const Checkpoint& c) override {
+    if (c.has("max_crater_depth")) {
+      _max_depth = c.scalar("max_crater_depth");
+      _max_time = c.scalar("max_crater_time");
+    }
+    if (c.has("crater_depth"))
+      _last = CraterSample{c.scalar("crater_depth"), c.scalar("crater_z_min"),
+                           c.scalar("crater_found") != 0.0};
+  }
+  std::string summary() const override {
+    if (!_max_depth)
+      return {};
+    char line[128];
+    std::snprintf(line, sizeof line, "crater: maximum depth %.4g mm at t = %.4g s (crater.csv)",
+                  1e3 * *_max_depth, _max_time);
+    return line;
+  }
+
+private:
+  CraterSample sample(const Simulation<Dim>& sim) const {
+    CraterSample s = _probe.sample(sim.particles(), sim.neighbours().list());
+    if (!sim.halo())
+      return s;
+    // The lowest open floor over every rank (a rank without one offers +infinity).
+    const double inf = std::numeric_limits<double>::infinity();
+    const double z = sim.globalMin(s.found ? s.z_min : inf);
+    s.found = z < inf;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    s.z_min = s.found ? z : nan;
+    s.depth = s.found ? _probe.level() - z : nan;
+    return s;
+  }
+
+  CraterProbe<Dim> _probe;
+  std::optional<CraterSample> _last;
+  std::optional<double> _max_depth;
+  double _max_time = 0.0;
+};
+
+} // namespace detail
+
+template <int Dim> std::unique_ptr<Probe<Dim>> makeCraterDepth(const Deck& d) {
+  return std::make_unique<detail::CraterDepth<Dim>>(d);
+}
+
+template std::unique_ptr<Probe<2>> makeCraterDepth<2>(const Deck&);
+template std::unique_ptr<Probe<3>> makeCraterDepth<3>(const Deck&);
 
 } // namespace mpsk
