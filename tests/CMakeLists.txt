@@ -97,6 +97,13 @@ foreach(deck ${bad_decks})
   set_tests_properties(deck.bad.${name} PROPERTIES LABELS "deck")
 endforeach()
 
+# A directory named as the deck says so.
+add_test(NAME deck.bad.directory
+         COMMAND ${CMAKE_COMMAND} -DMPSK=$<TARGET_FILE:mpsk> -DDECK=${PROJECT_SOURCE_DIR}/inputs
+                 "-DEXPECT=inputs: is a directory: expected a deck file"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.cmake)
+set_tests_properties(deck.bad.directory PROPERTIES LABELS "deck")
+
 # The benchmark driver's record is self-consistent (phases add up, floors bound the phases, the
 # memory estimate covers the allocation); no timing is asserted.
 if(MPSK_ENABLE_BENCHMARKS)
@@ -120,6 +127,13 @@ add_test(NAME deck.warn.fixed_dt_capillary
                  --set simulation.dt=0.02)
 set_tests_properties(deck.warn.fixed_dt_capillary PROPERTIES LABELS "deck"
                      PASS_REGULAR_EXPRESSION "warning +fixed dt = 0.02 s exceeds the capillary limit")
+
+# Output that would swamp a disk: 1e-9 s frames of a 2 s dam break.
+add_test(NAME deck.warn.output_volume
+         COMMAND mpsk check ${PROJECT_SOURCE_DIR}/inputs/dam_break_2d.toml
+                 --set output.interval=1e-9)
+set_tests_properties(deck.warn.output_volume PROPERTIES LABELS "deck"
+                     PASS_REGULAR_EXPRESSION "warning +output.interval = 1e-09 s writes [0-9]+ frames of [0-9.]+ MiB, [0-9.e+]+ GiB in all")
 
 # The include graph flows one way through the folders (cmake/check_layers.py lists the layers).
 find_package(Python3 COMPONENTS Interpreter)

@@ -1,6 +1,8 @@
 # Runs `mpsk check DECK`; passes when it exits with code 2 and prints the message the deck's
-# first line names (`# expect: REGEX`), or the one in DECK.expect for binary decks.
-if(EXISTS "${DECK}.expect")
+# first line names (`# expect: REGEX`), the one in DECK.expect for binary decks, or EXPECT.
+if(DEFINED EXPECT)
+  set(expect "${EXPECT}")
+elseif(EXISTS "${DECK}.expect")
   file(READ "${DECK}.expect" expect)
 else()
   file(STRINGS "${DECK}" first LIMIT_COUNT 1)

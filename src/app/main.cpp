@@ -10,9 +10,9 @@
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
 #include "mpsk/physics/force_registry.hpp"
-#include "mpsk/probes/probe.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
+#include "mpsk/probes/probe.hpp"
 #include "mpsk/run/start.hpp"
 #ifdef MPSK_ENABLE_MPI
 #include "mpsk/parallel/halo.hpp" // the slabs `mpsk check` shows
@@ -66,6 +66,32 @@ std::vector<std::string> timeStepWarnings(const Deck& deck, double speed) {
   }
   for (auto& x : w)
     x += "; set simulation.courant for an adaptive step";
+  return w;
+}
+
+// Output that would swamp a disk or the run itself: more than 10,000 frames, or more than 100 GiB
+// of them (`particles` known: the contract's datasets, 8-byte values, 4-byte types). `mpsk check`
+// and the start of a run warn; the run still does what the deck says.
+std::vector<std::string> outputWarnings(const Deck& deck, long particles = -1) {
+  std::vector<std::string> w;
+  const double frames = std::floor(deck.end_time / deck.output_interval + 1e-9) + 1.0;
+  const double frame_bytes = particles > 0 ? double(particles) * (8.0 * (2 * deck.dim + 2) + 4) : 0;
+  const double total = frames * frame_bytes;
+  if (frames > 1e4 || total > 100.0 * 1073741824.0) {
+    char line[320];
+    if (particles > 0)
+      std::snprintf(line, sizeof line,
+                    "output.interval = %g s writes %.0f frames of %.3g MiB, %.3g GiB in all: "
+                    "expected an interval nearer end_time / 100 = %g s",
+                    deck.output_interval, frames, frame_bytes / 1048576.0, total / 1073741824.0,
+                    deck.end_time / 100.0);
+    else
+      std::snprintf(line, sizeof line,
+                    "output.interval = %g s writes %.0f frames: expected an interval nearer "
+                    "end_time / 100 = %g s",
+                    deck.output_interval, frames, deck.end_time / 100.0);
+    w.push_back(line);
+  }
   return w;
 }
 
@@ -217,6 +243,8 @@ int check(const Deck& deck, int slab_axis) {
               deck.output_interval, std::lround(deck.end_time / deck.output_interval) + 1);
   for (const auto& w : timeStepWarnings(deck, u0))
     std::printf("warning     %s\n", w.c_str());
+  for (const auto& w : outputWarnings(deck, c.total()))
+    std::printf("warning     %s\n", w.c_str());
   return ExitOk;
 }
 
@@ -225,6 +253,8 @@ int run(const Deck& deck, const std::string& out_dir, Checkpoint* restart,
   if (!restart)
     for (const auto& w : timeStepWarnings(deck, initialSpeed(deck)))
       std::fprintf(stderr, "mpsk: warning: %s\n", w.c_str());
+  for (const auto& w : outputWarnings(deck))
+    std::fprintf(stderr, "mpsk: warning: %s\n", w.c_str());
   if (Runtime::ranks() > 1) { // where every rank runs: a scaling run must not share one GPU
     const std::string devices = Runtime::devices();
     if (devices.empty())
@@ -412,6 +442,7 @@ int main(int argc, char* argv[]) {
       } else if (!restart_path.empty()) {
         // On several ranks the pieces of a checkpoint written a piece a rank are read later:
         // each rank's own where the rank count is the same.
+        checkRestartOverrides(overrides); // before the checkpoint is read: no work is lost
         Checkpoint c = readCheckpoint(restart_path, Runtime::ranks() == 1);
         std::vector<std::string> all = c.overrides;
         all.insert(all.end(), overrides.begin(), overrides.end());

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <set>
@@ -728,7 +729,40 @@ Deck parseDeck(const std::string& text, const std::string& source,
   return d;
 }
 
+void checkRestartOverrides(const std::vector<std::string>& overrides) {
+  // What the checkpoint's particles, their lattice and their history were made from.
+  static const std::pair<const char*, const char*> fixed[] = {
+      {"simulation.dim", "the checkpoint's particles have their dimension"},
+      {"simulation.l0", "the checkpoint's particles lie l0 apart, and n0, lambda and the walls' "
+                        "layers follow from it"},
+      {"simulation.domain_min", "the checkpoint bins its particles in its own domain"},
+      {"simulation.domain_max", "the checkpoint bins its particles in its own domain"},
+      {"simulation.periodic", "the checkpoint's particles were wrapped on its periodic axes"},
+      {"fluid.density", "the pressures and the source's history were computed with it"},
+      {"operators.radius_number_density", "n0 and the walls' layers were sized for the radii"},
+      {"operators.radius_gradient", "n0 and the walls' layers were sized for the radii"},
+      {"operators.radius_laplacian", "n0 and the walls' layers were sized for the radii"},
+      {"pressure.source", "the checkpoint holds the history of its own source"},
+      {"geometry", "the particles come from the checkpoint, not from the geometry"},
+  };
+  for (const auto& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    for (const auto& [name, why] : fixed) {
+      const std::string f = name;
+      // The key itself, a key inside it, or a table holding it (--set simulation={...}).
+      const bool hit = key == f || key.rfind(f + ".", 0) == 0 || f.rfind(key + ".", 0) == 0;
+      if (hit)
+        throw DeckError("--set " + o + ": " + f + " cannot change on a restart (" + why +
+                        "); start a new run from the deck to change it");
+    }
+  }
+}
+
 Deck loadDeck(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw DeckError(path + ": is a directory: expected a deck file (TOML), e.g. " +
+                    (std::filesystem::path(path) / "dam_break_2d.toml").string());
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw DeckError(path + ": cannot open the deck file");

@@ -51,6 +51,35 @@ TEST(Restart, RestartedRunMatchesUninterruptedBitwise) {
     EXPECT_EQ(test::fileText(whole.directory / csv), test::fileText(second.directory / csv)) << csv;
 }
 
+// A restart refuses, before any work, what the checkpoint's particles depend on (here l0 and the
+// geometry: a dam break at l0 = 5 mm continued at 10 mm blew up at once), and its output is left
+// as it was; what may change (the end time, the solver's tolerance) it applies.
+TEST(Restart, RefusesOverridesTheParticlesDependOnAndAppliesTheRest) {
+  const auto first = test::runDeck(deck, "restart_refuse", "--set simulation.end_time=0.03");
+  ASSERT_EQ(first.exit_code, 0) << test::logOf(first);
+  const auto ck = first.directory / "checkpoint.h5";
+  const std::string before = test::fileText(first.directory / "timeseries.csv");
+  for (const char* bad :
+       {"simulation.l0=0.01", "geometry.fluid.0.max=[0.3, 0.2]", "fluid.density=900.0"}) {
+    const auto refused = test::runMpsk("run --restart \"" + ck.string() +
+                                           "\" --set simulation.end_time=0.06 --set " + bad,
+                                       first.directory);
+    EXPECT_EQ(refused.exit_code, 2) << bad << "\n" << test::logOf(refused);
+    const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+    const std::string log = test::logOf(refused);
+    EXPECT_NE(log.find(key.rfind("geometry", 0) == 0 ? "geometry" : key), std::string::npos) << log;
+    EXPECT_NE(log.find("cannot change on a restart"), std::string::npos) << log;
+    EXPECT_EQ(test::fileText(first.directory / "timeseries.csv"), before) << bad;
+  }
+  const auto applied =
+      test::runMpsk("run --restart \"" + ck.string() +
+                        "\" --set simulation.end_time=0.04 --set pressure.tolerance=1e-9",
+                    first.directory);
+  ASSERT_EQ(applied.exit_code, 0) << test::logOf(applied);
+  const std::string log = test::logOf(applied);
+  EXPECT_NE(log.find("to t = 0.04 s"), std::string::npos) << log;
+}
+
 TEST(Restart, SigtermWritesCheckpointAndExits8) {
   const auto dir = test::workDir("restart_sigterm");
   const auto run = test::startMpsk(deck, dir, "--set simulation.end_time=10");

@@ -170,3 +170,31 @@ TEST(Deck, ShapesBuildExpectedCounts) {
 }
 
 } // namespace
+
+namespace {
+
+// A restart takes the overrides that can change mid-run and refuses, naming the key, those the
+// checkpoint's particles depend on, whether set alone, inside, or as a whole table.
+TEST(Deck, RestartOverridesThatTheParticlesDependOnAreRefused) {
+  using mpsk::checkRestartOverrides;
+  using mpsk::DeckError;
+  for (const char* ok : {"simulation.end_time=2.0", "simulation.dt=1e-4", "output.interval=0.1",
+                         "pressure.tolerance=1e-9", "pressure.preconditioner=\"jacobi\"",
+                         "effects.gravity=[0.0, -9.8]", "simulation.courant=0.2"})
+    EXPECT_NO_THROW(checkRestartOverrides({ok})) << ok;
+  for (const char* bad :
+       {"simulation.l0=0.01", "simulation.dim=3", "geometry.fluid.0.max=[1, 1]", "geometry={}",
+        "simulation={l0 = 0.01}", "fluid.density=900", "operators.radius_laplacian=4.0",
+        "pressure.source=\"kondo2011\"", "simulation.domain_max=[1, 1]"}) {
+    try {
+      checkRestartOverrides({"simulation.end_time=2.0", bad});
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const DeckError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(std::string("--set ") + bad), std::string::npos) << m;
+      EXPECT_NE(m.find("cannot change on a restart"), std::string::npos) << m;
+    }
+  }
+}
+
+} // namespace

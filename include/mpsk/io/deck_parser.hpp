@@ -13,4 +13,9 @@ Deck loadDeck(const std::string& path, const std::vector<std::string>& overrides
 Deck parseDeck(const std::string& text, const std::string& source,
                const std::vector<std::string>& overrides = {});
 
+// Overrides given to a restart: throws DeckError naming the first that sets what the checkpoint's
+// particles depend on (dimension, l0, domain, periodic axes, density, radii, source, geometry);
+// end time, output, solver settings and effects' coefficients may change.
+void checkRestartOverrides(const std::vector<std::string>& overrides);
+
 } // namespace mpsk
