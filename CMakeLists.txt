@@ -76,10 +76,9 @@ if(MPSK_ENABLE_MPI)
 endif()
 
 # toml++ does not compile through nvcc: the parser never includes Kokkos, so hand it to the host
-# compiler directly, and tell it the backend for the defaults measured per backend.
+# compiler directly.
 if(Kokkos_ENABLE_CUDA)
-  set_source_files_properties(src/io/deck_parser.cpp PROPERTIES COMPILE_OPTIONS --host-only
-                                                             COMPILE_DEFINITIONS MPSK_GPU_DEFAULTS)
+  set_source_files_properties(src/io/deck_parser.cpp PROPERTIES COMPILE_OPTIONS --host-only)
 endif()
 
 add_executable(mpsk src/app/main.cpp)

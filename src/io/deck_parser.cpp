@@ -463,13 +463,11 @@ void readPressure(Section s, Deck& d) {
   d.compressibility =
       s.real("compressibility", 0.0, 0.0, 1e-3, false, "the compressibility alpha in 1/Pa, >= 0");
   d.clip_negative = s.boolean("clip_negative", true);
-  // The measured best on the study scene (perf/README.md): on a GPU the polynomial's extra
-  // products cost more than the dot products it saves; on CPUs the reverse.
-#ifdef MPSK_GPU_DEFAULTS
+  // The measured best on both backends (perf/README.md): on one H200 Jacobi is 1.40x faster per
+  // step than the polynomial on the study scene; on two CPU cores 1.21x on the coarse drop and
+  // 1.31x on the 1.2e5-particle tank (2026-12-20, three alternating runs each): the polynomial's
+  // extra products cost more than the dot products it saves.
   const char* fastest = "jacobi";
-#else
-  const char* fastest = "polynomial";
-#endif
   d.solver = s.choice("solver", "cg", {"cg", "hypre-amg"});
 #ifndef MPSK_ENABLE_MPI
   if (d.solver == "hypre-amg")
