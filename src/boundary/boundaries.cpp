@@ -1,6 +1,7 @@
 #include "mpsk/boundary/boundary.hpp"
 
 #include "mpsk/boundary/wall_guard.hpp"
+#include "mpsk/config/registry.hpp"
 
 namespace mpsk {
 
@@ -59,23 +60,11 @@ const std::vector<BoundaryModel>& boundaryModels() {
 } // namespace
 
 template <int Dim> std::vector<std::unique_ptr<Boundary<Dim>>> makeBoundaries(const Deck& deck) {
-  std::vector<std::unique_ptr<Boundary<Dim>>> made;
-  for (const BoundaryModel& m : boundaryModels())
-    if (m.enabled(deck)) {
-      if constexpr (Dim == 2)
-        made.push_back(m.make2(deck));
-      else
-        made.push_back(m.make3(deck));
-    }
-  return made;
+  return makeEnabled<Dim>(boundaryModels(), deck);
 }
 
 std::string describeBoundaries(const Deck& deck) {
-  std::string text;
-  for (const BoundaryModel& m : boundaryModels())
-    if (m.enabled(deck))
-      text += (text.empty() ? "" : " ") + m.describe(deck);
-  return text.empty() ? "none" : text;
+  return describeEnabled(boundaryModels(), deck, "none");
 }
 
 template std::vector<std::unique_ptr<Boundary<2>>> makeBoundaries<2>(const Deck&);

@@ -1,5 +1,6 @@
 #include "mpsk/physics/force_registry.hpp"
 
+#include "mpsk/config/registry.hpp"
 #include "mpsk/physics/surface_curvature.hpp"
 
 #include <cstdio>
@@ -89,15 +90,7 @@ const std::vector<ForceEffectModel>& forceEffectModels() {
 template <int Dim>
 std::vector<std::unique_ptr<ForceEffect<Dim>>> makeForceEffects(const Deck& deck,
                                                                 const LatticeConstants& lap) {
-  std::vector<std::unique_ptr<ForceEffect<Dim>>> effects;
-  for (const ForceEffectModel& m : forceEffectModels())
-    if (m.enabled(deck)) {
-      if constexpr (Dim == 2)
-        effects.push_back(m.make2(deck, lap));
-      else
-        effects.push_back(m.make3(deck, lap));
-    }
-  return effects;
+  return makeEnabled<Dim>(forceEffectModels(), deck, lap);
 }
 
 template std::vector<std::unique_ptr<ForceEffect<2>>> makeForceEffects<2>(const Deck&,

@@ -1,5 +1,7 @@
 #include "mpsk/probes/probe.hpp"
 
+#include "mpsk/config/registry.hpp"
+
 #include <sstream>
 
 namespace mpsk {
@@ -46,23 +48,11 @@ const std::vector<ProbeModel>& probeModels() {
 } // namespace
 
 template <int Dim> std::vector<std::unique_ptr<Probe<Dim>>> makeProbes(const Deck& deck) {
-  std::vector<std::unique_ptr<Probe<Dim>>> made;
-  for (const ProbeModel& m : probeModels())
-    if (m.enabled(deck)) {
-      if constexpr (Dim == 2)
-        made.push_back(m.make2(deck));
-      else
-        made.push_back(m.make3(deck));
-    }
-  return made;
+  return makeEnabled<Dim>(probeModels(), deck);
 }
 
 std::string describeProbes(const Deck& deck) {
-  std::string text;
-  for (const ProbeModel& m : probeModels())
-    if (m.enabled(deck))
-      text += (text.empty() ? "" : " ") + m.describe(deck);
-  return text;
+  return describeEnabled(probeModels(), deck, "");
 }
 
 template std::vector<std::unique_ptr<Probe<2>>> makeProbes<2>(const Deck&);

@@ -2,22 +2,16 @@
 
 #include "mpsk/stepping/failure_report.hpp"
 
-#include "mpsk/config/deck_error.hpp"
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/operators.hpp"
 #include "mpsk/core/weight.hpp"
-#include "mpsk/parallel/runtime.hpp"
 #include "mpsk/physics/force_registry.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/scene/geometry.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <limits>
 #include <sstream>
 #include <utility>
 #include <vector>
