@@ -21,12 +21,25 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
+# What the deck says, Kokkos-free: the reader of its tables and each model's entry (one file each).
+set(MPSK_DECK_SOURCES
+  src/config/deck_section.cpp
+  src/config/model_entries.cpp
+  src/config/effects/gravity.cpp
+  src/config/effects/viscosity.cpp
+  src/config/effects/surface_tension.cpp
+  src/config/effects/air_drag.cpp
+  src/config/effects/collision.cpp
+  src/config/probes/energies.cpp
+  src/config/probes/crater.cpp
+  src/io/deck_parser.cpp)
+
 add_library(mpsk_core STATIC
+  ${MPSK_DECK_SOURCES}
   src/core/lattice.cpp
   src/core/neighbours.cpp
   src/core/operators.cpp
   src/core/particles.cpp
-  src/io/deck_parser.cpp
   src/io/output.cpp
   src/parallel/runtime.cpp
   src/scene/geometry.cpp
@@ -75,10 +88,10 @@ if(MPSK_ENABLE_MPI)
   target_link_libraries(mpsk_core PUBLIC MPI::MPI_C HYPRE::HYPRE)
 endif()
 
-# toml++ does not compile through nvcc: the parser never includes Kokkos, so hand it to the host
-# compiler directly.
+# toml++ does not compile through nvcc: the deck's sources never include Kokkos, so hand them to
+# the host compiler directly.
 if(Kokkos_ENABLE_CUDA)
-  set_source_files_properties(src/io/deck_parser.cpp PROPERTIES COMPILE_OPTIONS --host-only)
+  set_source_files_properties(${MPSK_DECK_SOURCES} PROPERTIES COMPILE_OPTIONS --host-only)
 endif()
 
 add_executable(mpsk src/app/main.cpp)

@@ -2,6 +2,7 @@
 #include "mpsk/app/cost_model.hpp"
 #include "mpsk/app/memory_estimate.hpp"
 #include "mpsk/boundary/boundary.hpp"
+#include "mpsk/config/model_entry.hpp"
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/lattice.hpp"
 #include "mpsk/core/version.hpp"
@@ -9,7 +10,6 @@
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/io/output.hpp"
 #include "mpsk/parallel/runtime.hpp"
-#include "mpsk/physics/force_registry.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
 #include "mpsk/probes/probe.hpp"
@@ -51,7 +51,7 @@ std::vector<std::string> timeStepWarnings(const Deck& deck, double speed) {
   if (deck.courant)
     return w;
   char line[256];
-  for (const ForceEffectModel& m : forceEffectModels()) // each effect's own limit
+  for (const ModelEntry& m : effectEntries()) // each effect's own limit
     if (m.enabled(deck) && m.timeStepLimit && deck.dt > m.timeStepLimit(deck)) {
       std::snprintf(line, sizeof line, "fixed dt = %g s exceeds the %s limit %g s (%s)", deck.dt,
                     m.limit_name, m.timeStepLimit(deck), m.limitBasis(deck).c_str());
@@ -158,7 +158,7 @@ int check(const Deck& deck, int slab_axis) {
   std::printf("Courant     %.3g at the initial speed %.3g m/s; %.3g at %.3g m/s (free fall "
               "across the domain)\n",
               u0 * deck.dt / deck.l0, u0, fall * deck.dt / deck.l0, fall);
-  for (const ForceEffectModel& m : forceEffectModels())
+  for (const ModelEntry& m : effectEntries())
     if (m.enabled(deck) && m.timeStepLimit)
       std::printf("%-11s dt limit %g s (%s)\n", m.limit_name, m.timeStepLimit(deck),
                   m.limitBasis(deck).c_str());
@@ -217,9 +217,8 @@ int check(const Deck& deck, int slab_axis) {
     std::printf("            expected wall time: %s\n", cost.basis.c_str());
   std::string on, off;
   auto effect = [&](bool enabled, const std::string& text) { (enabled ? on : off) += " " + text; };
-  for (const ForceEffectModel& m : forceEffectModels())
+  for (const ModelEntry& m : effectEntries())
     effect(m.enabled(deck), m.enabled(deck) ? m.describe(deck) : std::string(m.name));
-  effect(deck.collision.has_value(), "collision");
   effect(deck.gradient == GradientModel::Iribe, "iribe_gradient");
   for (const PressureSourceModel& m : pressureSourceModels())
     if (m.effect)

@@ -1,7 +1,7 @@
 #include "mpsk/app/memory_estimate.hpp"
 
+#include "mpsk/config/model_entry.hpp"
 #include "mpsk/core/lattice.hpp"
-#include "mpsk/physics/force_registry.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
 
@@ -43,10 +43,8 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   system.owned = decomposed ? (n - double(ghosts)) / std::max(n, 1.0) : 1.0;
   system.slack = slack;
   bytes += pressureSolverModel(deck.solver).bytes(deck, system);
-  if (deck.collision)
-    bytes += n * 8 * d;
-  for (const ForceEffectModel& m : forceEffectModels()) // what each enabled effect holds
-    if (m.enabled(deck))
+  for (const ModelEntry& m : effectEntries()) // what each enabled effect holds
+    if (m.enabled(deck) && m.bytesPerParticle)
       bytes += n * m.bytesPerParticle(deck);
   bytes += n * 8.0 * pressureSourceModel(deck).arrays; // the source's own arrays
   double cells = 1.0;

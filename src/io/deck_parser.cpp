@@ -1,6 +1,9 @@
 // Deck parsing with toml++; compiled host-only (toml++ does not go through nvcc).
 #include "mpsk/io/deck_parser.hpp"
 
+#include "../config/toml_text.hpp"
+#include "mpsk/config/model_entry.hpp"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -17,225 +20,39 @@ namespace {
 
 constexpr std::size_t max_deck_bytes = 1 << 20;
 
-std::string where(const std::string& source, const toml::node* node) {
-  std::ostringstream s;
-  s << source;
-  if (node && node->source().begin.line > 0)
-    s << ':' << node->source().begin.line << ':' << node->source().begin.column;
-  return s.str();
-}
-
-// The deck's lines, so that errors quote a value exactly as the user wrote it.
-struct DeckText {
-  std::vector<std::string> lines;
-  explicit DeckText(const std::string& text) {
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-      lines.push_back(line);
-  }
-};
-
-std::string formatValue(const toml::node& node) {
-  std::ostringstream s;
-  s.precision(12);
-  if (const auto* a = node.as_array()) {
-    s << "[";
-    for (std::size_t i = 0; i < a->size(); ++i)
-      s << (i ? ", " : "") << formatValue(*a->get(i));
-    s << "]";
-  } else if (node.is_table()) {
-    s << "{...}";
-  } else if (auto str = node.value_exact<std::string>()) {
-    s << '"' << *str << '"';
-  } else if (auto b = node.value_exact<bool>()) {
-    s << (*b ? "true" : "false");
-  } else if (auto i = node.value_exact<int64_t>()) {
-    s << *i;
-  } else if (auto d = node.value_exact<double>()) {
-    s << *d;
-  } else {
-    s << "(" << node.type() << ")";
-  }
-  return s.str();
-}
-
-std::string show(const toml::node& node, const DeckText* text) {
-  std::string out;
-  const auto& src = node.source();
-  if (text && src.begin.line > 0 && src.begin.line == src.end.line &&
-      src.begin.line <= text->lines.size()) {
-    const std::string& line = text->lines[src.begin.line - 1];
-    if (src.end.column > src.begin.column && src.end.column - 1 <= line.size())
-      out = line.substr(src.begin.column - 1, src.end.column - src.begin.column);
-  }
-  if (out.empty())
-    out = formatValue(node); // set on the command line, or spanning lines
-  if (out.size() > 60)
-    out = out.substr(0, 57) + "...";
-  return out;
-}
-
-// One table of the deck: typed reads with checks, and a final check for unknown keys.
-class Section {
+// The parser's view of a table: DeckSection's reads, and the toml++ nodes for its own structural
+// checks (arrays of booleans, of tables, of fields).
+class Section : public DeckSection {
 public:
   Section(const toml::table* table, std::string path, const std::string& source,
           const DeckText* text)
-      : _table(table), _path(std::move(path)), _source(source), _text(text) {}
+      : DeckSection(table, std::move(path), source, text) {}
+  explicit Section(DeckSection s) : DeckSection(std::move(s)) {}
 
-  bool present() const { return _table != nullptr; }
-  const DeckText* text() const { return _text; }
-  const std::string& path() const { return _path; }
-  std::string key(const std::string& k) const { return _path.empty() ? k : _path + "." + k; }
-
+  const DeckText* lines() const { return static_cast<const DeckText*>(deckText()); }
   const toml::node* node(const std::string& k) {
-    _known.insert(k);
-    return _table ? _table->get(k) : nullptr;
+    return static_cast<const toml::node*>(rawNode(k));
   }
-
-  [[noreturn]] void fail(const std::string& k, const toml::node* n,
-                         const std::string& expected) const {
+  using DeckSection::fail;
+  // Fails on k showing `n`'s value (n may be another key's node, or null).
+  [[noreturn]] void fail(const std::string& k, const toml::node* n, const std::string& expected) {
     std::ostringstream s;
-    s << where(_source, n) << ": " << key(k);
+    s << where(source(), n) << ": " << key(k);
     if (n)
-      s << " = " << show(*n, _text);
+      s << " = " << show(*n, lines());
     s << ": expected " << expected;
     throw DeckError(s.str());
   }
-
-  [[noreturn]] void missing(const std::string& k, const std::string& expected) const {
-    throw DeckError(_source + ": missing key " + key(k) + ": expected " + expected);
-  }
-
-  std::optional<double> number(const std::string& k, const std::string& expected) {
-    const toml::node* n = node(k);
-    if (!n)
-      return std::nullopt;
-    if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer()))
-      if (std::isfinite(*v))
-        return *v;
-    fail(k, n, expected);
-  }
-
-  // A number in [lo, hi] (strictly above lo when lo_open); `what` describes it for the user.
-  double real(const std::string& k, std::optional<double> def, double lo, double hi, bool lo_open,
-              const std::string& what) {
-    const std::string expected = what;
-    auto v = number(k, "a number: " + expected);
-    if (!v) {
-      if (!def)
-        missing(k, what);
-      return *def;
-    }
-    if ((lo_open ? !(*v > lo) : !(*v >= lo)) || *v > hi)
-      fail(k, node(k), expected);
-    return *v;
-  }
-
-  std::optional<double> optionalReal(const std::string& k, double lo, double hi, bool lo_open,
-                                     const std::string& what) {
-    if (!node(k))
-      return std::nullopt;
-    return real(k, std::nullopt, lo, hi, lo_open, what);
-  }
-
-  int integer(const std::string& k, int def, int lo, int hi, const std::string& what) {
-    const toml::node* n = node(k);
-    if (!n)
-      return def;
-    if (!n->is_integer())
-      fail(k, n, "an integer: " + what);
-    const auto v = n->value<int64_t>().value();
-    if (v < lo || v > hi)
-      fail(k, n, what);
-    return static_cast<int>(v);
-  }
-
-  bool boolean(const std::string& k, bool def) {
-    const toml::node* n = node(k);
-    if (!n)
-      return def;
-    if (!n->is_boolean())
-      fail(k, n, "true or false");
-    return n->value<bool>().value();
-  }
-
-  std::string text(const std::string& k, const std::string& def, const std::string& what) {
-    const toml::node* n = node(k);
-    if (!n)
-      return def;
-    if (!n->is_string())
-      fail(k, n, "a string: " + what);
-    return n->value<std::string>().value();
-  }
-
-  std::string choice(const std::string& k, const std::string& def,
-                     std::initializer_list<const char*> options) {
-    std::string expected = "one of";
-    for (auto o : options)
-      expected += std::string(" \"") + o + "\"";
-    const std::string v = text(k, def, expected);
-    for (auto o : options)
-      if (v == o)
-        return v;
-    fail(k, node(k), expected);
-  }
-
-  // An array of `dim` numbers.
-  std::optional<Vec3> vector(const std::string& k, int dim, const std::string& what) {
-    const toml::node* n = node(k);
-    if (!n)
-      return std::nullopt;
-    const std::string expected = "an array of " + std::to_string(dim) + " numbers (" + what + ")";
-    const toml::array* a = n->as_array();
-    if (!a || static_cast<int>(a->size()) != dim)
-      fail(k, n, expected);
-    Vec3 v{0.0, 0.0, 0.0};
-    for (int d = 0; d < dim; ++d) {
-      auto x = (*a)[d].value<double>();
-      if (!x || !((*a)[d].is_integer() || (*a)[d].is_floating_point()) || !std::isfinite(*x))
-        fail(k, n, expected);
-      v[d] = *x;
-    }
-    return v;
-  }
-
-  Vec3 requiredVector(const std::string& k, int dim, const std::string& what) {
-    auto v = vector(k, dim, what);
-    if (!v)
-      missing(k, "an array of " + std::to_string(dim) + " numbers (" + what + ")");
-    return *v;
-  }
-
-  Section sub(const std::string& k) {
-    const toml::node* n = node(k);
-    if (n && !n->is_table())
-      fail(k, n, "a table");
-    return Section(n ? n->as_table() : nullptr, key(k), _source, _text);
-  }
-
-  // Every key not read is a mistake (typo, wrong section): name it.
-  void finish() const {
-    if (!_table)
-      return;
-    for (auto&& [k, v] : *_table) {
-      const std::string name(k.str());
-      if (!_known.count(name)) {
-        std::string known;
-        for (auto& s : _known)
-          known += (known.empty() ? "" : ", ") + s;
-        throw DeckError(where(_source, &v) + ": unknown key " + key(name) +
-                        (known.empty() ? "" : " (known keys here: " + known + ")"));
-      }
-    }
-  }
-
-private:
-  const toml::table* _table;
-  std::string _path;
-  const std::string& _source;
-  const DeckText* _text;
-  std::set<std::string> _known;
+  Section sub(const std::string& k) { return Section(DeckSection::sub(k)); }
 };
+
+// Each model of a family reads its own keys of the family's table (src/config/<family>/).
+void readModels(Section s, Deck& d, const std::vector<ModelEntry>& family) {
+  for (const ModelEntry& m : family)
+    if (m.read)
+      m.read(s, d);
+  s.finish();
+}
 
 void applyOverride(toml::table& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -337,78 +154,6 @@ void readSimulation(Section s, Deck& d) {
 void readFluid(Section s, Deck& d) {
   d.density = s.real("density", 1000.0, 0.0, 1e6, true, "the density in kg/m^3, > 0");
   d.viscosity = s.real("viscosity", 0.0, 0.0, 1e6, false, "the dynamic viscosity in Pa s, >= 0");
-  s.finish();
-}
-
-void readEffects(Section s, Deck& d) {
-  d.gravity = s.vector("gravity", d.dim, "the gravitational acceleration in m/s^2");
-  if (const toml::node* n = s.node("viscosity"); n && n->is_table()) {
-    Section v = s.sub("viscosity");
-    d.viscosity_enabled = true;
-    d.viscous_wall = v.choice("wall", "fixed", {"fixed", "mirror"}) == "mirror"
-                         ? Deck::WallVelocity::Mirror
-                         : Deck::WallVelocity::Fixed;
-    v.finish();
-  } else if (n && !n->is_boolean()) {
-    s.fail("viscosity", n, "true, false or a table {wall = \"fixed\" or \"mirror\"}");
-  } else {
-    d.viscosity_enabled = s.boolean("viscosity", false);
-  }
-  if (const toml::node* n = s.node("collision")) {
-    if (n->is_boolean()) {
-      if (n->value<bool>().value())
-        d.collision = CollisionSettings{};
-    } else if (n->is_table()) {
-      Section c = s.sub("collision");
-      CollisionSettings cs;
-      cs.distance = c.real("distance", 0.5, 0.0, 1.0, true,
-                           "the collision distance in units of l0, in (0, 1]");
-      cs.restitution = c.real("restitution", 0.2, 0.0, 1.0, false, "a restitution in [0, 1]");
-      c.finish();
-      d.collision = cs;
-    } else {
-      s.fail("collision", n, "true, false or a table {distance, restitution}");
-    }
-  }
-  if (s.node("surface_tension")) {
-    Section st = s.sub("surface_tension");
-    SurfaceTensionSettings sts;
-    const bool curvature =
-        st.choice("model", "kondo2007", {"kondo2007", "curvature"}) == "curvature";
-    sts.model = curvature ? SurfaceTensionSettings::Model::Curvature
-                          : SurfaceTensionSettings::Model::Kondo2007;
-    sts.sigma = st.real("sigma", std::nullopt, 0.0, 10.0, true,
-                        "the surface tension coefficient in N/m, > 0");
-    // The colour kernel needs a wider reach than the potential for a steady normal.
-    sts.radius = st.real("radius", curvature ? 4.0 : 3.1, 1.5, 5.0, false,
-                         "the surface-tension radius in units of l0 in [1.5, 5]");
-    // How the curvature model applies sigma kappa: as the gradient of a pressure jump taken
-    // with the solver's own gradient (balanced, the default), or spread over the band (csf).
-    if (curvature)
-      sts.balanced = st.choice("force", "balanced", {"balanced", "csf"}) == "balanced";
-    else if (st.node("force"))
-      st.fail("force", st.node("force"), "no force with model = \"kondo2007\" (a pair potential)");
-    if (curvature && st.node("contact_angle"))
-      st.fail("contact_angle", st.node("contact_angle"),
-              "no contact_angle with model = \"curvature\" (its walls wet neutrally, 90 degrees; "
-              "use model = \"kondo2007\" for wetting)");
-    sts.contact_angle = st.optionalReal("contact_angle", 0.0, 180.0, false,
-                                        "the wall contact angle in degrees in [0, 180]");
-    st.finish();
-    d.surface_tension = sts;
-  }
-  if (s.node("air_drag")) {
-    Section ad = s.sub("air_drag");
-    AirDragSettings a;
-    a.density = ad.real("density", 1.2, 0.0, 1e4, true, "the air density in kg/m^3, > 0");
-    a.viscosity = ad.real("viscosity", 1.8e-5, 0.0, 1e3, true, "the air viscosity in Pa s, > 0");
-    a.length = ad.real("length", std::nullopt, 0.0, 1e3, true,
-                       "the reference diameter of the drag law in m (the drop diameter), > 0");
-    ad.finish();
-    d.air_drag = a;
-  }
-  if (d.viscosity_enabled && !(d.viscosity > 0.0))
-    throw DeckError(d.source + ": effects.viscosity = true needs fluid.viscosity > 0");
   s.finish();
 }
 
@@ -544,28 +289,10 @@ void forEachShape(Section& geometry, const std::string& key, const Deck& d, F&& 
     geometry.fail(key, n, "an array of tables: [[" + geometry.key(key) + "]]");
   for (std::size_t i = 0; i < a->size(); ++i) {
     const std::string name = geometry.key(key) + "[" + std::to_string(i) + "]";
-    Section s(a->get(i)->as_table(), name, d.source, geometry.text());
+    Section s(a->get(i)->as_table(), name, d.source, geometry.lines());
     f(s, name);
     s.finish();
   }
-}
-
-void readProbes(Section s, Deck& d) {
-  if (s.node("crater")) {
-    Section c = s.sub("crater");
-    CraterProbeSettings p;
-    const auto axis = c.vector("axis", d.dim - 1, "the horizontal coordinates of the impact axis");
-    if (!axis)
-      c.missing("axis", "the horizontal coordinates of the impact axis");
-    p.axis = *axis;
-    p.radius =
-        c.real("radius", 2.0 * d.l0, 0.0, 1e3, true, "the probe radius around the axis in m, > 0");
-    p.surface_level = c.optionalReal("surface_level", -1e9, 1e9, false,
-                                     "the height of the initial free surface in m");
-    c.finish();
-    d.crater = p;
-  }
-  s.finish();
 }
 
 void readGeometry(Section s, Deck& d) {
@@ -712,10 +439,10 @@ Deck parseDeck(const std::string& text, const std::string& source,
   readSimulation(top.sub("simulation"), d);
   readFluid(top.sub("fluid"), d);
   readOperators(top.sub("operators"), d); // before effects/geometry: radii decide wall layers
-  readEffects(top.sub("effects"), d);
+  readModels(top.sub("effects"), d, effectEntries());
   readPressure(top.sub("pressure"), d);
   readOutput(top.sub("output"), d);
-  readProbes(top.sub("probes"), d);
+  readModels(top.sub("probes"), d, probeEntries());
   readGeometry(top.sub("geometry"), d);
   checkPeriodic(top.sub("simulation"), d);
   if (d.viscous_wall == Deck::WallVelocity::Mirror && d.tanks.empty()) {

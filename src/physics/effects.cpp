@@ -59,10 +59,6 @@ SurfaceTension<Dim>::SurfaceTension(const SurfaceTensionSettings& s, double l0, 
       _c_wall(s.contact_angle ? 0.5 * (1.0 + std::cos(*s.contact_angle * M_PI / 180.0)) * _c : 0.0),
       _bulk(_pot.bulkSum(Dim)) {}
 
-double capillaryTimeStep(double density, double l0, double sigma) {
-  return std::sqrt(density * l0 * l0 * l0 / (2.0 * M_PI * sigma));
-}
-
 template <int Dim> double SurfaceTension<Dim>::timeStepLimit() const {
   return capillaryTimeStep(_density, _pot.l0, _sigma);
 }

@@ -1,5 +1,6 @@
 // A scene pays only for what it enables: with Kokkos Tools callbacks installed, a minimal deck
 // launches and allocates nothing labelled for an effect it does not enable; a full deck does.
+#include "mpsk/config/model_entry.hpp"
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/physics/force_registry.hpp"
 #include "mpsk/probes/probe.hpp"
@@ -9,6 +10,7 @@
 #include <Kokkos_Core.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -152,6 +154,15 @@ TEST(EffectsCost, EachSurfaceTensionModelRunsAlone) {
 
 namespace {
 
+// Whether an effect entry is a force the registry makes (collision: the step applies it).
+bool isForce(const char* name) {
+  for (const ForceEffectMakers& m : forceEffectMakers())
+    if (std::string(name) == m.name)
+      return m.make2 != nullptr;
+  ADD_FAILURE() << name << " has no line in forceEffectMakers";
+  return false;
+}
+
 // The force-effect registry makes exactly the effects a deck enables, in its order, and every
 // enabled model's time-step limit is the one its effect enforces in the step.
 TEST(EffectsCost, TheRegistryMakesWhatTheDeckEnablesInItsOrder) {
@@ -162,8 +173,8 @@ TEST(EffectsCost, TheRegistryMakesWhatTheDeckEnablesInItsOrder) {
     std::vector<std::string> made, expected;
     for (const auto& e : effects)
       made.push_back(e->name());
-    for (const ForceEffectModel& m : forceEffectModels()) {
-      if (!m.enabled(deck))
+    for (const ModelEntry& m : effectEntries()) {
+      if (!m.enabled(deck) || !isForce(m.name))
         continue;
       expected.push_back(m.name);
       if (m.timeStepLimit) // the step's limit and `mpsk check`'s are one number
@@ -176,7 +187,9 @@ TEST(EffectsCost, TheRegistryMakesWhatTheDeckEnablesInItsOrder) {
   EXPECT_TRUE(makeForceEffects<2>(none, latticeConstants(2, none.re_laplacian, none.l0)).empty());
   const Deck all = parseDeck(full, "registry.toml");
   EXPECT_EQ(makeForceEffects<2>(all, latticeConstants(2, all.re_laplacian, all.l0)).size(),
-            forceEffectModels().size()); // the full deck enables every registered effect
+            std::count_if(forceEffectMakers().begin(), forceEffectMakers().end(),
+                          [](const ForceEffectMakers& m) { return m.make2 != nullptr; }))
+      << "the full deck enables every force effect";
 }
 
 } // namespace

@@ -2,12 +2,15 @@
 // the parser's list of names for an option family is the registry's, and what the step makes
 // from a deck is the registered model of that name. (The parser stays free of Kokkos so that the
 // fuzzer and the host-only compile of a CUDA build hold; these tests keep its names in step.)
+#include "mpsk/config/model_entry.hpp"
 #include "mpsk/io/deck_parser.hpp"
+#include "mpsk/physics/force_registry.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <set>
 #include <string>
@@ -96,6 +99,42 @@ TEST(Registries, TheParserTakesExactlyTheRegisteredPressureSources) {
   for (const PressureSourceModel& m : pressureSourceModels())
     registered.insert(sourceName(m.model));
   EXPECT_EQ(namesTheParserTakes("pressure.source"), registered);
+}
+
+// Every effect entry has one line of makers and every line an entry: a model added to one list
+// and forgotten in the other fails here, not in a run.
+TEST(Registries, EveryEffectEntryHasItsMakersAndEveryMakerItsEntry) {
+  std::vector<std::string> entries, makers;
+  for (const ModelEntry& e : effectEntries())
+    entries.push_back(e.name);
+  for (const ForceEffectMakers& m : forceEffectMakers()) {
+    makers.push_back(m.name);
+    EXPECT_EQ(m.make2 == nullptr, m.make3 == nullptr) << m.name; // a force in 2D is one in 3D
+    EXPECT_NO_THROW(modelEntry(effectEntries(), m.name)) << m.name;
+  }
+  std::sort(entries.begin(), entries.end());
+  std::sort(makers.begin(), makers.end());
+  EXPECT_EQ(entries, makers);
+  EXPECT_THROW(modelEntry(effectEntries(), "no-such-model"), std::invalid_argument);
+}
+
+// A model's keys are read by its entry: a key of a model the family lacks is an unknown key of
+// the family's table, named with the keys the entries read.
+TEST(Registries, TheFamilyTablesTakeTheKeysTheirEntriesRead) {
+  for (const auto& [table, family] :
+       {std::pair{std::string("effects"), &effectEntries()}, {"probes", &probeEntries()}}) {
+    try {
+      parseDeck(tank, "registry.toml", {table + ".no_such_model=true"});
+      ADD_FAILURE() << table << ".no_such_model accepted";
+    } catch (const DeckError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("unknown key " + table + ".no_such_model"), std::string::npos)
+          << message;
+      for (const ModelEntry& m : *family)
+        if (m.read) // each entry reads the key of its own name
+          EXPECT_NE(message.find(m.name), std::string::npos) << m.name << ": " << message;
+    }
+  }
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 // and launches nothing. Host-side virtual dispatch only; kernels stay monomorphic.
 #include "mpsk/boundary/wall_guard.hpp"
 #include "mpsk/config/deck.hpp"
+#include "mpsk/config/time_step_limits.hpp"
 #include "mpsk/core/lattice.hpp"
 #include "mpsk/core/neighbours.hpp"
 #include "mpsk/core/particles.hpp"
@@ -55,7 +56,7 @@ public:
             const std::vector<TankShape>& tanks, const std::array<bool, 3>& periodic);
   const char* name() const override { return "viscosity"; }
   void addAcceleration(const Particles<Dim>& p, const NeighbourList& nl, Vectors<Dim> acc) override;
-  double timeStepLimit() const override { return _diffusion_number * _l0 * _l0 / _nu; }
+  double timeStepLimit() const override { return viscousTimeStep(_diffusion_number, _l0, _nu); }
 
 private:
   LatticeConstants _lap;
@@ -63,9 +64,6 @@ private:
   std::optional<WallGuard<Dim>> _faces; // only with mirrored walls
   Scalars _face_distance;
 };
-
-// Capillary limit dt <= sqrt(rho l0^3 / (2 pi sigma)) (Brackbill et al. 1992), for either model.
-double capillaryTimeStep(double density, double l0, double sigma);
 
 // Either surface-tension model: a force with a surface energy for the probes.
 template <int Dim> class SurfaceTensionModel : public ForceEffect<Dim> {
