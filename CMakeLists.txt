@@ -32,6 +32,11 @@ set(MPSK_DECK_SOURCES
   src/config/effects/collision.cpp
   src/config/probes/energies.cpp
   src/config/probes/crater.cpp
+  src/config/pressure/standard.cpp
+  src/config/pressure/kondo2011.cpp
+  src/config/pressure/mixed.cpp
+  src/config/solvers/cg.cpp
+  src/config/solvers/hypre_amg.cpp
   src/io/deck_parser.cpp)
 
 add_library(mpsk_core STATIC

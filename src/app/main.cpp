@@ -227,17 +227,13 @@ int check(const Deck& deck, int slab_axis) {
               off.empty() ? " none" : off.c_str());
   std::printf("boundaries  %s\n", describeBoundaries(deck).c_str());
   std::printf("probes      %s\n", describeProbes(deck).c_str());
-  std::ostringstream relaxation;
-  if (deck.source_model == SourceModel::Mixed && deck.relaxation_time > 0.0)
-    relaxation << "gamma = dt / " << deck.relaxation_time << " s";
-  else
-    relaxation << "gamma " << deck.gamma;
-  const std::string solver = pressureSolverModel(deck.solver).describe(deck);
-  std::printf("pressure    %s source, %s, compressibility %g 1/Pa, %s, tolerance %g, "
+  const std::string source =
+      modelEntry(sourceEntries(), sourceName(deck.source_model)).describe(deck);
+  const std::string solver = modelEntry(solverEntries(), deck.solver).describe(deck);
+  std::printf("pressure    %s, compressibility %g 1/Pa, %s, tolerance %g, "
               "at most %d iterations, on failure %s\n",
-              sourceName(deck.source_model), relaxation.str().c_str(), deck.compressibility,
-              solver.c_str(), deck.tolerance, deck.max_iterations,
-              deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
+              source.c_str(), deck.compressibility, solver.c_str(), deck.tolerance,
+              deck.max_iterations, deck.on_failure == FailurePolicy::Stop ? "stop" : "warn");
   std::printf("output      %s every %g s (%ld frames)\n", deck.output_directory.c_str(),
               deck.output_interval, std::lround(deck.end_time / deck.output_interval) + 1);
   for (const auto& w : timeStepWarnings(deck, u0))

@@ -168,11 +168,16 @@ std::string DeckSection::text(const std::string& k, const std::string& def,
 
 std::string DeckSection::choice(const std::string& k, const std::string& def,
                                 std::initializer_list<const char*> options) {
+  return choice(k, def, std::vector<std::string>(options.begin(), options.end()));
+}
+
+std::string DeckSection::choice(const std::string& k, const std::string& def,
+                                const std::vector<std::string>& options) {
   std::string expected = "one of";
-  for (auto o : options)
-    expected += std::string(" \"") + o + "\"";
+  for (const std::string& o : options)
+    expected += " \"" + o + "\"";
   const std::string v = text(k, def, expected);
-  for (auto o : options)
+  for (const std::string& o : options)
     if (v == o)
       return v;
   fail(k, expected);

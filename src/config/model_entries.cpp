@@ -5,13 +5,18 @@
 
 namespace mpsk {
 
-ModelEntry gravityEntry();        // effects/gravity.cpp
-ModelEntry viscosityEntry();      // effects/viscosity.cpp
-ModelEntry surfaceTensionEntry(); // effects/surface_tension.cpp
-ModelEntry airDragEntry();        // effects/air_drag.cpp
-ModelEntry collisionEntry();      // effects/collision.cpp
-ModelEntry energiesEntry();       // probes/energies.cpp
-ModelEntry craterEntry();         // probes/crater.cpp
+ModelEntry gravityEntry();         // effects/gravity.cpp
+ModelEntry viscosityEntry();       // effects/viscosity.cpp
+ModelEntry surfaceTensionEntry();  // effects/surface_tension.cpp
+ModelEntry airDragEntry();         // effects/air_drag.cpp
+ModelEntry collisionEntry();       // effects/collision.cpp
+ModelEntry energiesEntry();        // probes/energies.cpp
+ModelEntry craterEntry();          // probes/crater.cpp
+ModelEntry standardSourceEntry();  // pressure/standard.cpp
+ModelEntry kondo2011SourceEntry(); // pressure/kondo2011.cpp
+ModelEntry mixedSourceEntry();     // pressure/mixed.cpp
+ModelEntry cgSolverEntry();        // solvers/cg.cpp
+ModelEntry hypreAmgSolverEntry();  // solvers/hypre_amg.cpp
 
 const std::vector<ModelEntry>& effectEntries() {
   static const std::vector<ModelEntry> entries = {
@@ -22,6 +27,17 @@ const std::vector<ModelEntry>& effectEntries() {
 
 const std::vector<ModelEntry>& probeEntries() {
   static const std::vector<ModelEntry> entries = {energiesEntry(), craterEntry()};
+  return entries;
+}
+
+const std::vector<ModelEntry>& sourceEntries() {
+  static const std::vector<ModelEntry> entries = {standardSourceEntry(), kondo2011SourceEntry(),
+                                                  mixedSourceEntry()};
+  return entries;
+}
+
+const std::vector<ModelEntry>& solverEntries() {
+  static const std::vector<ModelEntry> entries = {cgSolverEntry(), hypreAmgSolverEntry()};
   return entries;
 }
 

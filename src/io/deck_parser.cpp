@@ -178,66 +178,37 @@ void readOperators(Section s, Deck& d) {
   s.finish();
 }
 
+// A family chosen by one key (`noun` names its models for the user): the chosen model reads its
+// keys; another model's key is refused naming the models that take it, unless tolerated.
+void readChosen(Section& s, Deck& d, const std::string& key, const std::string& fallback,
+                const std::vector<ModelEntry>& family, const std::string& noun) {
+  std::vector<std::string> names;
+  for (const ModelEntry& m : family)
+    names.push_back(m.name);
+  const ModelEntry& chosen = modelEntry(family, s.choice(key, fallback, names));
+  chosen.read(s, d);
+  for (const ModelEntry& m : family)
+    for (const std::string& k : m.tolerated)
+      s.has(k); // read: a coefficient of another model, kept for a switch back
+  for (const ModelEntry& m : family)
+    for (const std::string& k : m.keys)
+      if (std::find(chosen.keys.begin(), chosen.keys.end(), k) == chosen.keys.end() && s.has(k)) {
+        std::string quoted, plain; // "a" or "b"; a or b
+        for (const ModelEntry& other : family)
+          if (std::find(other.keys.begin(), other.keys.end(), k) != other.keys.end()) {
+            quoted += std::string(quoted.empty() ? "" : " or ") + "\"" + other.name + "\"";
+            plain += std::string(plain.empty() ? "" : " or ") + other.name;
+          }
+        s.fail(k, key + " = " + quoted + " (only the " + plain + " " + noun + " takes it)");
+      }
+}
+
 void readPressure(Section s, Deck& d) {
-  const std::string source = s.choice("source", "standard", {"standard", "kondo2011", "mixed"});
-  d.source_model = source == "kondo2011" ? SourceModel::Kondo2011
-                   : source == "mixed"   ? SourceModel::Mixed
-                                         : SourceModel::Standard;
-  d.gamma = s.real("gamma", 0.2, 0.0, 1.0, true, "the source relaxation gamma in (0, 1]");
-  // The mixed source corrects density drift over a physical time tau (gamma = dt / tau), so that a
-  // smaller dt does not stiffen it; a fixed gamma is used when given instead.
-  if (s.node("relaxation_time") && d.source_model != SourceModel::Mixed)
-    s.fail("relaxation_time", s.node("relaxation_time"),
-           "source = \"mixed\" (only the mixed source takes it)");
-  if (s.node("relaxation_time") && s.node("gamma"))
-    s.fail("relaxation_time", s.node("relaxation_time"),
-           "either gamma or relaxation_time, not both");
-  if (d.source_model == SourceModel::Mixed && !s.node("gamma"))
-    d.relaxation_time =
-        s.real("relaxation_time", 0.2, 0.0, 1e6, true, "the density relaxation time in s, > 0");
-  d.kondo_beta = s.real("kondo_beta", 0.9, 0.0, 2.0, true, "Kondo's beta in (0, 2)");
-  d.kondo_gamma = s.real("kondo_gamma", 0.1, 0.0, 4.0, true, "Kondo's gamma in (0, 4)");
-  // Stability of the density-error recurrence e' = (2 - 2b) e + (2b - g - 1) e_prev.
-  if (d.source_model == SourceModel::Kondo2011) {
-    const double b = d.kondo_beta, g = d.kondo_gamma;
-    if (!(g < 2 * b && g > 2 * b - 2 && g > 4 * b - 4))
-      s.fail("kondo_gamma", s.node("kondo_gamma") ? s.node("kondo_gamma") : s.node("source"),
-             "coefficients with 2 beta - 2 < gamma < 2 beta and gamma > 4 beta - 4 (otherwise the "
-             "density error grows)");
-  }
+  readChosen(s, d, "source", "standard", sourceEntries(), "source");
   d.compressibility =
       s.real("compressibility", 0.0, 0.0, 1e-3, false, "the compressibility alpha in 1/Pa, >= 0");
   d.clip_negative = s.boolean("clip_negative", true);
-  // The measured best on both backends (perf/README.md): on one H200 Jacobi is 1.40x faster per
-  // step than the polynomial on the study scene; on two CPU cores 1.21x on the coarse drop and
-  // 1.31x on the 1.2e5-particle tank (2026-12-20, three alternating runs each): the polynomial's
-  // extra products cost more than the dot products it saves.
-  const char* fastest = "jacobi";
-  d.solver = s.choice("solver", "cg", {"cg", "hypre-amg"});
-#ifndef MPSK_ENABLE_MPI
-  if (d.solver == "hypre-amg")
-    s.fail("solver", s.node("solver"),
-           "\"cg\" (this mpsk was built without MPSK_ENABLE_MPI, so without HYPRE)");
-#endif
-  if (d.solver == "hypre-amg") {
-    for (const char* k : {"preconditioner", "polynomial_degree"})
-      if (s.node(k))
-        s.fail(k, s.node(k), "no CG preconditioner with solver = \"hypre-amg\" (BoomerAMG is it)");
-    d.amg_strong_threshold = s.real("amg_strong_threshold", d.dim == 3 ? 0.5 : 0.25, 0.0, 1.0, true,
-                                    "BoomerAMG's strength threshold in (0, 1)");
-    // Measured: in 3D aggressive coarsening of the finest level halves the set-up at equal
-    // iterations; in 2D it doubles the iterations.
-    d.amg_aggressive_levels = s.integer("amg_aggressive_levels", d.dim == 3 ? 1 : 0, 0, 10,
-                                        "a number of levels in [0, 10]");
-  } else
-    for (const char* k : {"amg_strong_threshold", "amg_aggressive_levels"})
-      if (s.node(k))
-        s.fail(k, s.node(k), "solver = \"hypre-amg\" (only BoomerAMG takes it)");
-  d.preconditioner = s.choice("preconditioner", fastest, {"jacobi", "polynomial", "sgs", "none"});
-  d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
-  if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
-    s.fail("polynomial_degree", s.node("polynomial_degree"),
-           "an even degree in [2, 16] (odd degrees are not positive definite)");
+  readChosen(s, d, "solver", "cg", solverEntries(), "solver");
   d.tolerance = s.real("tolerance", 1e-8, 0.0, 0.1, true, "a relative residual in (0, 0.1]");
   d.max_iterations = s.integer("max_iterations", 2000, 1, 100000000, "an iteration limit >= 1");
   const std::string policy = s.choice("on_failure", "stop", {"stop", "warn"});

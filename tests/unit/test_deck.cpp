@@ -129,7 +129,7 @@ TEST(Deck, PressureSolverChoice) {
   EXPECT_EQ(d.solver, "hypre-amg");
   EXPECT_DOUBLE_EQ(d.amg_strong_threshold, 0.25); // 2D default; 3D takes 0.5
   expectError({"pressure.solver=\"hypre-amg\"", "pressure.preconditioner=\"sgs\""},
-              "pressure.preconditioner = \"sgs\": expected no CG preconditioner");
+              "pressure.preconditioner = \"sgs\": expected solver = \"cg\"");
 #else
   expectError({"pressure.solver=\"hypre-amg\""},
               "pressure.solver = \"hypre-amg\": expected \"cg\" \\(this mpsk was built without "

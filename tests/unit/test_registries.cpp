@@ -68,7 +68,8 @@ TEST(Registries, TheParserTakesExactlyTheRegisteredSolvers) {
     const Deck d =
         parseDeck(tank, "registry.toml", {std::string("pressure.solver=\"") + m.name + "\""});
     EXPECT_EQ(d.solver, m.name);
-    EXPECT_FALSE(m.describe(d).empty());
+    EXPECT_TRUE(modelEntry(solverEntries(), m.name).enabled(d));
+    EXPECT_FALSE(modelEntry(solverEntries(), m.name).describe(d).empty());
   }
 }
 
@@ -99,6 +100,46 @@ TEST(Registries, TheParserTakesExactlyTheRegisteredPressureSources) {
   for (const PressureSourceModel& m : pressureSourceModels())
     registered.insert(sourceName(m.model));
   EXPECT_EQ(namesTheParserTakes("pressure.source"), registered);
+  for (const PressureSourceModel& m : pressureSourceModels()) {
+    const Deck d = parseDeck(tank, "registry.toml",
+                             {std::string("pressure.source=\"") + sourceName(m.model) + "\""});
+    EXPECT_EQ(d.source_model, m.model);
+    EXPECT_TRUE(modelEntry(sourceEntries(), sourceName(m.model)).enabled(d));
+  }
+}
+
+// A key of another source or solver than the chosen one is refused, naming the models that
+// take it; a tolerated coefficient of another model is kept unread, so that switching models with
+// --set alone works on a deck that sets the old model's coefficients.
+TEST(Registries, AKeyOfAModelNotChosenIsRefusedNamingItsModels) {
+  for (const auto& [choice, family] : {std::pair{std::string("source"), &sourceEntries()},
+                                       {std::string("solver"), &solverEntries()}})
+    for (const ModelEntry& chosen : *family)
+      for (const ModelEntry& other : *family)
+        for (const std::string& k : other.keys) {
+          if (std::find(chosen.keys.begin(), chosen.keys.end(), k) != chosen.keys.end())
+            continue;
+          const std::vector<std::string> set = {"pressure." + choice + "=\"" + chosen.name + "\"",
+                                                "pressure." + k + "=2"};
+          try {
+            parseDeck(tank, "registry.toml", set);
+            ADD_FAILURE() << k << " accepted with " << choice << " " << chosen.name;
+          } catch (const DeckError& e) {
+            const std::string message = e.what();
+            if (message.find("without MPSK_ENABLE_MPI") != std::string::npos)
+              continue; // the chosen model is not in this build: refused before its keys
+            EXPECT_NE(message.find("pressure." + k), std::string::npos) << message;
+            EXPECT_NE(message.find(std::string("\"") + other.name + "\""), std::string::npos)
+                << message;
+          }
+        }
+  for (const ModelEntry& source : sourceEntries())
+    for (const ModelEntry& other : sourceEntries())
+      for (const std::string& k : other.tolerated) {
+        const std::vector<std::string> set = {
+            "pressure.source=\"" + std::string(source.name) + "\"", "pressure." + k + "=0.5"};
+        EXPECT_NO_THROW(parseDeck(tank, "registry.toml", set)) << source.name << " with " << k;
+      }
 }
 
 // Every effect entry has one line of makers and every line an entry: a model added to one list

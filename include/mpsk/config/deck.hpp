@@ -130,10 +130,10 @@ struct Deck {
   double kondo_gamma = 0.1;
   double compressibility = 0.0; // alpha, 1/Pa
   bool clip_negative = true;
-  std::string solver = "cg";                 // cg (Kokkos Kernels), hypre-amg (MPI builds)
-  double amg_strong_threshold = 0.25;        // hypre-amg: BoomerAMG strength threshold
-  int amg_aggressive_levels = 0;             // hypre-amg: aggressively coarsened levels
-  std::string preconditioner = "polynomial"; // cg: jacobi, polynomial, sgs, none; per backend
+  std::string solver = "cg";             // cg (Kokkos Kernels), hypre-amg (MPI builds)
+  double amg_strong_threshold = 0.25;    // hypre-amg: BoomerAMG strength threshold
+  int amg_aggressive_levels = 0;         // hypre-amg: aggressively coarsened levels
+  std::string preconditioner = "jacobi"; // cg: jacobi, polynomial, sgs, none
   int polynomial_degree = 2;
   double tolerance = 1e-8;
   int max_iterations = 2000;

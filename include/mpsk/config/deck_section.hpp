@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace mpsk {
 
@@ -42,6 +43,8 @@ public:
   std::string text(const std::string& k, const std::string& def, const std::string& what);
   std::string choice(const std::string& k, const std::string& def,
                      std::initializer_list<const char*> options);
+  std::string choice(const std::string& k, const std::string& def,
+                     const std::vector<std::string>& options);
   std::optional<Vec3> vector(const std::string& k, int dim, const std::string& what); // dim numbers
   Vec3 requiredVector(const std::string& k, int dim, const std::string& what);
   DeckSection sub(const std::string& k); // a table (absent: an empty section)

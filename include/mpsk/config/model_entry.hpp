@@ -1,6 +1,7 @@
 #pragma once
 // What a model of an option family tells everyone but the step: the keys it reads from its
-// family's deck table, whether a deck enables it, `mpsk check`'s words for it, its time-step
+// family's deck table (all of them for [effects] and [probes]; the chosen one's for a family
+// chosen by a key), whether a deck enables it, `mpsk check`'s words for it, its time-step
 // limit and the device memory it holds. Each model's entry is one Kokkos-free file under
 // src/config/<family>/, listed once in src/config/model_entries.cpp; what the step makes of it
 // is found by the model's name in its family's maker list (physics/force_registry.cpp,
@@ -24,12 +25,20 @@ struct ModelEntry {
   const char* limit_name = "";
   std::string (*limitBasis)(const Deck&) = nullptr;
   double (*bytesPerParticle)(const Deck&) = nullptr; // device memory it holds a particle (null: 0)
+  // In a family chosen by one key (pressure.source, pressure.solver): the keys it reads that a
+  // deck choosing another model may not hold (refused, naming this model), and those it may keep
+  // unread (coefficients, so that a deck switches models with --set alone).
+  std::vector<std::string> keys = {};
+  std::vector<std::string> tolerated = {};
 };
 
 // [effects]: in the order the step adds the force effects' accelerations.
 const std::vector<ModelEntry>& effectEntries();
 // [probes]: in the order of their files' rows.
 const std::vector<ModelEntry>& probeEntries();
+// [pressure] source = "...", and solver = "...": one model each, chosen by name.
+const std::vector<ModelEntry>& sourceEntries();
+const std::vector<ModelEntry>& solverEntries();
 
 // The entry of that name in a family (std::invalid_argument when none).
 const ModelEntry& modelEntry(const std::vector<ModelEntry>& family, const std::string& name);

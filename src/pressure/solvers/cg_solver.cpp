@@ -141,7 +141,6 @@ PressureSolverModel cgSolver() {
       "cg",
       true,
       "",
-      [](const Deck& d) { return "CG (" + d.preconditioner + ")"; },
       [](const Deck& d, const LinearSystemSize& s) {
         return s.rows * 4 * 8 * s.slack + // CG vectors r, z, p, Ap
                preconditionerModel(d.preconditioner).bytes(s);

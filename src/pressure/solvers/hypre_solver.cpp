@@ -263,11 +263,6 @@ PressureSolverModel hypreAmgSolver() {
           false,
 #endif
           "MPSK_ENABLE_MPI, so without HYPRE",
-          [](const Deck& d) {
-            std::ostringstream s;
-            s << "HYPRE PCG + BoomerAMG (strong threshold " << d.amg_strong_threshold << ")";
-            return s.str();
-          },
           // The true residual; HYPRE's own copy and hierarchy live in host memory.
           [](const Deck&, const LinearSystemSize& s) { return s.rows * 8; }, amgCost,
           [](const Deck& d) -> std::unique_ptr<PressureSolver> {

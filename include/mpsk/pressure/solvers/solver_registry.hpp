@@ -54,10 +54,9 @@ struct PreconditionerModel {
 };
 
 struct PressureSolverModel {
-  const char* name;                     // pressure.solver
-  bool built;                           // false: this mpsk lacks what it needs
-  const char* missing;                  // what that is (the parser's words)
-  std::string (*describe)(const Deck&); // `mpsk check`'s words
+  const char* name;    // pressure.solver
+  bool built;          // false: this mpsk lacks what it needs
+  const char* missing; // what that is (the parser's words)
   double (*bytes)(const Deck&, const LinearSystemSize&);
   SolveCost (*cost)(const Deck&, const SolveCostQuery&);
   std::unique_ptr<PressureSolver> (*make)(const Deck&);
