@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <regex>
 #include <string>
 
@@ -113,6 +115,37 @@ TEST(Deck, ErrorsNameKeyValueAndExpectation) {
 }
 
 // The HYPRE solver exists only in MPI builds; its options only with it.
+// Kondo's coefficients are taken exactly where the density error decays. With the explicit
+// step leaving the density as it was (n* = n^k), the source (spec section 3) makes the implied
+// n^{k+1} = n* - n0 dt^2 S give e' = (2 - 2b) e + (2b - g - 1) e_prev for e = n - n0: a linear
+// recurrence that decays iff both roots of l^2 - (2 - 2b) l - (2b - g - 1) lie inside the unit
+// circle. The parser must accept a (beta, gamma) pair within its ranges iff the larger root's
+// modulus is below 1 (pairs within 1e-3 of the boundary are skipped: either answer is right).
+TEST(Deck, KondoCoefficientsAreTakenExactlyWhereTheDensityErrorDecays) {
+  int accepted = 0, refused = 0;
+  for (double b = 0.05; b < 2.0; b += 0.1)
+    for (double g = 0.05; g < 4.0; g += 0.1) {
+      const double a = 2.0 - 2.0 * b, c = 2.0 * b - g - 1.0, disc = a * a + 4.0 * c;
+      const double radius = disc >= 0.0 ? std::max(std::abs(0.5 * (a + std::sqrt(disc))),
+                                                   std::abs(0.5 * (a - std::sqrt(disc))))
+                                        : std::sqrt(-c); // complex pair: |l|^2 = -c
+      if (std::abs(radius - 1.0) < 1e-3)
+        continue;
+      bool parsed = true;
+      try {
+        parseDeck(base, "deck.toml",
+                  {"pressure.source=\"kondo2011\"", "pressure.kondo_beta=" + std::to_string(b),
+                   "pressure.kondo_gamma=" + std::to_string(g)});
+      } catch (const DeckError&) {
+        parsed = false;
+      }
+      EXPECT_EQ(parsed, radius < 1.0) << "beta " << b << ", gamma " << g << ": root " << radius;
+      (parsed ? accepted : refused)++;
+    }
+  EXPECT_GT(accepted, 50);
+  EXPECT_GT(refused, 50);
+}
+
 TEST(Deck, PressureSolverChoice) {
   const auto expectError = [](const std::vector<std::string>& set, const std::string& expect) {
     const std::string msg = deckError(base, set);

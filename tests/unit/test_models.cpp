@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace {
 
@@ -111,6 +113,70 @@ TEST(Models, KondoSourceLimits) {
   Kokkos::deep_copy(hs, ss);
   for (int i = 0; i < s.p.count; ++i)
     EXPECT_NEAR(hk(i), hs(i), 1e-9 * std::abs(hs(i)) + 1e-9);
+}
+
+// Where Kondo's source differs from the standard one: beta = 0.9, gamma = 0.1 (mpsk's defaults:
+// all three brackets weighted, 1 - beta = 0.1, beta - gamma = 0.8, gamma = 0.1), on the second
+// step of a lattice whose particles moved, so that n^k != n^{k-1} != n*. The source must be the
+// spec's section 3 form, S = [(1-b)(n* - 2n^k + n^{k-1}) + (b-g)(n^k - n^{k-1}) + g(n* - n0)]
+// / (n0 dt^2), with the number densities summed here by brute force (w = re/r - 1, every pair)
+// rather than by mpsk's neighbour lists. A sign error in either higher-order bracket moves S by
+// at least 0.1 of that bracket's size; the bound is 1e-9 of the largest bracket (round-off of
+// sums of ~13 terms is 1e-15 relative).
+TEST(Models, KondoSourceMatchesTheSpecOnAMovedLattice) {
+  const double l0 = 0.01, dt = 1e-3, re = 2.1 * l0, beta = 0.9, gamma = 0.1;
+  const ParticleSeed x0 = test::latticeBlock(2, 14, l0);
+  ParticleSeed x1 = x0;
+  for (std::size_t i = 0; i < x1.count(); ++i) { // a smooth shear and squeeze, < 0.04 l0
+    const double x = x0.position[2 * i], y = x0.position[2 * i + 1];
+    x1.position[2 * i] += 0.03 * l0 * std::sin(2 * M_PI * y / (5 * l0) + 0.3);
+    x1.position[2 * i + 1] += 0.02 * l0 * std::cos(2 * M_PI * x / (7 * l0));
+  }
+  auto bruteDensity = [&](const ParticleSeed& s) {
+    std::vector<double> n(s.count(), 0.0);
+    for (std::size_t i = 0; i < s.count(); ++i)
+      for (std::size_t j = 0; j < s.count(); ++j) {
+        const double dx = s.position[2 * j] - s.position[2 * i];
+        const double dy = s.position[2 * j + 1] - s.position[2 * i + 1];
+        const double r = std::sqrt(dx * dx + dy * dy);
+        if (j != i && r < re)
+          n[i] += re / r - 1.0;
+      }
+    return n;
+  };
+  const std::vector<double> n_prev = bruteDensity(x0), n_k = bruteDensity(x1);
+  const auto nd = latticeConstants(2, 2.1, l0);
+  Scene<2> step1(x0, l0, 2.1), step2(x1, l0, 2.1);
+  KondoSource kondo(beta, gamma, nd, l0);
+  kondo.beginStep(step1.p, step1.search.list()); // first step: n^{k-1} := n^0
+  kondo.beginStep(step2.p, step2.search.list()); // second: n^{k-1} = n(x0), n^k = n(x1)
+  const int count = step2.p.count;
+  Scalars n_star("n_star", count), source("source", count);
+  auto h = Kokkos::create_mirror_view(n_star);
+  std::vector<double> expected(count);
+  double largest = 0.0; // the largest bracket, in source units
+  for (int i = 0; i < count; ++i) {
+    h(i) = n_k[i] + 0.01 * nd.n0 * std::sin(1.3 * i); // the explicit step's change of density
+    const double second = h(i) - 2.0 * n_k[i] + n_prev[i], first = n_k[i] - n_prev[i],
+                 deviation = h(i) - nd.n0;
+    expected[i] =
+        ((1.0 - beta) * second + (beta - gamma) * first + gamma * deviation) / (nd.n0 * dt * dt);
+    largest = std::max({largest, std::abs(second), std::abs(first), std::abs(deviation)});
+  }
+  largest /= nd.n0 * dt * dt;
+  Kokkos::deep_copy(n_star, h);
+  kondo.compute(n_star, step2.p.type, count, dt, source);
+  auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), source);
+  auto hk = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kondo.current());
+  auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kondo.previous());
+  double first_bracket = 0.0; // the lattice really moved: n^k - n^{k-1} is not round-off
+  for (int i = 0; i < count; ++i) {
+    EXPECT_NEAR(hk(i), n_k[i], 1e-12 * nd.n0) << i;
+    EXPECT_NEAR(hp(i), n_prev[i], 1e-12 * nd.n0) << i;
+    EXPECT_NEAR(hs(i), expected[i], 1e-9 * largest) << i;
+    first_bracket = std::max(first_bracket, std::abs(n_k[i] - n_prev[i]));
+  }
+  EXPECT_GT(first_bracket, 1e-3 * nd.n0);
 }
 
 } // namespace
