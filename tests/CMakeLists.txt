@@ -82,6 +82,10 @@ endif()
 # The stability suite: hard cases (fast impacts, slams, fragments, long runs) through the binary.
 mpsk_binary_tests(mpsk_stability_tests stability stability/test_stability.cpp)
 
+# Known limits: physics bounds today's code does not meet (docs/stability.md). They fail by design
+# and stay out of the default test preset; `ctest --preset known-limits` runs them.
+mpsk_binary_tests(mpsk_known_limit_tests known_limit known_limits/test_known_limits.cpp)
+
 # Broken decks: each names in its first line the message it must produce; exit code 2.
 file(GLOB bad_decks ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad/*.bin)
 # A deck over the 1 MiB limit is generated rather than stored.

@@ -4,8 +4,7 @@
 // tolerance, that the last frame is finite, that the mechanical energy never exceeds the initial
 // one by more than a stated fraction of the energy available to the flow, and the case's own
 // physics check.
-#include "mpsk/core/particles.hpp"
-#include "regression/run_mpsk.hpp"
+#include "stability/stability_checks.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -15,62 +14,10 @@ namespace {
 
 using namespace mpsk;
 using test::Csv;
-
-struct Energies {
-  double excess = 0.0;    // max_t E(t) - E(0), E = kinetic + potential (+ surface)
-  double available = 0.0; // E(0) - min_t (potential + surface): what could become kinetic
-  double max_kinetic = 0.0;
-};
-
-Energies energiesOf(const test::RunResult& run) {
-  const Csv c = test::readCsv(run.directory / "probes.csv");
-  const auto ke = c.column("kinetic_energy"), pe = c.column("potential_energy");
-  std::vector<double> se(ke.size(), 0.0);
-  if (c.has("surface_energy"))
-    se = c.column("surface_energy");
-  Energies e;
-  if (ke.empty())
-    return e;
-  const double e0 = ke[0] + pe[0] + se[0];
-  double min_stored = pe[0] + se[0];
-  for (std::size_t k = 0; k < ke.size(); ++k) {
-    e.excess = std::max(e.excess, ke[k] + pe[k] + se[k] - e0);
-    min_stored = std::min(min_stored, pe[k] + se[k]);
-    e.max_kinetic = std::max(e.max_kinetic, ke[k]);
-  }
-  e.available = e0 - min_stored;
-  return e;
-}
-
-// Exit code 0, every PPE converged, the last frame finite; returns the per-step table.
-Csv expectHealthy(const test::RunResult& run, double tolerance) {
-  EXPECT_EQ(run.exit_code, 0) << test::logOf(run);
-  const Csv steps = test::readCsv(run.directory / "timeseries.csv");
-  EXPECT_FALSE(steps.rows.empty());
-  const auto residual = steps.column("cg_relative_residual");
-  for (std::size_t k = 0; k < residual.size(); ++k)
-    if (!(residual[k] <= tolerance)) {
-      ADD_FAILURE() << "step " << k << ": relative residual " << residual[k];
-      break;
-    }
-  EXPECT_FALSE(run.frames.empty());
-  if (!run.frames.empty()) {
-    const FrameData last = readFrameHdf5(run.frames.back().string());
-    bool finite = true;
-    for (double v : last.position)
-      finite = finite && std::isfinite(v);
-    for (double v : last.velocity)
-      finite = finite && std::isfinite(v);
-    for (double v : last.pressure)
-      finite = finite && std::isfinite(v);
-    EXPECT_TRUE(finite);
-  }
-  return steps;
-}
-
-double maxOf(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-}
+using test::Energies;
+using test::energiesOf;
+using test::expectHealthy;
+using test::maxOf;
 
 } // namespace
 

@@ -1,0 +1,54 @@
+// Known limits (ctest label `known_limit`, kept out of the default test preset and CI): physics
+// bounds today's code does not meet, each written in docs/stability.md with what it measured.
+// They fail by design until the limit is fixed; `ctest --preset known-limits` runs them.
+#include "stability/stability_checks.hpp"
+
+#include <cstdio>
+
+namespace {
+
+using namespace mpsk;
+using test::Energies;
+using test::energiesOf;
+using test::expectHealthy;
+
+// No energy enters these scenes (walls at rest, no inflow, viscosity only dissipates), so
+// E = kinetic + potential + surface may only fall. The time stepping's own allowance: the
+// velocity is updated before the position, so a particle in free fall for a time t books
+// m g^2 t dt / 2 of energy (x = x0 + u0 t + g t (t + dt) / 2 against the exact g t^2 / 2); every
+// fluid particle falling for the whole run bounds it, M g^2 T dt / 2. A pair potential integrated
+// this way (the surface tension) keeps its energy error of the order dt / t_c of the energy it
+// holds, t_c the capillary time sqrt(rho R^3 / sigma).
+
+// Fragments over a 60 x 10 pool (tests/decks/stability/fragments_2d.toml): 615 particles of
+// rho l0^2 = 1e-3 kg/m, T = 0.1 s, dt = 2e-4 s: allowance 5.9e-4 J/m.
+TEST(KnownLimit, FragmentsOverAPoolCreateNoEnergy) {
+  const auto run = test::runDeck("tests/decks/stability/fragments_2d.toml", "known_fragments");
+  expectHealthy(run, 1e-8);
+  const double mass = 615 * 1000.0 * 1e-3 * 1e-3, g = 9.81, end = 0.1, dt = 2e-4;
+  const double allowance = mass * g * g * end * dt / 2.0;
+  const Energies e = energiesOf(run);
+  std::printf("fragments: energy excess %.3g J/m against the time stepping's %.3g J/m (%.3g of "
+              "the available %.3g J/m)\n",
+              e.excess, allowance, e.excess / e.available, e.available);
+  EXPECT_LT(e.excess, allowance);
+}
+
+// The static drop of tests/decks/stability/small_drop_2d.toml: no gravity, R = 1 mm,
+// sigma = 0.02361 N/m, rho = 1032 kg/m^3 (t_c = 6.6 ms), dt <= 1e-4 s: allowance 1e-4 / 6.6e-3
+// = 1.5 % of the initial (surface) energy.
+TEST(KnownLimit, StaticSmallDropCreatesNoEnergy) {
+  const auto run = test::runDeck("tests/decks/stability/small_drop_2d.toml", "known_small_drop");
+  expectHealthy(run, 1e-9);
+  const double rho = 1032.0, R = 1e-3, sigma = 0.02361, dt = 1e-4;
+  const double t_c = std::sqrt(rho * R * R * R / sigma);
+  const test::Csv probes = test::readCsv(run.directory / "probes.csv");
+  const double e0 = probes.column("surface_energy").front();
+  const Energies e = energiesOf(run);
+  std::printf("small drop: energy excess %.3g J/m = %.3g of the initial %.3g J/m (allowance "
+              "dt / t_c = %.3g)\n",
+              e.excess, e.excess / e0, e0, dt / t_c);
+  EXPECT_LT(e.excess, dt / t_c * e0);
+}
+
+} // namespace
