@@ -1,6 +1,7 @@
 // Known limits (ctest label `known_limit`, kept out of the default test preset and CI): physics
 // bounds today's code does not meet, each written in docs/stability.md with what it measured.
 // They fail by design until the limit is fixed; `ctest --preset known-limits` runs them.
+#include "regression/hydrostatic_figures.hpp"
 #include "stability/stability_checks.hpp"
 
 #include <cstdio>
@@ -49,6 +50,31 @@ TEST(KnownLimit, StaticSmallDropCreatesNoEnergy) {
               "dt / t_c = %.3g)\n",
               e.excess, e.excess / e0, e0, dt / t_c);
   EXPECT_LT(e.excess, dt / t_c * e0);
+}
+
+// A tank at rest (issue 25's targets): after 1 s the largest speed of the second half second is
+// well below sqrt(g l0) (the spec asks << sqrt(g l0); one tenth here), the mean bottom pressure
+// within 1 % of rho g (H - z) and the profile's RMS error below 3 % of rho g H. Measured
+// 2026-12-22: 2D 0.45 sqrt(g l0), 1.5 %, 3.3 %; 3D 0.92 sqrt(g l0), 1.9 %, 10.6 %.
+void expectAtRest(const char* deck, int dim) {
+  const auto run = test::runDeck(deck, std::string("known_at_rest_") + std::to_string(dim) + "d");
+  ASSERT_EQ(run.exit_code, 0) << test::logOf(run);
+  const double H = 0.2;
+  const FrameData last = readFrameHdf5(run.frames.back().string());
+  const auto f = test::measureHydrostatic(run, dim, H, 0.2);
+  const double root = std::sqrt(9.81 * last.l0);
+  std::printf("%dD tank at rest: max speed %.3f sqrt(g l0), bottom %.4f, RMS %.4f rho g H\n", dim,
+              f.max_speed / root, f.bottom_ratio, f.rms_error);
+  EXPECT_LT(f.max_speed, 0.1 * root);
+  EXPECT_NEAR(f.bottom_ratio, 1.0, 0.01);
+  EXPECT_LT(f.rms_error, 0.03);
+}
+
+TEST(KnownLimit, HydrostaticTank2DStaysAtRest) {
+  expectAtRest("inputs/hydrostatic_2d.toml", 2);
+}
+TEST(KnownLimit, HydrostaticTank3DStaysAtRest) {
+  expectAtRest("inputs/hydrostatic_3d.toml", 3);
 }
 
 } // namespace
