@@ -1,14 +1,13 @@
 // Nothing lost: a run restarted from its checkpoint reproduces the uninterrupted run bit for bit
 // (same backend and threads); a run stopped by SIGTERM writes a checkpoint and exits 8, and one
-// killed by SIGKILL at a random moment leaves only complete frames and checkpoints, from which it
-// continues to the end.
+// killed by SIGKILL once its first checkpoint is on disk leaves only complete frames and
+// checkpoints, from which it continues to the uninterrupted run's end, bit for bit.
 #include "mpsk/io/checkpoint.hpp"
 #include "regression/run_mpsk.hpp"
 
 #include <chrono>
 #include <csignal>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <thread>
 #include <unistd.h>
@@ -97,15 +96,23 @@ TEST(Restart, SigtermWritesCheckpointAndExits8) {
   EXPECT_EQ(more.exit_code, 0) << test::logOf(more);
 }
 
+// Killed once its first checkpoint is on disk (a checkpoint is renamed into place, so it is
+// complete when it appears; the run is then mid-step or mid-frame): every frame left is complete,
+// and the run restarted from the checkpoint ends with the uninterrupted run's last frame and CSV
+// series, bit for bit. Deterministic: the kill waits for the checkpoint, not for a random delay.
 TEST(Restart, SigkillLeavesOnlyCompleteFilesAndTheRunContinues) {
-  std::mt19937 rng(std::random_device{}());
-  const int delay_ms = std::uniform_int_distribution<int>(300, 2500)(rng);
+  const std::string every = "--set output.interval=0.002";
+  const auto whole = test::runDeck(deck, "restart_sigkill_whole", every);
+  ASSERT_EQ(whole.exit_code, 0) << test::logOf(whole);
   const auto dir = test::workDir("restart_sigkill");
-  const auto run = test::startMpsk(deck, dir, "--set output.interval=0.002");
-  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  const auto run = test::startMpsk(deck, dir, every);
+  const auto start = std::chrono::steady_clock::now();
+  while (!fs::exists(dir / "checkpoint.h5") &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(300))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   kill(run.pid, SIGKILL);
   test::waitFor(run);
-  std::printf("killed after %d ms\n", delay_ms);
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.h5")) << "no checkpoint within 300 s";
   int frames = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     const auto name = e.path().filename().string();
@@ -115,13 +122,16 @@ TEST(Restart, SigkillLeavesOnlyCompleteFilesAndTheRunContinues) {
     }
   }
   EXPECT_GT(frames, 0);
-  if (!fs::exists(dir / "checkpoint.h5"))
-    GTEST_SKIP() << "killed before the first checkpoint (" << delay_ms << " ms)";
   const Checkpoint c = readCheckpoint((dir / "checkpoint.h5").string());
+  std::printf("killed at step %g or later (checkpoint at t = %g s), %d frames on disk\n",
+              c.scalar("step"), c.scalar("time"), frames);
   const auto more =
       test::runMpsk("run --restart \"" + (dir / "checkpoint.h5").string() + "\"", dir);
   ASSERT_EQ(more.exit_code, 0) << test::logOf(more);
-  EXPECT_NE(test::logOf(more).find("done:"), std::string::npos);
+  ASSERT_FALSE(whole.frames.empty());
+  expectSameFrame(whole.frames.back(), dir / whole.frames.back().filename());
+  for (const char* csv : {"timeseries.csv", "probes.csv", "crater.csv"})
+    EXPECT_EQ(test::fileText(whole.directory / csv), test::fileText(dir / csv)) << csv;
 }
 
 } // namespace
