@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace {
 
@@ -60,7 +62,8 @@ template <int Dim> struct CurvatureFigures {
   double mean = 0.0, scatter = 0.0;
   Vec<Dim> net_force = Vec<Dim>::zero();
   double force_magnitudes = 0.0;
-  double imbalance = 0.0; // max |force - grad P / rho| / max |force|, P = sigma kappa inside
+  double imbalance = 0.0;   // max |force - grad P / rho| / max |force|, P = sigma kappa inside
+  double worst_kappa = 0.0; // max |kappa_i / exact - 1| over the outer shell
 };
 
 // Curvature over the outermost shell (relative to (d - 1)/R at the surface) and the force sum.
@@ -100,6 +103,7 @@ template <int Dim> CurvatureFigures<Dim> outerShell(int shells, double l0) {
     if (std::sqrt(r2) > (shells - 0.5) * l0) {
       sum += kappa(i) / exact;
       sum2 += (kappa(i) / exact) * (kappa(i) / exact);
+      f.worst_kappa = std::max(f.worst_kappa, std::abs(kappa(i) / exact - 1.0));
       ++n;
     }
   }
@@ -107,15 +111,38 @@ template <int Dim> CurvatureFigures<Dim> outerShell(int shells, double l0) {
   auto P = Kokkos::create_mirror_view(s.p.pressure);
   for (int i = 0; i < s.p.count; ++i)
     P(i) = surface(i) ? 0.0 : st.sigma * exact;
-  Kokkos::deep_copy(s.p.pressure, P);
-  Vectors<Dim> grad("grad", s.p.count);
-  pressureGradient(s.p, s.search.list(), latticeConstants(Dim, 2.1, l0), l0, true, grad);
-  const auto g = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grad);
+  // Its gradient by the spec's section 4 formula, summed here over every pair on the host (not
+  // by mpsk's gradient kernel, which the balanced force itself uses): <grad P>_i = d / n0
+  // sum_j (P_j - P^_i) r_ij w_ij / r^2, P^_i the minimum of P over i and its neighbours in re.
+  const double re = 2.1 * l0, n0 = latticeConstants(Dim, 2.1, l0).n0;
+  auto near = [&](int i, int j, double* r) {
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      r[d] = s.seed.position[Dim * j + d] - s.seed.position[Dim * i + d];
+      r2 += r[d] * r[d];
+    }
+    return r2;
+  };
+  std::vector<double> g(std::size_t(s.p.count) * Dim, 0.0);
+  for (int i = 0; i < s.p.count; ++i) {
+    double lowest = P(i), r[3];
+    for (int j = 0; j < s.p.count; ++j)
+      if (j != i && near(i, j, r) < re * re)
+        lowest = std::min(lowest, P(j));
+    for (int j = 0; j < s.p.count; ++j) {
+      const double r2 = near(i, j, r);
+      if (j == i || r2 >= re * re)
+        continue;
+      const double w = re / std::sqrt(r2) - 1.0;
+      for (int d = 0; d < Dim; ++d)
+        g[Dim * i + d] += Dim / n0 * (P(j) - lowest) * r[d] * w / r2;
+    }
+  }
   double worst = 0.0, largest = 0.0;
   for (int i = 0; i < s.p.count; ++i) {
     double d2 = 0.0, a2 = 0.0;
     for (int d = 0; d < Dim; ++d) {
-      d2 += (a(i, d) - g(i, d) / 1000.0) * (a(i, d) - g(i, d) / 1000.0);
+      d2 += (a(i, d) - g[Dim * i + d] / 1000.0) * (a(i, d) - g[Dim * i + d] / 1000.0);
       a2 += a(i, d) * a(i, d);
     }
     worst = std::max(worst, std::sqrt(d2));
@@ -124,13 +151,13 @@ template <int Dim> CurvatureFigures<Dim> outerShell(int shells, double l0) {
   f.imbalance = worst / largest;
   f.mean = sum / n;
   f.scatter = std::sqrt(std::max(0.0, sum2 / n - f.mean * f.mean));
-  std::printf("%dD drop of %d shells: kappa / exact %.4f, scatter %.4f, imbalance against the "
-              "Laplace pressure %.4f\n",
-              Dim, shells, f.mean, f.scatter, f.imbalance);
+  std::printf("%dD drop of %d shells: kappa / exact %.4f, scatter %.4f (worst %.4f), imbalance "
+              "against the Laplace pressure %.4f\n",
+              Dim, shells, f.mean, f.scatter, f.worst_kappa, f.imbalance);
   return f;
 }
 
-// Measured 1.0015 (scatter 0.002) at 10 shells and 0.9994 at 20; imbalance 0.002, 0.003.
+// Measured 1.0015 (scatter 0.002) at 10 shells and 0.9994 at 20.
 TEST(SurfaceCurvature, DiscCurvatureIsOneOverRadius) {
   for (int shells : {10, 20}) {
     const auto f = outerShell<2>(shells, 1e-3);
@@ -138,18 +165,24 @@ TEST(SurfaceCurvature, DiscCurvatureIsOneOverRadius) {
     EXPECT_LT(f.scatter, 0.02) << shells << " shells";
     // The force is a surface pressure: on a closed surface it sums to nothing.
     EXPECT_LT(std::sqrt(f.net_force.norm2()), 1e-3 * f.force_magnitudes);
-    // Balanced: the Laplace pressure's own gradient cancels it, to the curvature's scatter.
-    EXPECT_LT(f.imbalance, 0.02) << shells << " shells";
+    // Balanced: the Laplace pressure's gradient cancels it up to the curvature's own error (see
+    // the 3D test).
+    EXPECT_LT(f.imbalance, f.worst_kappa) << shells << " shells";
   }
 }
 
-// Measured 1.014 (scatter 0.007) at 8 shells; imbalance 0.031.
+// Measured 1.014 (scatter 0.007) at 8 shells.
 TEST(SurfaceCurvature, SphereCurvatureIsTwoOverRadius) {
   const auto f = outerShell<3>(8, 1e-3);
   EXPECT_NEAR(f.mean, 1.0, 0.03);
   EXPECT_LT(f.scatter, 0.03);
   EXPECT_LT(std::sqrt(f.net_force.norm2()), 1e-2 * f.force_magnitudes);
-  EXPECT_LT(f.imbalance, 0.05); // measured 0.031: the curvature is 1.4 % high here
+  // Balanced: the force is the gradient of the jump sigma kappa_i, the Laplace pressure the same
+  // gradient of sigma kappa_exact; their difference is the gradient of sigma (kappa_i -
+  // kappa_exact), at most the worst relative curvature error of the force where the surface's
+  // one-sided sums do not cancel. Measured 0.0021, 0.0032 (2D) and 0.031 (3D) against worst
+  // curvature errors 0.0038, 0.0040 and 0.075.
+  EXPECT_LT(f.imbalance, f.worst_kappa);
 }
 
 // A flat face of a lattice block is not curved, and a flat lattice surface costs sigma per
