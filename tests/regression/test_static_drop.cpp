@@ -94,7 +94,8 @@ TEST(StaticDrop, LaplacePressure2D) {
   EXPECT_LT(f.max_radius, 1.1 * R);
 }
 
-// R/l0 = 10: the same model at half the resolution, an error near 10 % (measured -10.3 %).
+// R/l0 = 10: the same model at half the resolution, within 15 % (measured +8.8 % on 2026-12-22;
+// the -10.3 % once written here was the CSF force's figure).
 TEST(StaticDrop, LaplacePressure2DCoarse) {
   const double R = 0.01;
   const auto f = measure("inputs/analytic/static_drop_2d.toml", "static_drop_2d_coarse", 2, R,
