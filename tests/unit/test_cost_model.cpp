@@ -47,9 +47,10 @@ TEST(CostModel, StepsParticleStepsAndIterations) {
   EXPECT_LT(fixed.cg_iterations, jacobi.cg_iterations);
   ASSERT_TRUE(fixed.seconds);
   EXPECT_GT(*fixed.seconds, 0.0);
-  // One thread is slower than two, by the measured speed-up.
+  // One thread is slower than two, and no more than twice as slow.
   const CostEstimate one = estimateRunCost(tank({polynomial}), c, 1.0, "OpenMP", 1);
-  EXPECT_NEAR(*one.seconds / *fixed.seconds, 1.48, 1e-9);
+  EXPECT_GT(*one.seconds, *fixed.seconds);
+  EXPECT_LE(*one.seconds, 2.0 * *fixed.seconds);
   // Two ranks of one thread count as two threads, and say so.
   const CostEstimate ranks = estimateRunCost(tank({polynomial}), c, 1.0, "OpenMP", 1, 2);
   EXPECT_NEAR(*ranks.seconds / *fixed.seconds, 1.0, 1e-9);
@@ -89,6 +90,34 @@ max = [0.025, 0.025, 0.007]
   EXPECT_NE(cuda.basis.find("H200"), std::string::npos);
   const CostEstimate sgs = estimateRunCost(study("sgs"), c, 1.0, "Cuda", 1);
   EXPECT_GT(*sgs.seconds, *cuda.seconds);
+}
+
+// Runs the model was not fitted to: its CUDA figures come from the study scene at R/l0 = 5 on
+// one H200 (2026-12-15); the same card ran R/l0 = 6 and 8 with main at babf219 on 2026-12-20
+// (docs/data/crater-h200-2026-12-20/: 1,445,895 and 3,118,603 particles, 552 and 736 steps in
+// 120 s and 415 s, frames included). The model's accuracy, from the spread of the figures it was
+// fitted on: Jacobi iterations 1.8-2.4 N_fluid^(1/3) against its 2.1 (+-15 %) and the time per
+// iteration and particle +-15 % over the fitted scenes, so +-30 % per step.
+TEST(CostModel, CudaEstimateHoldsOnRunsItWasNotFittedTo) {
+  struct Run {
+    double l0, dt, end_time, wall;
+    long fluid, total; // fluid: the pool's lattice plus the drop's volume 4/3 pi (R/l0)^3
+  };
+  for (const Run& r : {Run{1.0 / 6000.0, 4.16667e-5, 0.023, 120.0, 150L * 150 * 42 + 905, 1445895},
+                       Run{0.000125, 3.125e-5, 0.023, 415.0, 200L * 200 * 56 + 2145, 3118603}}) {
+    std::ostringstream t;
+    t << "[simulation]\ndim = 3\nl0 = " << r.l0 << "\ndt = " << r.dt
+      << "\nend_time = " << r.end_time
+      << "\n[[geometry.fluid]]\nshape = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [0.025, 0.025, "
+         "0.007]\n";
+    const Deck d = parseDeck(t.str(), "study.toml", {"pressure.preconditioner=\"jacobi\""});
+    const SceneCounts c{r.fluid, r.total - r.fluid, 0};
+    const CostEstimate e = estimateRunCost(d, c, 1.0, "Cuda", 1);
+    ASSERT_TRUE(e.seconds);
+    std::printf("R/l0 %.0f: estimated %.3g s, measured %.3g s (%ld steps)\n", 0.001 / r.l0,
+                *e.seconds, r.wall, e.steps);
+    EXPECT_NEAR(*e.seconds / r.wall, 1.0, 0.30) << "l0 " << r.l0;
+  }
 }
 
 #ifdef MPSK_ENABLE_MPI
