@@ -5,8 +5,12 @@
 #   cmake/setup_dependencies.sh [FLAVOUR ...]
 #
 # FLAVOUR: openmp (default), openmp-debug (Kokkos bounds checking), cuda-sm90 (Hopper, H100),
-#          cuda-sm61 (Pascal, TITAN X; needs a CUDA <= 12 toolkit, CUDA 13 cannot target it).
-# Prefixes land in $HOME/.cache/mpsk/kokkos-3.4.1-FLAVOUR, where CMakePresets.json looks.
+#          cuda-sm61 (Pascal, TITAN X; needs a CUDA <= 12 toolkit, CUDA 13 cannot target it),
+#          kokkos46-openmp (upstream Kokkos 4.6 for the compatibility check: built from the
+#          release tarballs of $MPSK_THIRD_PARTY, default ../shared/third-party beside the
+#          checkout; exits 3 when they are not there).
+# Prefixes land in $HOME/.cache/mpsk/kokkos-3.4.1-FLAVOUR (kokkos-4.6-openmp), where
+# CMakePresets.json looks.
 set -euo pipefail
 
 DEPS_DIR=$HOME/.cache/mpsk # CMakePresets.json looks here
@@ -166,6 +170,50 @@ build_flavour() {
   log "$flavour: installed at $prefix"
 }
 
+# Upstream Kokkos 4.6.01 and Kokkos Kernels 4.6.02 (OpenMP + Serial, double only, no TPLs), the
+# build ../shared/third-party/README.md describes: does mpsk still build and pass against current
+# Kokkos ("Kokkos 3.4+ or 4.x").
+build_kokkos46() {
+  local prefix="$DEPS_DIR/kokkos-4.6-openmp"
+  if [ -f "$prefix/.complete" ]; then log "kokkos46-openmp: cached at $prefix"; return; fi
+  local here tp
+  here=$(cd "$(dirname "$0")/.." && pwd)
+  tp=${MPSK_THIRD_PARTY:-$here/../shared/third-party}
+  if [ ! -f "$tp/kokkos-4.6.01.tar.xz" ] || [ ! -f "$tp/kokkos-kernels-4.6.02.tar.xz" ]; then
+    log "kokkos46-openmp: no Kokkos 4.6 tarballs in $tp (set MPSK_THIRD_PARTY)"
+    exit 3
+  fi
+  local work="$DEPS_DIR/build/kokkos46-openmp"
+  rm -rf "$work" "$prefix" && mkdir -p "$work/kokkos-src" "$work/kk-src"
+  tar xJf "$tp/kokkos-4.6.01.tar.xz" -C "$work/kokkos-src" --strip-components=1
+  tar xJf "$tp/kokkos-kernels-4.6.02.tar.xz" -C "$work/kk-src" --strip-components=1
+  log "kokkos46-openmp: building Kokkos 4.6.01"
+  cmake -S "$work/kokkos-src" -B "$work/kokkos-build" -G Ninja -DCMAKE_CXX_COMPILER=g++ \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_STANDARD=17 -DKokkos_ENABLE_SERIAL=ON \
+    -DKokkos_ENABLE_OPENMP=ON -DCMAKE_INSTALL_PREFIX="$prefix" -DBUILD_SHARED_LIBS=OFF \
+    -DCMAKE_POSITION_INDEPENDENT_CODE=ON >"$work/kokkos.log"
+  cmake --build "$work/kokkos-build" -j "$JOBS" >>"$work/kokkos.log"
+  cmake --install "$work/kokkos-build" >>"$work/kokkos.log"
+  log "kokkos46-openmp: building Kokkos Kernels 4.6.02"
+  cmake -S "$work/kk-src" -B "$work/kk-build" -G Ninja -DCMAKE_CXX_COMPILER=g++ \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" -DKokkos_ROOT="$prefix" \
+    -DKokkosKernels_INST_DOUBLE=ON -DKokkosKernels_ADD_DEFAULT_ETI=OFF \
+    -DKokkosKernels_ENABLE_TPL_BLAS=OFF -DKokkosKernels_ENABLE_TPL_LAPACK=OFF \
+    -DKokkosKernels_ENABLE_TESTS=OFF -DKokkosKernels_ENABLE_EXAMPLES=OFF >"$work/kk.log"
+  cmake --build "$work/kk-build" -j "$JOBS" >>"$work/kk.log"
+  cmake --install "$work/kk-build" >>"$work/kk.log"
+  touch "$prefix/.complete"
+  rm -rf "$work"
+  log "kokkos46-openmp: installed at $prefix"
+}
+
 install_debian_packages
-src=$(fetch_kokkos_sources)
-for f in "${flavours[@]}"; do build_flavour "$f" "$src"; done
+src=""
+for f in "${flavours[@]}"; do
+  if [ "$f" = kokkos46-openmp ]; then
+    build_kokkos46
+  else
+    [ -n "$src" ] || src=$(fetch_kokkos_sources)
+    build_flavour "$f" "$src"
+  fi
+done

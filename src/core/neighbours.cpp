@@ -157,7 +157,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
   Kokkos::deep_copy(cell_fill, 0);
   Kokkos::parallel_for(
       "mpsk::Neighbours::countPerCell", Policy(0, n),
-      KOKKOS_LAMBDA(int i) { Kokkos::atomic_increment(&cell_fill(cell_of(i))); });
+      KOKKOS_LAMBDA(int i) { Kokkos::atomic_add(&cell_fill(cell_of(i)), 1); });
   Kokkos::parallel_scan(
       "mpsk::Neighbours::cellOffsets", Policy(0, ncells + 1),
       KOKKOS_LAMBDA(int c, int& sum, bool final) {
