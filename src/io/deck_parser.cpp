@@ -293,7 +293,11 @@ void readGeometry(Section s, Deck& d) {
       if (shape.radius < 0.5 * d.l0)
         f.fail("radius", f.node("radius"),
                "a radius of at least l0/2 (otherwise it holds no particle)");
+      shape.fill_volume = f.choice("fill", "inside", {"inside", "volume"}) == "volume";
     }
+    if (kind == "box" && f.node("fill"))
+      f.fail("fill", f.node("fill"),
+             "no fill with shape = \"box\" (its lattice cells fill the box exactly)");
     shape.velocity = f.vector("velocity", dim, "initial velocity in m/s").value_or(Vec3{0, 0, 0});
     if (const toml::node* g = f.node("velocity_gradient")) {
       const std::string expected = "an array of " + std::to_string(dim) + " rows of " +

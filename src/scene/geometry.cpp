@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <unordered_map>
 
 namespace mpsk {
@@ -73,11 +74,34 @@ void addBox(SeedBuilder& b, const FluidShape& s, double l0, int shape, const std
       }
 }
 
-// Lattice points c + l0*(i,j,k) inside the sphere (disc in 2D): the centre is a particle.
+// Lattice points c + l0*(i,j,k) inside the sphere (disc in 2D): the centre is a particle. With
+// fill = "volume", the whole shells |idx|^2 <= m (m an integer) whose count is nearest to the
+// sphere's volume in lattice cells, so that the drop carries its true mass within half a shell.
 void addSphere(SeedBuilder& b, const FluidShape& s, double l0, int shape) {
   const int dim = b.dim;
-  const int reach = static_cast<int>(std::ceil(s.radius / l0));
+  const int reach = static_cast<int>(std::ceil(s.radius / l0)) + (s.fill_volume ? 1 : 0);
   const int kr = dim == 3 ? reach : 0;
+  long shells_up_to = -1; // fill = "volume": the largest |idx|^2 taken
+  if (s.fill_volume) {
+    std::map<long, long> shell; // |idx|^2 -> points on it
+    for (int k = -kr; k <= kr; ++k)
+      for (int j = -reach; j <= reach; ++j)
+        for (int i = -reach; i <= reach; ++i)
+          ++shell[long(i) * i + long(j) * j + long(k) * k];
+    const double r = s.radius / l0;
+    const double target = dim == 3 ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r;
+    long count = 0;
+    double best = 1e300;
+    for (const auto& [m, n] : shell) {
+      if (double(m) > double(reach) * reach) // beyond the box: incomplete shells
+        break;
+      count += n;
+      if (std::abs(count - target) < best) {
+        best = std::abs(count - target);
+        shells_up_to = m;
+      }
+    }
+  }
   double x[3];
   for (int k = -kr; k <= kr; ++k)
     for (int j = -reach; j <= reach; ++j)
@@ -88,8 +112,12 @@ void addSphere(SeedBuilder& b, const FluidShape& s, double l0, int shape) {
           x[d] = s.centre[d] + idx[d] * l0;
           r2 += double(idx[d]) * idx[d] * l0 * l0;
         }
-        // Strictly inside: points on the circle would make counts depend on round-off.
-        if (r2 < (s.radius - 1e-6 * l0) * (s.radius - 1e-6 * l0))
+        const bool take =
+            s.fill_volume
+                ? long(i) * i + long(j) * j + long(k) * k <= shells_up_to
+                // Strictly inside: points on the circle would make counts depend on round-off.
+                : r2 < (s.radius - 1e-6 * l0) * (s.radius - 1e-6 * l0);
+        if (take)
           b.add(x, initialVelocity(s, x, dim), Fluid, shape);
       }
 }

@@ -202,6 +202,31 @@ TEST(Deck, ShapesBuildExpectedCounts) {
   EXPECT_EQ(buildParticles(disc).count(), 69u);
 }
 
+// fill = "volume": the whole shells about the centre whose count is nearest to the volume. The
+// counts with |idx| <= r are the Gauss circle and sphere numbers (OEIS A000328: 81 at r = 5;
+// A000605: 33, 123, 515 at r = 2, 3, 5); each is nearer to pi r^2 or 4/3 pi r^3 than the count
+// one shell in or out (r = 3 in 3D: 123 against 113.1, where 93 points lie strictly inside).
+TEST(Deck, VolumeFillGivesTheSpheresMassWithinHalfAShell) {
+  const std::string ball = "[simulation]\ndim = 3\nl0 = 0.001\ndt = 1e-4\nend_time = 0.1\n"
+                           "[[geometry.fluid]]\nshape = \"sphere\"\ncentre = [0.0, 0.0, 0.0]\n"
+                           "fill = \"volume\"\nradius = ";
+  for (const auto& [r, expected] : {std::pair{2, 33u}, {3, 123u}, {5, 515u}}) {
+    const Deck d = parseDeck(ball + std::to_string(r * 0.001) + "\n", "ball.toml");
+    EXPECT_EQ(buildParticles(d).count(), expected) << "R/l0 = " << r;
+  }
+  const Deck disc = parseDeck(
+      base, "deck.toml",
+      {"geometry.fluid.0={shape=\"disc\", centre=[0.0, 0.0], radius=0.05, fill=\"volume\"}"});
+  EXPECT_EQ(buildParticles(disc).count(), 81u); // pi 25 = 78.5; 69 strictly inside
+  try {
+    parseDeck(base, "deck.toml", {"geometry.fluid.0.fill=\"volume\""});
+    ADD_FAILURE() << "fill accepted for a box";
+  } catch (const DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("no fill with shape = \"box\""), std::string::npos)
+        << e.what();
+  }
+}
+
 } // namespace
 
 namespace {

@@ -27,6 +27,10 @@ struct FluidShape {
   Vec3 min{}, max{}; // box
   Vec3 centre{};     // sphere / disc
   double radius = 0.0;
+  // Sphere / disc: the lattice points strictly inside the radius (short of the sphere's volume
+  // by a shell: 93 % of it at R/l0 = 5, 81 % at 2), or the whole shells about the centre whose
+  // count comes closest to the volume (the drop's true mass, within half a shell).
+  bool fill_volume = false;
   Vec3 velocity{};
   // Optional linear field on top: u += G (x - c), c the shape's centre (rows of G, m/s per m);
   // e.g. G = diag(U/R, -U/R) starts a drop's mode-2 oscillation.
