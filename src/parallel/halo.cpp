@@ -516,7 +516,7 @@ std::vector<long> histogram(const Particles<Dim>& p, int axis, double lo, double
       "mpsk::Halo::histogram", Policy(0, p.owned), KOKKOS_LAMBDA(int i) {
         int b = int((x(i, axis) - lo) * scale);
         b = b < 0 ? 0 : (b >= bins ? bins - 1 : b);
-        Kokkos::atomic_add(&counts(b), 1); // atomic_increment: deprecated in Kokkos 4
+        Kokkos::atomic_add(&counts(b), 1L); // atomic_increment: deprecated in Kokkos 4
       });
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), counts);
   return std::vector<long>(h.data(), h.data() + bins);
