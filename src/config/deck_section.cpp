@@ -99,7 +99,12 @@ DeckSection::Kind DeckSection::kind(const std::string& k) {
 
 void DeckSection::fail(const std::string& k, const std::string& expected,
                        const std::string& shown) {
-  const toml::node* n = asNode(rawNode(shown.empty() ? k : shown));
+  failShowing(k, rawNode(shown.empty() ? k : shown), expected);
+}
+
+void DeckSection::failShowing(const std::string& k, const void* node,
+                              const std::string& expected) const {
+  const toml::node* n = asNode(node);
   std::ostringstream s;
   s << where(_source, n) << ": " << key(k);
   if (n)

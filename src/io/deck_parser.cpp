@@ -36,12 +36,7 @@ public:
   using DeckSection::fail;
   // Fails on k showing `n`'s value (n may be another key's node, or null).
   [[noreturn]] void fail(const std::string& k, const toml::node* n, const std::string& expected) {
-    std::ostringstream s;
-    s << where(source(), n) << ": " << key(k);
-    if (n)
-      s << " = " << show(*n, lines());
-    s << ": expected " << expected;
-    throw DeckError(s.str());
+    failShowing(k, n, expected);
   }
   Section sub(const std::string& k) { return Section(DeckSection::sub(k)); }
 };

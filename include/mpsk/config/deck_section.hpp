@@ -53,6 +53,9 @@ public:
 
 protected:
   const void* rawNode(const std::string& k); // the toml::node of k (marks k as read), or null
+  // key = the value of `node` (a toml::node, may be another key's or null): expected ...
+  [[noreturn]] void failShowing(const std::string& k, const void* node,
+                                const std::string& expected) const;
   const void* table() const { return _table; }
   const void* deckText() const { return _text; }
 
