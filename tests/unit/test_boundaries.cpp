@@ -74,6 +74,9 @@ public:
   int entering(Particles<2>& p, const Box<2>&) override {
     const int i = p.count;
     p.reserve(i + 1);
+    // What the boundary does not write is zero (its pressure is the solver's first guess).
+    EXPECT_EQ(Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.pressure)(i), 0.0);
+    EXPECT_EQ(Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.free_surface)(i), 0);
     auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.position);
     auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.velocity);
     auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.type);

@@ -40,7 +40,8 @@ public:
   virtual void beforeSearch(Particles<Dim>&, const Box<Dim>& /*domain*/) {}
   virtual ParticleRemoval leaving(const Particles<Dim>&, const Box<Dim>& /*domain*/) { return {}; }
   // Appends particles at [count, count + added) and returns how many: the boundary reserves room
-  // (Particles::reserve), writes every field of the new particles and raises count and owned; the
+  // (Particles::reserve, which zeroes the new entries), writes their position, velocity and type
+  // (and any other field it wants non-zero) and raises count and owned; the
   // step grows its own arrays and tells the pressure source (PressureSource::added). On one rank
   // only: a decomposed run refuses a boundary that adds (the seed index of a new particle).
   virtual int entering(Particles<Dim>&, const Box<Dim>& /*domain*/) { return 0; }

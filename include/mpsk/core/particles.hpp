@@ -37,18 +37,22 @@ Scalars permuted(const Scalars& src, const Indices& perm);
 Indices permuted(const Indices& src, const Indices& perm);
 template <int Dim> Vectors<Dim> permuted(const Vectors<Dim>& src, const Indices& perm);
 
-// Reallocates v to n entries when it holds fewer, keeping its first `keep` (unallocated views
-// stay so: an effect that is off owns nothing).
+// Reallocates v to n entries when it holds fewer, keeping its first `keep` and zeroing the rest
+// (unallocated views stay so: an effect that is off owns nothing). Zero, not whatever the heap
+// held: a field its writer leaves alone (a new particle's pressure, CG's first guess) is defined.
 template <class V> void growKeeping(V& v, int n, int keep) {
   if (!v.data() || static_cast<int>(v.extent(0)) >= n)
     return;
   V bigger(Kokkos::view_alloc(Kokkos::WithoutInitializing, v.label()), n);
-  const auto live = Kokkos::make_pair(0, keep);
-  if constexpr (V::rank == 1)
+  const auto live = Kokkos::make_pair(0, keep), fresh = Kokkos::make_pair(keep, n);
+  if constexpr (V::rank == 1) {
     Kokkos::deep_copy(Kokkos::subview(bigger, live), Kokkos::subview(v, live));
-  else
+    Kokkos::deep_copy(Kokkos::subview(bigger, fresh), 0);
+  } else {
     Kokkos::deep_copy(Kokkos::subview(bigger, live, Kokkos::ALL),
                       Kokkos::subview(v, live, Kokkos::ALL));
+    Kokkos::deep_copy(Kokkos::subview(bigger, fresh, Kokkos::ALL), 0);
+  }
   v = bigger;
 }
 
