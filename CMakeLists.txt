@@ -113,7 +113,15 @@ if(Kokkos_ENABLE_CUDA)
   set_source_files_properties(${MPSK_DECK_SOURCES} PROPERTIES COMPILE_OPTIONS --host-only)
 endif()
 
-add_executable(mpsk src/app/main.cpp)
+# The commit `mpsk --version` names, refreshed on every build (cmake/git_commit.cmake).
+set(MPSK_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/generated/build_commit.cpp)
+add_custom_target(mpsk_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${MPSK_COMMIT_SOURCE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${MPSK_COMMIT_SOURCE}
+  COMMENT "mpsk: naming the commit")
+add_executable(mpsk src/app/main.cpp ${MPSK_COMMIT_SOURCE})
+add_dependencies(mpsk mpsk_build_commit)
 target_link_libraries(mpsk PRIVATE mpsk_core CLI11::CLI11)
 
 if(MPSK_ENABLE_BENCHMARKS)

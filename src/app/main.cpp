@@ -37,9 +37,9 @@ using namespace mpsk;
 
 std::string versionText() {
   std::ostringstream s;
-  s << "mpsk " << MPSK_VERSION << " (Kokkos " << KOKKOS_VERSION / 10000 << "."
-    << KOKKOS_VERSION / 100 % 100 << "." << KOKKOS_VERSION % 100 << ", backend "
-    << ExecSpace::name() << ", concurrency " << ExecSpace().concurrency()
+  s << "mpsk " << MPSK_VERSION << " (commit " << buildCommit() << ", Kokkos "
+    << KOKKOS_VERSION / 10000 << "." << KOKKOS_VERSION / 100 % 100 << "." << KOKKOS_VERSION % 100
+    << ", backend " << ExecSpace::name() << ", concurrency " << ExecSpace().concurrency()
     << (builtWithMpi() ? ", MPI + HYPRE" : "") << ")";
   return s.str();
 }
