@@ -56,8 +56,10 @@ add_library(mpsk_core STATIC
   src/io/output.cpp
   src/parallel/runtime.cpp
   src/scene/geometry.cpp
+  src/scene/lattice_field.cpp
   src/scene/stl_mesh.cpp
   src/boundary/boundaries.cpp
+  src/boundary/mesh_wall_guard.cpp
   src/boundary/outflow.cpp
   src/boundary/periodic_axes.cpp
   src/boundary/wall_guard.cpp

@@ -1,5 +1,6 @@
 #include "mpsk/boundary/boundary.hpp"
 
+#include "mpsk/boundary/mesh_wall_guard.hpp"
 #include "mpsk/boundary/wall_guard.hpp"
 #include "mpsk/config/registry.hpp"
 
@@ -14,6 +15,10 @@ namespace {
 template <int Dim> std::unique_ptr<Boundary<Dim>> makeTankWalls(const Deck& d) {
   return std::make_unique<WallGuard<Dim>>(d.tanks, d.l0,
                                           d.collision ? d.collision->restitution : 0.0, d.periodic);
+}
+
+template <int Dim> std::unique_ptr<Boundary<Dim>> makeStlWalls(const Deck& d) {
+  return std::make_unique<MeshWallGuard<Dim>>(d, d.collision ? d.collision->restitution : 0.0);
 }
 
 template <int Dim> using BoundaryMaker = std::unique_ptr<Boundary<Dim>> (*)(const Deck&);
@@ -53,6 +58,12 @@ const std::vector<BoundaryModel>& boundaryModels() {
                 (d.tanks.size() == 1 ? " tank)" : " tanks)");
        },
        makeTankWalls<2>, makeTankWalls<3>},
+      {"stl_walls", [](const Deck& d) { return !d.wall_meshes.empty(); },
+       [](const Deck& d) {
+         return "stl_walls(" + std::to_string(d.wall_meshes.size()) +
+                (d.wall_meshes.size() == 1 ? " surface)" : " surfaces)");
+       },
+       makeStlWalls<2>, makeStlWalls<3>},
   };
   return models;
 }

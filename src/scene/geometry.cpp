@@ -146,38 +146,10 @@ void addMeshWall(SeedBuilder& b, const WallMeshShape& w, const TriangleMesh& mes
   const int layers = w.wall_layers + w.dummy_layers;
   const double band = layers * l0;
   const MeshInterior in(mesh, l0, layers + 1);
-  const auto& lo = in.lo();
-  const auto& hi = in.hi();
-  const long nx = hi[0] - lo[0], ny = hi[1] - lo[1];
-  auto index = [&](long i, long j, long k) {
-    return ((k - lo[2]) * ny + (j - lo[1])) * nx + (i - lo[0]);
-  };
-  // The nearest triangle's distance of every lattice point within the band of some triangle.
-  std::map<long, double> near; // ordered: the particles come in lattice order
-  for (const auto& t : mesh.triangles) {
-    long a[3], z[3];
-    for (int d = 0; d < 3; ++d) {
-      const double tlo = std::min({t[0][d], t[1][d], t[2][d]}) - band;
-      const double thi = std::max({t[0][d], t[1][d], t[2][d]}) + band;
-      a[d] = std::max(lo[d], long(std::floor(tlo / l0 - 0.5)));
-      z[d] = std::min(hi[d] - 1, long(std::ceil(thi / l0 - 0.5)));
-    }
-    for (long k = a[2]; k <= z[2]; ++k)
-      for (long j = a[1]; j <= z[1]; ++j)
-        for (long i = a[0]; i <= z[0]; ++i) {
-          const double dist =
-              distanceToTriangle({(i + 0.5) * l0, (j + 0.5) * l0, (k + 0.5) * l0}, t);
-          if (dist > band)
-            continue;
-          auto [it, fresh] = near.emplace(index(i, j, k), dist);
-          if (!fresh)
-            it->second = std::min(it->second, dist);
-        }
-  }
   const Vec3 still{0, 0, 0};
   double x[3];
-  for (const auto& [key, dist] : near) {
-    const long i = lo[0] + key % nx, j = lo[1] + (key / nx) % ny, k = lo[2] + key / (nx * ny);
+  for (const auto& [key, dist] : latticeDistances(mesh, l0, band)) { // in lattice order
+    const long k = key[0], j = key[1], i = key[2];
     if (in.inside(i, j, k) != w.solid_inside)
       continue; // the fluid's side
     x[0] = (i + 0.5) * l0;
@@ -321,6 +293,38 @@ long estimateWith(const Deck& deck, const SceneMeshes& meshes) {
 
 } // namespace
 
+// What the parser cannot check of a sensor's place when the scene comes from STL files (its
+// extent and its solids): a sensor outside every particle of the scene, or a point in the solid of
+// an STL wall (inside an obstacle, outside a vessel), reads no fluid: refused, naming it.
+void requireSensorsInMeshScene(const Deck& deck, const SceneMeshes& meshes,
+                               const std::array<Vec3, 2>& bounds) {
+  for (const SensorSettings& s : deck.sensors) {
+    if (s.kind == SensorSettings::Kind::Force || s.normal)
+      continue; // on a tank face, placed by the parser
+    const bool line = s.kind == SensorSettings::Kind::Height;
+    const int coords = line ? deck.dim - 1 : deck.dim;
+    std::string where = deck.source + ": " + s.key + ".point = (";
+    for (int k = 0; k < coords; ++k)
+      where += (k ? ", " : "") + num(s.point[k]);
+    where += "): ";
+    for (int k = 0; k < coords; ++k)
+      if (s.point[k] < bounds[0][k] || s.point[k] > bounds[1][k])
+        throw DeckError(where + "outside the scene (its particles span " +
+                        vectorText(bounds[0], deck.dim) + " to " + vectorText(bounds[1], deck.dim) +
+                        "): expected a point inside it, or a simulation.domain_min/domain_max "
+                        "that holds it");
+    if (line)
+      continue; // a gauge's line may pass over an obstacle
+    for (std::size_t k = 0; k < deck.wall_meshes.size(); ++k) {
+      const WallMeshShape& w = deck.wall_meshes[k];
+      if (insideMesh(meshes.walls[k], s.point) == w.solid_inside)
+        throw DeckError(where + "in the solid of " + w.name + " (\"" + w.mesh.path + "\", solid " +
+                        (w.solid_inside ? "inside" : "outside") +
+                        " its surface): expected a point in the fluid's space");
+    }
+  }
+}
+
 long estimateParticles(const Deck& deck) {
   return estimateWith(deck, readMeshes(deck));
 }
@@ -333,7 +337,18 @@ std::vector<std::string> generateParticles(const Deck& deck, const SeedSink& sin
                     " particles at l0 = " + num(deck.l0) + " m: expected at most " +
                     std::to_string(max_particles) +
                     " (increase simulation.l0 or shrink the geometry)");
-  SeedBuilder b{deck.dim, sink};
+  const bool from_stl = !deck.wall_meshes.empty() ||
+                        std::any_of(deck.fluids.begin(), deck.fluids.end(),
+                                    [](auto& f) { return f.kind == FluidShape::Kind::Mesh; });
+  std::array<Vec3, 2> bounds{Vec3{1e300, 1e300, 1e300}, Vec3{-1e300, -1e300, -1e300}};
+  const SeedSink bounded = [&](const double* x, const Vec3& u, int type, int shape) {
+    for (int d = 0; d < deck.dim; ++d) {
+      bounds[0][d] = std::min(bounds[0][d], x[d]);
+      bounds[1][d] = std::max(bounds[1][d], x[d]);
+    }
+    sink(x, u, type, shape);
+  };
+  SeedBuilder b{deck.dim, from_stl && !deck.sensors.empty() ? bounded : sink};
   std::vector<std::string> names;
   for (const auto& s : deck.fluids) {
     const long before = b.added;
@@ -363,6 +378,11 @@ std::vector<std::string> generateParticles(const Deck& deck, const SeedSink& sin
                       ") holds no wall particle at l0 = " + num(deck.l0) +
                       " m: expected `solid` on the side the walls are (\"outside\" a vessel, "
                       "\"inside\" an obstacle)");
+  }
+  if (from_stl && !deck.sensors.empty()) {
+    if (deck.domain)
+      bounds = *deck.domain; // the parser checked the sensors against it
+    requireSensorsInMeshScene(deck, meshes, bounds);
   }
   return names;
 }

@@ -58,6 +58,22 @@ namespace {
 // edges usually lie on, so that no ray grazes an edge (which would count a crossing twice).
 constexpr double ray_dy = 1.2345678e-7, ray_dz = 2.7182818e-7;
 
+// Where the ray along +x through (y, z) crosses triangle t (barycentric coordinates of (y, z) in
+// its projection on the yz plane), or false where it misses it or runs along it (edge-on).
+bool rayCrossing(const std::array<Vec3, 3>& t, double y, double z, double& x) {
+  const double ay = t[0][1], az = t[0][2];
+  const double by = t[1][1] - ay, bz = t[1][2] - az, cy = t[2][1] - ay, cz = t[2][2] - az;
+  const double det = by * cz - bz * cy;
+  if (det == 0.0)
+    return false;
+  const double u = ((y - ay) * cz - (z - az) * cy) / det;
+  const double v = (by * (z - az) - bz * (y - ay)) / det;
+  if (u < 0.0 || v < 0.0 || u + v > 1.0)
+    return false;
+  x = t[0][0] + u * (t[1][0] - t[0][0]) + v * (t[2][0] - t[0][0]);
+  return true;
+}
+
 } // namespace
 
 MeshInterior::MeshInterior(const TriangleMesh& mesh, double l0, int grow) : _l0(l0) {
@@ -76,19 +92,9 @@ MeshInterior::MeshInterior(const TriangleMesh& mesh, double l0, int grow) : _l0(
          k <= std::min(_hi[2] - 1, long(std::ceil(zhi / l0 - 0.5))); ++k)
       for (long j = std::max(_lo[1], long(std::floor(ylo / l0 - 0.5)));
            j <= std::min(_hi[1] - 1, long(std::ceil(yhi / l0 - 0.5))); ++j) {
-        const double y = (j + 0.5 + ray_dy) * l0, z = (k + 0.5 + ray_dz) * l0;
-        // Barycentric coordinates of (y, z) in the triangle's projection on the yz plane.
-        const double ay = t[0][1], az = t[0][2];
-        const double by = t[1][1] - ay, bz = t[1][2] - az, cy = t[2][1] - ay, cz = t[2][2] - az;
-        const double det = by * cz - bz * cy;
-        if (det == 0.0)
-          continue; // edge-on: the ray runs along it
-        const double u = ((y - ay) * cz - (z - az) * cy) / det;
-        const double v = (by * (z - az) - bz * (y - ay)) / det;
-        if (u < 0.0 || v < 0.0 || u + v > 1.0)
-          continue;
-        const double x = t[0][0] + u * (t[1][0] - t[0][0]) + v * (t[2][0] - t[0][0]);
-        _crossings[std::size_t((k - _lo[2]) * ny + (j - _lo[1]))].push_back(x);
+        double x;
+        if (rayCrossing(t, (j + 0.5 + ray_dy) * l0, (k + 0.5 + ray_dz) * l0, x))
+          _crossings[std::size_t((k - _lo[2]) * ny + (j - _lo[1]))].push_back(x);
       }
   }
   for (auto& c : _crossings)
@@ -102,6 +108,45 @@ bool MeshInterior::inside(long i, long j, long k) const {
   const double x = (i + 0.5) * _l0;
   // Inside when an odd number of crossings lie before x along the ray.
   return (std::lower_bound(c.begin(), c.end(), x) - c.begin()) % 2 == 1;
+}
+
+bool insideMesh(const TriangleMesh& mesh, const Vec3& p) {
+  for (int d = 0; d < 3; ++d)
+    if (p[d] < mesh.lo[d] || p[d] > mesh.hi[d])
+      return false;
+  // A ray along +x, moved off p by irrational fractions of the mesh's size (off its edges).
+  const double y = p[1] + ray_dy * (mesh.hi[1] - mesh.lo[1]),
+               z = p[2] + ray_dz * (mesh.hi[2] - mesh.lo[2]);
+  int crossings = 0;
+  for (const auto& t : mesh.triangles) {
+    double x;
+    crossings += rayCrossing(t, y, z, x) && x > p[0];
+  }
+  return crossings % 2 == 1;
+}
+
+std::map<std::array<long, 3>, double> latticeDistances(const TriangleMesh& mesh, double l0,
+                                                       double band) {
+  std::map<std::array<long, 3>, double> near;
+  for (const auto& t : mesh.triangles) {
+    long a[3], z[3];
+    for (int d = 0; d < 3; ++d) {
+      a[d] = long(std::floor((std::min({t[0][d], t[1][d], t[2][d]}) - band) / l0 - 0.5));
+      z[d] = long(std::ceil((std::max({t[0][d], t[1][d], t[2][d]}) + band) / l0 - 0.5));
+    }
+    for (long k = a[2]; k <= z[2]; ++k)
+      for (long j = a[1]; j <= z[1]; ++j)
+        for (long i = a[0]; i <= z[0]; ++i) {
+          const double dist =
+              distanceToTriangle({(i + 0.5) * l0, (j + 0.5) * l0, (k + 0.5) * l0}, t);
+          if (dist > band)
+            continue;
+          auto [it, fresh] = near.emplace(std::array<long, 3>{k, j, i}, dist);
+          if (!fresh)
+            it->second = std::min(it->second, dist);
+        }
+  }
+  return near;
 }
 
 // Ericson, Real-Time Collision Detection, 5.1.5: the closest point of a triangle.

@@ -1,10 +1,16 @@
 // Geometry from STL: a box and a sphere read from ASCII and binary files fill the lattice as the
 // analytic shapes do (the box exactly, the sphere to within one lattice layer of its surface),
 // walls from a closed box are the tank's layers within their reach, and an open surface is
-// refused naming its file.
+// refused naming its file; a single point is inside a surface where it is inside the shape, and
+// the STL walls' guard moves fluid out of a box vessel's walls as the tank's guard does, and a
+// force probe on an STL obstacle integrates its pressure over its surface.
+#include "mpsk/boundary/mesh_wall_guard.hpp"
+#include "mpsk/boundary/wall_guard.hpp"
 #include "mpsk/config/deck_error.hpp"
 #include "mpsk/io/deck_parser.hpp"
+#include "mpsk/probes/probe.hpp"
 #include "mpsk/scene/geometry.hpp"
+#include "mpsk/scene/stl_mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 
 namespace {
@@ -164,6 +171,29 @@ file = ")" + f.string() + R"("
               inside, differ);
 }
 
+// A single point against a closed surface (what a probe's place is checked with): inside a
+// sphere of facets exactly where it is inside the true sphere, away from its facets' chords.
+TEST(Stl, APointIsInsideTheSurfaceWhereItIsInsideTheShape) {
+  const Vec3 c{0.105, 0.105, 0.105};
+  const double R = 0.05;
+  const fs::path f = writeStl("sphere_points.stl", sphereTriangles(c, R, 30), false);
+  MeshSource m;
+  m.path = f.string();
+  const TriangleMesh mesh = readStl(m, "geometry.wall[0]");
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) { // points on a spiral through and about the sphere
+    const double s = i / 2000.0, r = 1.6 * R * s, a = 97.0 * s, b = 41.0 * s;
+    const Vec3 p{c[0] + r * std::cos(a) * std::sin(b + 0.3),
+                 c[1] + r * std::sin(a) * std::sin(b + 0.3), c[2] + r * std::cos(b + 0.3)};
+    if (std::abs(r - R) < 0.01 * R)
+      continue; // the facets lie a fraction of a per cent of R inside the sphere
+    EXPECT_EQ(insideMesh(mesh, p), r < R) << "r / R = " << r / R;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1900);
+  EXPECT_FALSE(insideMesh(mesh, {c[0] + 2 * R, c[1], c[2]})); // beyond its box
+}
+
 // Walls outside a closed box (a vessel) are the closed tank's layers within (wall + dummy) l0
 // of the box, Euclidean: walls within 2 l0, dummies within 4 l0 (the tank's square corners,
 // which it types by the Chebyshev distance, reach farther than any fluid particle's kernel).
@@ -248,6 +278,138 @@ file = ")" + g.string() + R"("
     EXPECT_NE(what.find(g.string()), std::string::npos) << what;
     EXPECT_NE(what.find("the surface is open: 3 of 11 facets"), std::string::npos) << what;
   }
+}
+
+// Fluid particles that got into the walls of a box vessel (a thin jet between wall particles):
+// the STL walls' guard, which knows the surface by its sampled distance, moves each back onto the
+// face and reflects its normal velocity times -restitution, as tank_walls does for the same box
+// (the distance is linear across a face, so its interpolation is exact there); fluid on the
+// fluid's side, even touching the face, is left alone.
+TEST(Stl, TheGuardMovesFluidOutOfAVesselsWallsAsTheTanksGuardDoes) {
+  const double l0 = 0.01, e = 0.2;
+  const Vec3 lo{0.0, 0.0, 0.0}, hi{0.2, 0.2, 0.2};
+  const fs::path f = writeStl("guard_vessel.stl", boxTriangles(lo, hi), false);
+  const Deck deck = parseDeck(deck3d(R"(
+[[geometry.fluid]]
+shape = "box"
+min = [0.05, 0.05, 0.05]
+max = [0.1, 0.1, 0.1]
+[[geometry.wall]]
+file = ")" + f.string() + R"("
+solid = "outside"
+)"),
+                              "guard.toml");
+  // (position, velocity): inside the x- wall at 0.3 and 1.7 l0, under the floor at 0.5 l0, in
+  // the z+ wall at 1.5 l0, then on the fluid's side: touching the x+ face, and
+  // at 0.2 l0 from the floor, both moving towards the wall. (Deeper than half the wall, tank_walls
+  // takes the way out through the wall's outer face; the STL guard, which knows no outer face,
+  // always returns fluid to the fluid's side.)
+  const std::vector<std::array<double, 6>> cases = {
+      {-0.003, 0.101, 0.052, -1.0, 0.3, 0.1}, {-0.017, 0.073, 0.11, -2.0, 0.0, 0.5},
+      {0.121, 0.064, -0.005, 0.2, 0.1, -3.0}, {0.087, 0.133, 0.215, 0.0, -0.4, 1.5},
+      {0.2, 0.111, 0.077, 0.7, 0.0, 0.0},     {0.066, 0.144, 0.002, 0.0, 0.0, -1.0}};
+  ParticleSeed seed;
+  seed.dim = 3;
+  for (const auto& c : cases) {
+    for (int d = 0; d < 3; ++d) {
+      seed.position.push_back(c[d]);
+      seed.velocity.push_back(c[3 + d]);
+    }
+    seed.type.push_back(Fluid);
+  }
+  Particles<3> by_mesh = Particles<3>::fromSeed(seed), by_tank = Particles<3>::fromSeed(seed);
+  MeshWallGuard<3> mesh_guard(deck, e);
+  TankShape tank;
+  tank.min = lo;
+  tank.max = hi;
+  tank.wall_layers = tank.dummy_layers = 2;
+  tank.open_top = false; // closed, as the STL box
+  WallGuard<3> tank_guard({tank}, l0, e);
+  EXPECT_EQ(mesh_guard.apply(by_mesh), 4);
+  EXPECT_EQ(tank_guard.apply(by_tank), 4);
+  const auto xm = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), by_mesh.position);
+  const auto um = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), by_mesh.velocity);
+  const auto xt = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), by_tank.position);
+  const auto ut = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), by_tank.velocity);
+  // STL vertices are single precision (the format's, ADMesh's): the face at 0.2 m lies at
+  // 0.2000000030 m, so positions agree to float's rounding of 0.2, 3e-9 m.
+  const double vertex_rounding = 0.2 * 1.5e-8;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_NEAR(xm(i, d), xt(i, d), vertex_rounding) << "case " << i << ", axis " << d;
+      EXPECT_NEAR(um(i, d), ut(i, d), 1e-9) << "case " << i << ", axis " << d;
+      if (i >= 4) // on the fluid's side: untouched
+        EXPECT_EQ(xm(i, d), cases[i][d]);
+    }
+  EXPECT_NEAR(xm(0, 0), 0.0, vertex_rounding); // onto the face
+  EXPECT_NEAR(um(0, 0), 0.2, 1e-12);           // -e times the -1 m/s that carried it in
+}
+
+// A force probe on an STL block (solid inside) above a pool: its first wall layer is the block's
+// boundary shell of lattice points, each face's row counted with the face's normal and l0^2 (an
+// edge's point for both faces). Under a uniform pressure the closed surface's vector areas
+// cancel; under p = rho g (H - z) the force is the buoyancy of the layer, rho g A (h - l0) up
+// (the layer lies half a spacing inside the top and bottom faces), none sideways. A missed or
+// doubled row, a flipped normal or a wrong area shows as l0 / 4 cm or more.
+TEST(Stl, TheForceOnAnObstacleIsTheIntegralOfItsPressure) {
+  const double l0 = 0.01, a = 0.04, b = 0.06, h = 0.03, z0 = 0.05;
+  const fs::path f = writeStl("force_block.stl",
+                              boxTriangles({0.03, 0.02, z0}, {0.03 + a, 0.02 + b, z0 + h}), true);
+  const Deck deck = parseDeck(deck3d(R"(
+[effects]
+gravity = [0.0, 0.0, -9.81]
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0, 0.0]
+max = [0.1, 0.1, 0.03]
+[[geometry.tank]]
+min = [0.0, 0.0, 0.0]
+max = [0.1, 0.1, 0.1]
+[[geometry.wall]]
+file = ")" + f.string() + R"("
+solid = "inside"
+[[probes.force]]
+name = "block"
+wall = 0
+[[probes.force]]
+name = "top_half"
+wall = 0
+min = [0.0, 0.0, 0.065]
+max = [0.1, 0.1, 0.1]
+)"),
+                              "force.toml");
+  Simulation<3> sim(deck, buildParticles(deck));
+  auto setPressure = [&](const std::function<double(double)>& of_z) {
+    Particles<3>& p = sim.particles();
+    auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.position);
+    auto pr = Kokkos::create_mirror_view(p.pressure);
+    for (int i = 0; i < p.count; ++i)
+      pr(i) = of_z(x(i, 2));
+    Kokkos::deep_copy(p.pressure, pr);
+  };
+  auto probes = makeProbes<3>(deck);
+  ASSERT_EQ(probes.size(), 3u); // the energies, then the two
+  EXPECT_EQ(probes[1]->columns(),
+            (std::vector<std::string>{"force_x", "force_y", "force_z", "wall_particles"}));
+  const long na = std::lround(a / l0), nb = std::lround(b / l0), nh = std::lround(h / l0);
+  const double shell = double(na * nb * nh - (na - 2) * (nb - 2) * (nh - 2));
+  setPressure([](double) { return 1234.5; });
+  auto uniform = probes[1]->row(sim);
+  EXPECT_EQ(uniform[3], shell);
+  for (int d = 0; d < 3; ++d)
+    EXPECT_NEAR(uniform[d], 0.0, 1e-9 * 1234.5 * a * b) << "axis " << d;
+  const double rho_g = 1000.0 * 9.81, H = 0.1;
+  setPressure([&](double z) { return rho_g * (H - z); });
+  const auto block = probes[1]->row(sim), top = probes[2]->row(sim);
+  EXPECT_NEAR(block[0], 0.0, 1e-9 * rho_g * H * a * b);
+  EXPECT_NEAR(block[1], 0.0, 1e-9 * rho_g * H * a * b);
+  EXPECT_NEAR(block[2], rho_g * a * b * (h - l0), 1e-9 * rho_g * H * a * b);
+  // The upper half of the shell: the top face's layer (na nb points) and the sides' upper row.
+  EXPECT_EQ(top[3], double(na * nb + 2 * (na + nb - 2)));
+  EXPECT_NEAR(top[2], -rho_g * (H - (z0 + h - 0.5 * l0)) * a * b, 1e-9 * rho_g * H * a * b);
+  std::printf("force on a block: %.0f wall particles, uniform pressure (%.2e, %.2e, %.2e) N, "
+              "hydrostatic %.4f N up (rho g A (h - l0) = %.4f N)\n",
+              uniform[3], uniform[0], uniform[1], uniform[2], block[2], rho_g * a * b * (h - l0));
 }
 
 } // namespace

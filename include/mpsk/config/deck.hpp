@@ -115,7 +115,8 @@ struct SensorSettings {
   int axis = 0;
   double face = 0.0;
   int tank = 0;
-  double diameter = 0.0;      // wall pressure: the transducer's face, m
+  int wall = -1;         // force on an STL wall: its [[geometry.wall]] index (else a tank face)
+  double diameter = 0.0; // wall pressure: the transducer's face, m
   std::optional<double> from; // height: the line's foot (z); absent: the floor of the tank under it
   // force: the part of the face whose wall particles are summed (default: the whole face)
   std::array<Vec3, 2> region{};

@@ -5,6 +5,7 @@
 #include "mpsk/config/deck.hpp"
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,14 @@ private:
   std::array<long, 3> _lo, _hi;
   std::vector<std::vector<double>> _crossings; // per (j, k) column: sorted x of the crossings
 };
+
+// Whether the point p lies inside the closed mesh (crossing parity along a ray).
+bool insideMesh(const TriangleMesh& mesh, const Vec3& p);
+
+// The distance to the nearest facet of every lattice point x = (i + 1/2) l0 (i integer, every
+// axis) within `band` of the mesh, keyed (k, j, i): in lattice order, x fastest.
+std::map<std::array<long, 3>, double> latticeDistances(const TriangleMesh& mesh, double l0,
+                                                       double band);
 
 // The distance from p to the triangle t (its nearest point: a vertex, an edge or the inside).
 double distanceToTriangle(const Vec3& p, const std::array<Vec3, 3>& t);
