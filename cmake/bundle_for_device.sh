@@ -12,7 +12,7 @@ stage=$build/device-bundle
 rm -rf "$stage" .device
 mkdir -p "$stage/bin" "$stage/lib" .device
 cp "$build/mpsk" "$build/perf/mpsk_bench" "$build/tests/mpsk_unit_tests" \
-  "$build/tests/mpsk_regression_tests" "$stage/bin/"
+  "$build/tests/mpsk_regression_tests" "$build/tests/mpsk_stability_tests" "$stage/bin/"
 ldd "$build/mpsk" | awk '/=>/ {print $3}' |
   grep -v -E '/(libc|libm|libdl|libpthread|librt)\.so|libcudart' |
   while read -r lib; do cp -L "$lib" "$stage/lib/"; done

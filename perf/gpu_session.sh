@@ -38,6 +38,11 @@ tests)
     timeout "${REGRESSION_SECONDS:-200}" "$B/mpsk_regression_tests" > "$OUT/regression.log" 2>&1
   echo "regression exit $?"
   grep -E "^\[  FAILED|PASSED|tests ran|hydrostatic|dam break|drop impact|noise" "$OUT/regression.log"
+  echo "== stability"
+  MPSK_BINARY=$B/mpsk MPSK_SOURCE_DIR=$PWD MPSK_WORK_DIR=/tmp/stab \
+    timeout "${STABILITY_SECONDS:-200}" "$B/mpsk_stability_tests" > "$OUT/stability.log" 2>&1
+  echo "stability exit $?"
+  grep -E "^\[  FAILED|PASSED|tests ran|peak|crater|energy" "$OUT/stability.log"
   echo "== hydrostatic_2d frame (compare with OpenMP)"
   "$B/mpsk" run inputs/hydrostatic_2d.toml -o "$OUT/h2d" --set output.interval=1.0 \
     --set output.progress_interval=0 | tail -2

@@ -38,29 +38,56 @@ TEST(KnownLimit, FragmentsOverAPoolCreateNoEnergy) {
   EXPECT_LT(e.excess, allowance);
 }
 
+// The resting 2D column of the stability suite (tests/decks/stability/hydrostatic_long_2d.toml,
+// mixed source) at dt = 5e-4 s, half its step: energy may only fall, up to the step's error
+// dt / tau of the energy the settling column can release, tau = sqrt(l0 / g) (stability_checks.hpp;
+// its stability test asserts it at dt = 1e-3 s, where energy only falls). Measured 2026-12-22 at
+// dt/2: E rises 0.20 J/m above E(0) by 3 s, twice the 0.099 J/m available (allowance 1.1e-3
+// J/m): the column's centre of mass rises 0.5 mm (0.025 l0) while the mixed source lets its
+// volume grow, then sinks back.
+TEST(KnownLimit, RestingColumnAtHalfTheStepCreatesNoEnergy) {
+  const auto run = test::runDeck("tests/decks/stability/hydrostatic_long_2d.toml",
+                                 "known_hydrostatic_half_step", "--set simulation.dt=5e-4");
+  const test::Csv steps = expectHealthy(run, 1e-8);
+  const double l0 = 0.02, g = 9.81;
+  const double allowance =
+      test::integratorAllowance(test::maxOf(steps.column("dt")), std::sqrt(l0 / g));
+  const Energies e = energiesOf(run);
+  std::printf("resting column at dt/2: energy excess %.3g J/m, %.3g of the available %.3g J/m "
+              "(allowance %.3g)\n",
+              e.excess, e.excess / e.available, e.available, allowance);
+  EXPECT_LT(e.excess, allowance * e.available);
+}
+
 // A tank at rest (issue 25's targets): after 1 s the largest speed of the second half second is
 // well below sqrt(g l0) (the spec asks << sqrt(g l0); one tenth here), the mean bottom pressure
 // within 1 % of rho g (H - z) and the profile's RMS error below 3 % of rho g H. Measured
 // 2026-12-22: 2D 0.45 sqrt(g l0), 1.5 %, 3.3 %; 3D 0.92 sqrt(g l0), 1.9 %, 10.6 %.
-void expectAtRest(const char* deck, int dim) {
-  const auto run = test::runDeck(deck, std::string("known_at_rest_") + std::to_string(dim) + "d");
+void expectAtRest(const char* deck, int dim, const std::string& name) {
+  const auto run = test::runDeck(deck, name);
   ASSERT_EQ(run.exit_code, 0) << test::logOf(run);
   const double H = 0.2;
   const FrameData last = readFrameHdf5(run.frames.back().string());
   const auto f = test::measureHydrostatic(run, dim, H, 0.2);
   const double root = std::sqrt(9.81 * last.l0);
-  std::printf("%dD tank at rest: max speed %.3f sqrt(g l0), bottom %.4f, RMS %.4f rho g H\n", dim,
-              f.max_speed / root, f.bottom_ratio, f.rms_error);
+  std::printf("%s, %dD tank at rest: max speed %.3f sqrt(g l0), bottom %.4f, RMS %.4f rho g H\n",
+              name.c_str(), dim, f.max_speed / root, f.bottom_ratio, f.rms_error);
   EXPECT_LT(f.max_speed, 0.1 * root);
   EXPECT_NEAR(f.bottom_ratio, 1.0, 0.01);
   EXPECT_LT(f.rms_error, 0.03);
 }
 
 TEST(KnownLimit, HydrostaticTank2DStaysAtRest) {
-  expectAtRest("inputs/hydrostatic_2d.toml", 2);
+  expectAtRest("inputs/hydrostatic_2d.toml", 2, "known_at_rest_2d");
 }
 TEST(KnownLimit, HydrostaticTank3DStaysAtRest) {
-  expectAtRest("inputs/hydrostatic_3d.toml", 3);
+  expectAtRest("inputs/hydrostatic_3d.toml", 3, "known_at_rest_3d");
+}
+// The stability suite's quiet 10 s column (tests/decks/stability/hydrostatic_long_2d.toml; its
+// stability test asserts only that the noise does not grow), over its last 5 s. Measured
+// 2026-12-22: 0.12 sqrt(g l0) over 2-10 s, RMS 0.056-0.061 rho g H.
+TEST(KnownLimit, LongRestingColumnMeetsTheTargets) {
+  expectAtRest("tests/decks/stability/hydrostatic_long_2d.toml", 2, "known_at_rest_long_2d");
 }
 
 // The Lobovsky et al. (2014) impact peak at P1 (3 mm above the floor), H = 300 mm, 2D at the

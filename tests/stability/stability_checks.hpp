@@ -62,6 +62,46 @@ inline Csv expectHealthy(const test::RunResult& run, double tolerance) {
   return steps;
 }
 
+inline double minOf(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+}
+
+// Cooker & Peregrine's pressure impulse (J. Fluid Mech. 297, 1995) at the foot of a wall hit at
+// speed U by a block of height h and length L standing on a floor, free above and behind: the
+// impulse P = rho U h c solves Laplace's equation with P = 0 on the free faces, dP/dn = rho U on
+// the wall and 0 on the floor, c = (8 / pi^2) sum_{n odd} (-1)^((n-1)/2) tanh(n pi L / 2h) / n^2
+// (0.7425, Catalan's constant x 8 / pi^2, for a long block). An incompressible step can stop the
+// block at most once, so its largest pressure is at most P / dt.
+inline double wallImpulseCoefficient(double length_over_height) {
+  double c = 0.0;
+  for (int n = 1; n < 2001; n += 2)
+    c += (n % 4 == 1 ? 1.0 : -1.0) * std::tanh(n * M_PI * length_over_height / 2.0) / (n * n);
+  return 8.0 / (M_PI * M_PI) * c;
+}
+
+// Wagner's contact line of a sphere of radius R entering a liquid at speed U: a = sqrt(3 R U t)
+// on a rigid target (a liquid one yields, so a is at most this), its speed da/dt = (1/2) sqrt(3 R
+// U / t) falling from infinity. A run resolves it from the earlier of one step (t = dt) and one
+// lattice spacing (a = l0, t = l0^2 / (3 R U)): there the contact line is fastest, and with it
+// the pressure it carries, 1/2 rho (da/dt)^2 = (3/8) rho U R / t, and the splash sheet it sheds at
+// twice its speed (the jet of Wagner's theory), sqrt(3 R U / t).
+struct WagnerImpact {
+  double R, U, l0, dt; // dt: the run's shortest step
+  double earliest() const { return std::min(dt, l0 * l0 / (3.0 * R * U)); }
+  double pressure(double rho) const { return 3.0 / 8.0 * rho * U * R / earliest(); }
+  double jetSpeed() const { return std::sqrt(3.0 * R * U / earliest()); }
+};
+
+// The energy the step may create. Viscosity, the pressure projection and inelastic collisions
+// only remove mechanical energy; what the first-order (semi-implicit Euler) step adds is its
+// truncation error, which for conservative forces stays bounded at O(dt / tau) of the energy in
+// play (the scheme is symplectic: a modified energy within O(dt) of the true one is conserved),
+// tau the fastest time scale of the flow. The allowance: the run's largest step over tau, of the
+// energy available to the flow.
+inline double integratorAllowance(double largest_dt, double tau) {
+  return largest_dt / tau;
+}
+
 inline double maxOf(const std::vector<double>& v) {
   return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
