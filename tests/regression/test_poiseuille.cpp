@@ -83,10 +83,27 @@ TEST(Poiseuille, MirroredWallsIn3D) {
 
 TEST(Poiseuille, WallsAtRestSlipByAFirstOrderError) {
   // The classic MPS wall (wall particles at rest inside the viscous sum): the centreline runs
-  // about 36 % fast at H/l0 = 10, as if the channel were 1.7 l0 wider.
-  const auto f = measure("poiseuille_fixed_h10", "--set effects.viscosity=true");
-  EXPECT_GT(f.steady_error, 0.2);
-  EXPECT_LT(f.steady_error, 0.6);
+  // about 36 % fast at H/l0 = 10, as if the channel were 1.7 l0 wider. A no-slip plane a depth
+  // delta behind each face adds g delta (H + delta) / (2 nu) to the exact profile everywhere, so
+  // the steady RMS error over u(H/2) is 4 delta (H + delta) / H^2. The plane lies between the
+  // shallowest and the deepest particle at rest the first fluid layer reaches: the first wall
+  // layer, l0/2 behind the face, and the dummy layer at 5 l0/2 (re = 4 l0 from y = l0/2 reaches
+  // down to y = -3.5 l0, exclusive; wall layers at -l0/2, -3 l0/2, dummies at -5 l0/2, -7 l0/2).
+  // The same at H/l0 = 20: the plane moves with l0, a first-order error.
+  auto error = [](double delta) { return 4.0 * delta * (H + delta) / (H * H); };
+  for (const double l0 : {1e-3, 5e-4}) {
+    const auto f = measure(l0 == 1e-3 ? "poiseuille_fixed_h10" : "poiseuille_fixed_h20",
+                           l0 == 1e-3 ? "--set effects.viscosity=true"
+                                      : "--set effects.viscosity=true --set simulation.l0=0.0005 "
+                                        "--set simulation.dt=5e-5");
+    const double shallow = 0.5 * l0, deep = 2.5 * l0;
+    const double delta = 0.5 * H * (std::sqrt(1.0 + f.steady_error) - 1.0);
+    std::printf("walls at rest, H/l0 = %.0f: no-slip plane %.2f l0 behind the face (bounds "
+                "%.1f-%.1f l0)\n",
+                H / l0, delta / l0, shallow / l0, deep / l0);
+    EXPECT_GT(f.steady_error, error(shallow)) << "H/l0 = " << H / l0; // 0.21 at H/l0 = 10
+    EXPECT_LT(f.steady_error, error(deep)) << "H/l0 = " << H / l0;    // 1.25 at H/l0 = 10
+  }
 }
 
 } // namespace
