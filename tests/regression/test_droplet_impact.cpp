@@ -1,10 +1,11 @@
 // The coarse drop-impact deck (l0 = 0.5 mm, R/l0 = 2) through the binary, to just past the
 // crater's maximum: no NaN, no solver failure, no particle lost (exit code 0), and a maximum crater
-// depth within the band this resolution gives (measured 3.58 mm at 15.8 ms with the open-to-air
-// probe; 6.0 mm before it, the bottom of the drop's 2 l0-wide wake; the experiment's 4.115 mm,
-// docs/validation.md).
+// depth within the measurement's band at this resolution: 4.115 mm +- 24 % at R/l0 = 2, from the
+// convergence study's first-order envelope (tests/regression/crater_band.hpp).
+#include "regression/crater_band.hpp"
 #include "regression/run_mpsk.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -38,9 +39,15 @@ TEST(DropletImpact, CoarseDeckDigsACraterWithinBand) {
               "%.1f ms (frames)\n",
               step_max_mm, 1e3 * step_at, 1e3 * max_depth, 1e3 * at);
   EXPECT_GE(step_max_mm, 1e3 * max_depth - 1e-3); // printed to 4 digits
-  EXPECT_GT(step_max_mm, 3.0);
-  EXPECT_LT(step_max_mm, 4.2);
-  EXPECT_GT(step_at, 0.008); // after contact at ~5 ms
+  // R/l0 = 2: the drop's 1 mm radius over the deck's l0 = 0.5 mm.
+  const test::CraterBand band = test::craterBand(2.0);
+  std::printf("band at R/l0 = 2: %.3f-%.3f mm (4.115 mm +- %.1f %%)\n", band.lower_mm,
+              band.upper_mm, 100.0 * band.relative);
+  EXPECT_GT(step_max_mm, band.lower_mm);
+  EXPECT_LT(step_max_mm, band.upper_mm);
+  // The deepest point comes after contact: the drop's lowest point falls 9 mm from 1.93 m/s.
+  const double g = 9.81, u0 = 1.93, gap = 0.009;
+  EXPECT_GT(step_at, (std::sqrt(u0 * u0 + 2.0 * g * gap) - u0) / g); // 4.55 ms
 }
 
 } // namespace
