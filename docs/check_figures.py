@@ -7,10 +7,12 @@ when a quoted passage is gone (the text changed: update the claim here with it).
 
 Each claim names a document, a pattern that finds the quoted number (one group), and how the
 number follows from a data file. A figure quoted to k decimals must equal the derived value
-rounded to k decimals. Add a claim with every data-backed figure a document gains.
+rounded to k decimals; a signed one (+, −) must have the derived value's sign; thousands
+separators ("1,245") are read as the plain number. Add a claim with every data-backed figure a document gains.
 """
 import csv
 import gzip
+import json
 import math
 import os
 import re
@@ -180,6 +182,249 @@ for s in (1, 2, 3, 4):
         CLAIMS.append(("docs/validation.md", (row3d, g), lambda s=s, d=derive: d(lob_run(LOB3D, s))))
 
 
+# docs/decomposition.md's scaling tables: "| 1 rank × 2 threads, CG + Jacobi | 0.437 | 58.8 | 2.19× |",
+# each row against its CSV row (ranks, threads, solver), the last column s/step of AMG on one
+# rank over the row's. The strong table starts with the particle count, the study scene's has
+# the solve share before the ratio.
+def scaling_row(label):
+    m = re.match(r"(\d) ranks?(?: × (\d) threads)?, (CG \+ \w+|hypre-amg)", label)
+    solver = m.group(3).lower().replace("cg + ", "cg+")
+    return dict(ranks=m.group(1), threads=m.group(2) or "1", solver=solver)
+
+
+DECOMP = [  # (CSV, particles prefix of the row or None, the rows' labels, solve share column)
+    ("docs/data/scaling_strong_openmp_2cores.csv", "115,456",
+     ["1 rank × 2 threads, CG + Jacobi", "1 rank × 2 threads, CG + polynomial", "1 rank, hypre-amg",
+      "2 ranks, hypre-amg"], False),
+    ("docs/data/scaling_strong_2e5_openmp_2cores.csv", "203,256",
+     ["1 rank × 2 threads, CG + Jacobi", "1 rank × 2 threads, CG + polynomial", "1 rank, hypre-amg",
+      "2 ranks, hypre-amg"], False),
+    ("docs/data/scaling_drop_cg_openmp_2cores.csv", None,
+     ["1 rank × 2 threads, CG + Jacobi", "1 rank × 2 threads, CG + polynomial", "1 rank, hypre-amg",
+      "1 rank, CG + Jacobi", "1 rank, CG + polynomial", "1 rank × 2 threads, CG + SGS",
+      "1 rank, CG + SGS", "2 ranks, hypre-amg", "2 ranks, CG + Jacobi", "2 ranks, CG + polynomial",
+      "2 ranks, CG + SGS (each rank's block)"], False),
+    ("docs/data/scaling_full_drop_openmp_2cores.csv", None,
+     ["1 rank × 2 threads, CG + Jacobi", "1 rank × 2 threads, CG + polynomial",
+      "1 rank × 2 threads, CG + SGS (multicolour)", "1 rank, hypre-amg", "2 ranks, hypre-amg",
+      "2 ranks, CG + Jacobi", "2 ranks, CG + polynomial", "2 ranks, CG + SGS (each rank's block)"],
+     True),
+]
+for rel, particles, labels, share in DECOMP:
+    amg = float(row(rel, **scaling_row("1 rank, hypre-amg"))["seconds_per_step"])
+    for label in labels:
+        head = (rf"\| {particles} " if particles else r"\n") + r"\| " + re.escape(label) + r" \| "
+        tail = r"([\d.]+) \| ([\d.]+) \| " + (r"(\d+) % \| " if share else "") + r"([\d.]+)×? \|"
+        data = row(rel, **scaling_row(label))
+        derived = [lambda d=data: float(d["seconds_per_step"]), lambda d=data: float(d["iterations"])]
+        if share:
+            derived.append(lambda d=data: 100.0 * float(d["solve_share"]))
+        derived.append(lambda d=data, a=amg: a / float(d["seconds_per_step"]))
+        for g, derive in enumerate(derived):
+            CLAIMS.append(("docs/decomposition.md", (head + tail, g + 1), derive))
+
+
+# perf/README.md's baseline tables, a row per run ("| droplet_coarse_jacobi | 2 | 97027 | 484.26 |
+# 4990.9 | 58 |": label, threads, particles, ms/step, ns/particle-step, CG iterations) against
+# perf/baselines/openmp-2core.json and cuda-h200.json; the CPU's 7.0e5 tank (README, perf/README)
+# and the study scene's 10-step benchmark (README) against theirs.
+def runs(rel):
+    with open(os.path.join(ROOT, rel)) as f:
+        return json.load(f)
+
+
+def bench(rel, label, key, scale=1.0):
+    for e in runs(rel):
+        if e["label"] == label:
+            return scale * e[key]
+    raise KeyError(f"{rel}: no run {label}")
+
+
+for base in ("perf/baselines/openmp-2core.json", "perf/baselines/cuda-h200.json"):
+    for e in runs(base):
+        head = (r"\| " + re.escape(e["label"]) + rf" \| {e['concurrency']} \| {int(e['particles'])} "
+                r"\| ([\d.]+) \| ([\d.]+) \| (\d+) \|")
+        for g, key, scale in ((1, "seconds_per_step", 1e3), (2, "seconds_per_particle_step", 1e9),
+                              (3, "cg_iterations_mean", 1.0)):
+            CLAIMS.append(("perf/README.md", (head, g), lambda e=e, k=key, c=scale: c * e[k]))
+CPU_BASE = "perf/baselines/openmp-2core.json"
+for doc, pattern in (("perf/README.md", r"; ([\d.]+) s, `perf/baselines/openmp-2core\.json`"),
+                     ("README.md", r"against ([\d.]+) s,\s+`perf/baselines/openmp-2core\.json`")):
+    CLAIMS.append((doc, pattern, lambda: bench(CPU_BASE, "hydrostatic_3d_l0=0.0025",
+                                               "seconds_per_step")))
+CLAIMS.append(("README.md", r"10-step benchmark of the scene: (\d+) ns per\s+particle-step",
+               lambda: bench(f"{H200}/bench.json", "droplet_full_jacobi",
+                             "seconds_per_particle_step", 1e9)))
+
+
+# docs/architecture.md's phase-ratio table ("| one H200, da684d2 | coarse drop, 97 k | 1.004 | ...
+# |": new over base, median per phase) against docs/data/architecture_phase_ratios.csv's rows of
+# that machine, commit and scene.
+ARCH = "docs/data/architecture_phase_ratios.csv"
+PHASES = ("neighbours", "explicit", "assembly", "solve", "update", "step")
+for label, scene_label, machine, commit, scene in (
+        ("one H200, da684d2", "coarse drop, 97 k", "NVIDIA H200", "da684d2", "droplet_coarse_jacobi"),
+        ("one H200, da684d2", "hydrostatic 3D, 7.0e5", "NVIDIA H200", "da684d2",
+         "hydrostatic_3d_l0=0.0025"),
+        ("one H100, 89f0dbf (2026-12-22, 2 runs each)", "coarse drop, 97 k", "NVIDIA H100 80GB HBM3",
+         "89f0dbf", "droplet_coarse_jacobi"),
+        ("one H100, 89f0dbf", "hydrostatic 3D, 7.0e5", "NVIDIA H100 80GB HBM3", "89f0dbf",
+         "hydrostatic_3d_l0=0.0025"),
+        ("one H100, 89f0dbf", "study scene, 9.0e5", "NVIDIA H100 80GB HBM3", "89f0dbf",
+         "droplet_study_jacobi"),
+        ("2 cores OpenMP, 1500630 (the neighbour loop)", "coarse drop", "2-core build machine",
+         "1500630", "droplet_coarse_jacobi"),
+        ("2 cores OpenMP, 1500630", "hydrostatic 3D, 2.3e4", "2-core build machine", "1500630",
+         "hydrostatic_3d_l0=0.01"),
+        ("2 cores OpenMP, da684d2", "coarse drop", "2-core build machine", "da684d2",
+         "droplet_coarse_jacobi"),
+        ("2 cores OpenMP, da684d2", "hydrostatic 3D", "2-core build machine", "da684d2",
+         "hydrostatic_3d_l0=0.01"),
+        ("2 cores OpenMP, 1757817 against cc51b5e", "coarse drop, jacobi", "2-core build machine",
+         "1757817", "droplet_coarse_jacobi"),
+        ("2 cores OpenMP, 1757817 against cc51b5e", "coarse drop, polynomial", "2-core build machine",
+         "1757817", "droplet_coarse_polynomial")):
+    head = r"\| " + re.escape(label) + r" \| " + re.escape(scene_label) + r" \| "
+    pattern = head + r" \| ".join([r"([\d.]+)"] * len(PHASES)) + r" \|"
+    for g, phase in enumerate(PHASES):
+        CLAIMS.append(("docs/architecture.md", (pattern, g + 1),
+                       lambda m=machine, c=commit, sc=scene, ph=phase:
+                       float(row(ARCH, machine=m, new_commit=c, scene=sc, phase=ph)["ratio"])))
+CLAIMS.append(("docs/architecture.md", r"89f0dbf \(2026-12-22, (\d) runs each\)",
+               lambda: float(row(ARCH, new_commit="89f0dbf", phase="step")["runs_each"])))
+
+
+# docs/models.md's static-drop table ("| 2D, R/l0 = 10 | balanced | 305 | 7.92 ± 0.11 Pa | 7.28 Pa |
+# +8.8 % | ≤ 2.5 mm/s | 42.2 s |") and mode-2 table ("| 2D deck as shipped | 0.1 | 0.3079 s |
+# 0.3063 s | +0.5 % | 0 of 1,245 | 9.2 s |"), each row against its row of the CSVs that
+# docs/measure_models.py writes (2026-12-22, 2-core OpenMP, 477c6d4), and the prose's figures.
+MSTATIC = "docs/data/models_static_drop_openmp.csv"
+MOSC = "docs/data/models_oscillating_drop_openmp.csv"
+SIGNED = r"([+−]\d+\.\d+)"
+
+
+def mfig(rel, key, scale=1.0, **match):
+    return lambda: scale * float(row(rel, **match)[key])
+
+
+for case, force in (("2D, R/l0 = 10", "balanced"), ("2D, R/l0 = 20", "balanced"),
+                    ("3D, R/l0 = 8", "balanced"), ("3D, R/l0 = 12", "balanced"),
+                    ("2D, R/l0 = 10", "csf"), ("2D, R/l0 = 20", "csf"), ("3D, R/l0 = 8", "csf"),
+                    ("3D, R/l0 = 12", "csf")):
+    pattern = (r"\n\| " + re.escape(case) + rf" \| {force} \| ([\d,]+) \| ([\d.]+) ± ([\d.]+) Pa \| "
+               r"([\d.]+) Pa \| " + SIGNED + r" % \| ≤ ([\d.]+) mm/s \| ([\d.]+) s \|")
+    for g, key in enumerate(("particles", "inner_pressure_Pa", "scatter_Pa", "laplace_Pa",
+                             "error_percent", "rms_speed_max_mm_s", "wall_s")):
+        CLAIMS.append(("docs/models.md", (pattern, g + 1), mfig(MSTATIC, key, case=case, force=force)))
+RATIOS = (r"On the R/l0 = 20 disc the\s+balanced force's frame-to-frame scatter is (\d+)× and its"
+          r"\s+spurious currents (\d+)× smaller than CSF's[^;]*; on the R/l0 = 10 disc (\d+)× and "
+          r"(\d+)×")
+for g, case, key in ((1, "2D, R/l0 = 20", "scatter_Pa"), (2, "2D, R/l0 = 20", "rms_speed_max_mm_s"),
+                     (3, "2D, R/l0 = 10", "scatter_Pa"), (4, "2D, R/l0 = 10", "rms_speed_max_mm_s")):
+    CLAIMS.append(("docs/models.md", (RATIOS, g),
+                   lambda c=case, k=key: float(row(MSTATIC, case=c, force="csf")[k]) /
+                   float(row(MSTATIC, case=c, force="balanced")[k])))
+OSC_ROWS = ("2D deck as shipped", "3D deck as shipped (R/l0 = 10)", "3D, R/l0 = 8", "3D, R/l0 = 12",
+            "3D, R/l0 = 8, radius 3.0", "2D, csf (the previous default)", "3D, csf (R/l0 = 10)")
+for label in OSC_ROWS:
+    pattern = (r"\n\| " + re.escape(label) + r" \| ([\d.]+) \| ([\d.]+) s[^|]* \| ([\d.]+) s \| " +
+               SIGNED + r" % \| (\d+) of ([\d,]+) \| ([\d.]+) s \|")
+    for g, key in enumerate(("mu_Pa_s", "period_s", "rayleigh_damped_s", "error_percent", "shed",
+                             "first_fluid", "wall_s")):
+        CLAIMS.append(("docs/models.md", (pattern, g + 1), mfig(MOSC, key, run=label)))
+for label in ("3D, R/l0 = 8", "3D, csf (R/l0 = 10)"):
+    pattern = (r"\n\| " + re.escape(label) + r" \| [\d.]+ \| [\d.]+ s \(half-period estimates "
+               r"([\d.]+)–([\d.]+) s")
+    for g, key in ((1, "half_period_estimates_min_s"), (2, "half_period_estimates_max_s")):
+        CLAIMS.append(("docs/models.md", (pattern, g), mfig(MOSC, key, run=label)))
+R3 = "3D, R/l0 = 8, radius 3.0"
+pattern = r"\| 3D, R/l0 = 8, radius 3\.0 \| [\d.]+ \| [\d.]+ s over (\d+) half-periods \(first period ([\d.]+) s"
+CLAIMS.append(("docs/models.md", (pattern, 1), lambda: float(row(MOSC, run=R3)["crossings"]) - 1))
+CLAIMS.append(("docs/models.md", (pattern, 2), mfig(MOSC, "first_period_s", run=R3)))
+# README's test list and the Kondo section quote the shipped decks' periods.
+CLAIMS.append(("README.md", r"mode-2 period against Rayleigh's: " + SIGNED + " %, " + SIGNED + " %",
+               mfig(MOSC, "error_percent", run=OSC_ROWS[0])))
+CLAIMS.append(("README.md", (r"mode-2 period against Rayleigh's: " + SIGNED + " %, " + SIGNED + " %",
+                             2), mfig(MOSC, "error_percent", run=OSC_ROWS[1])))
+CLAIMS.append(("docs/models.md", r"The curvature model's drop, same deck and method: ([\d.]+) s",
+               mfig(MOSC, "period_s", run=OSC_ROWS[1])))
+CLAIMS.append(("docs/models.md", r"The curvature model's drop, same deck and method: [\d.]+ s \(" +
+               SIGNED + " %\)", mfig(MOSC, "error_percent", run=OSC_ROWS[1])))
+# The prose after the mode-2 table, in the order it quotes them.
+D0, D1 = "deformation_first_peak_mm2", "deformation_last_03s_peak_mm2"
+U5R3 = "prose: 3D, R/l0 = 8, u = (5x, -2.5y, -2.5z), radius 3.0"
+U5R4 = "prose: 3D, R/l0 = 8, u = (5x, -2.5y, -2.5z), radius 4.0"
+PROSE = [  # (pattern, [(key, the row's run label), ...] in group order)
+    (r"do not fall monotonically with R/l0 \(8: " + SIGNED + r" %, 10: " + SIGNED + r" %, 12: " +
+     SIGNED + r" %\)",
+     [("error_percent", "3D, R/l0 = 8"), ("error_percent", OSC_ROWS[1]),
+      ("error_percent", "3D, R/l0 = 12")]),
+    (r"largest excursion in the last\s+0\.3 s is ([\d.]+) mm² against ([\d.]+) mm² in the first"
+     r"\s+0\.1 s \(radius 3\.0: ([\d.]+) against ([\d.]+) mm², (\d+)\s+particles shed\)",
+     [(D1, "3D, R/l0 = 8"), (D0, "3D, R/l0 = 8"), (D1, R3), (D0, R3), ("shed", R3)]),
+    (r"At 10 and\s+12 it decays \(([\d.]+) and ([\d.]+) mm² in the last 0\.3 s against ([\d.]+)"
+     r" and ([\d.]+) mm²\)",
+     [(D1, OSC_ROWS[1]), (D1, "3D, R/l0 = 12"), (D0, OSC_ROWS[1]), (D0, "3D, R/l0 = 12")]),
+    (r"half-period estimates ([\d.]+)–([\d.]+) s at R/l0 = 10, ([\d.]+)–([\d.]+) s\s+at 12\)",
+     [("half_period_estimates_min_s", OSC_ROWS[1]), ("half_period_estimates_max_s", OSC_ROWS[1]),
+      ("half_period_estimates_min_s", "3D, R/l0 = 12"),
+      ("half_period_estimates_max_s", "3D, R/l0 = 12")]),
+    (r"mode grows too \(2D: ([\d.]+) mm² in the last 0\.3 s against ([\d.]+) mm²; 3D: ([\d.]+)"
+     r" against ([\d.]+) mm², while\s+the balanced 2D drop decays to ([\d.]+) from ([\d.]+) mm²\)",
+     [(D1, OSC_ROWS[5]), (D0, OSC_ROWS[5]), (D1, OSC_ROWS[6]), (D0, OSC_ROWS[6]),
+      (D1, OSC_ROWS[0]), (D0, OSC_ROWS[0])]),
+    (r"R/l0 = 8 period is " + SIGNED + r" % with\s+radius 4\.0 \(decaying: ([\d.]+) mm² at the end "
+     r"against ([\d.]+) mm²\) and " + SIGNED + r" % with radius 3\.0 \(growing:\s+([\d.]+) against "
+     r"([\d.]+) mm², (\d+) particles shed",
+     [("error_percent", U5R4), (D1, U5R4), (D0, U5R4), ("error_percent", U5R3), (D1, U5R3),
+      (D0, U5R3), ("shed", U5R3)]),
+]
+for pattern, keys in PROSE:
+    for g, (key, label) in enumerate(keys):
+        CLAIMS.append(("docs/models.md", (pattern, g + 1), mfig(MOSC, key, run=label)))
+CLAIMS.append(("docs/models.md", r"counts a first crossing at\s+(0\.\d+) s",
+               lambda: float(row(MOSC, run=OSC_ROWS[6])["zero_crossings_s"].split()[0])))
+
+
+def quoted_as_python(quoted):
+    """A quoted figure as Python formats it: thousands separators dropped, the minus sign ASCII."""
+    return quoted.replace(",", "").replace("−", "-")
+
+# docs/validation-core.md's residual-column table ("| τ | 0.56 | ... |", then the measured H and
+# the a/20 and a/40 gauges at those τ) against docs/data/martin_moyce1952_column_height.csv and
+# docs/data/dam_break_column_height_openmp.csv (linear in τ between the gauge's rows), and the
+# largest differences the text quotes.
+MM_H = "docs/data/martin_moyce1952_column_height.csv"
+DB_H = "docs/data/dam_break_column_height_openmp.csv"
+
+
+def column_height(key, tau):
+    r = table(DB_H)
+    t = [float(x["tau"]) for x in r]
+    for k in range(1, len(t)):
+        if t[k] >= tau:
+            a, b = float(r[k - 1][key]), float(r[k][key])
+            return a + (tau - t[k - 1]) / (t[k] - t[k - 1]) * (b - a)
+    raise KeyError(f"{DB_H}: tau {tau} beyond the run")
+
+
+def worst_height_difference(key):
+    return max(abs(column_height(key, float(m["tau"])) - float(m["H"])) for m in table(MM_H)
+               if float(m["tau"]) <= 2.7)
+
+
+TAUS = (0.56, 1.08, 1.46, 1.84, 2.00, 2.21, 2.70)
+for label, derive in (("measured H", lambda tau: float(row(MM_H, tau=f"{tau:.2f}")["H"])),
+                      ("mpsk, l0 = a/20", lambda tau: column_height("H_a20", tau)),
+                      ("l0 = a/40", lambda tau: column_height("H_a40", tau))):
+    pattern = r"\n\| " + re.escape(label) + r" \| " + r" \| ".join([r"([\d.]+)"] * len(TAUS)) + r" \|"
+    for g, tau in enumerate(TAUS):
+        CLAIMS.append(("docs/validation-core.md", (pattern, g + 1), lambda d=derive, t=tau: d(t)))
+DRAIN = r"by up to ([\d.]+) of its initial height at a/20 and ([\d.]+) at a/40"
+CLAIMS.append(("docs/validation-core.md", (DRAIN, 1), lambda: worst_height_difference("H_a20")))
+CLAIMS.append(("docs/validation-core.md", (DRAIN, 2), lambda: worst_height_difference("H_a40")))
+
+
 def main():
     failures, checked = [], 0
     texts = {}
@@ -196,7 +441,8 @@ def main():
         decimals = len(quoted.split(".")[1]) if "." in quoted else 0
         value = derive()
         checked += 1
-        if f"{value:.{decimals}f}" != quoted:
+        sign = "+" if quoted[:1] in "+−-" else ""  # a signed figure must keep its sign
+        if f"{value:{sign}.{decimals}f}" != quoted_as_python(quoted):
             failures.append(f"{doc}: quotes {quoted} where its data give {value:.{decimals + 2}f}"
                             f" (/{pattern}/)")
     print(f"check_figures: {checked} quoted figures checked against their data, "
