@@ -88,6 +88,7 @@ add_library(mpsk_core STATIC
   src/probes/force_probe.cpp
   src/probes/probe_registry.cpp
   src/run/run_loop.cpp
+  src/run/settle.cpp
   src/run/frames.cpp
   src/run/state.cpp
   src/run/start.cpp

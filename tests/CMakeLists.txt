@@ -74,7 +74,8 @@ endfunction()
 mpsk_binary_tests(mpsk_regression_tests regression
   regression/test_hydrostatic.cpp regression/test_dam_break.cpp regression/test_lobovsky.cpp regression/test_droplet_impact.cpp
   regression/test_restart.cpp regression/test_escape.cpp regression/test_poiseuille.cpp
-  regression/test_static_drop.cpp regression/test_compare.cpp regression/test_cli.cpp)
+  regression/test_static_drop.cpp regression/test_compare.cpp regression/test_cli.cpp
+  regression/test_settle.cpp)
 if(MPSK_ENABLE_MPI)
   # 1-4 ranks of this machine through mpirun.
   target_sources(mpsk_regression_tests PRIVATE regression/test_decomposition.cpp)

@@ -13,6 +13,7 @@
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
 #include "mpsk/probes/probe.hpp"
+#include "mpsk/run/settle.hpp"
 #include "mpsk/run/start.hpp"
 #ifdef MPSK_ENABLE_MPI
 #include "mpsk/parallel/halo.hpp" // the slabs `mpsk check` shows
@@ -155,6 +156,13 @@ int check(const Deck& deck, int slab_axis) {
   else
     std::printf("time step   fixed dt = %g s (%ld steps to %g s)\n", deck.dt,
                 std::lround(deck.end_time / deck.dt), deck.end_time);
+  if (deck.settle && deck.settle->from.empty())
+    std::printf("settle      %g s before t = 0, the fluid at rest only (%ld of %ld), velocities "
+                "damped over %g s; then written to settled.h5\n",
+                deck.settle->time, countParticles(splitAtRest(seed).at_rest).fluid, c.fluid,
+                deck.settle->damping_time);
+  else if (deck.settle)
+    std::printf("settle      the particles at rest from %s\n", deck.settle->from.c_str());
   std::printf("Courant     %.3g at the initial speed %.3g m/s; %.3g at %.3g m/s (free fall "
               "across the domain)\n",
               u0 * deck.dt / deck.l0, u0, fall * deck.dt / deck.l0, fall);

@@ -254,6 +254,35 @@ void readOutput(Section s, Deck& d) {
   s.finish();
 }
 
+void readSettle(Section s, Deck& d) {
+  if (!s.present())
+    return;
+  SettleSettings settle;
+  settle.from = s.text("from", "", "a settled.h5 of this scene, relative to the deck's folder");
+  if (!settle.from.empty()) {
+    for (const char* k : {"time", "damping_time"})
+      if (s.has(k))
+        s.fail(k, std::string("no ") + k + " with settle.from (the file's particles have settled)");
+    const std::filesystem::path given(settle.from);
+    if (!given.is_absolute())
+      settle.from = (std::filesystem::path(d.source).parent_path() / given).string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(settle.from, ec))
+      s.fail("from", "an existing settled.h5 (" + settle.from + " is not a file)");
+  } else {
+    if (!s.has("time"))
+      s.missing("time", "the simulated seconds the fluid at rest settles before t = 0, > 0 (or "
+                        "from = \"DIR/settled.h5\" of an earlier run)");
+    settle.time = s.real("time", std::nullopt, 0.0, 1e6, true,
+                         "the simulated seconds the fluid at rest settles before t = 0, > 0");
+    settle.damping_time =
+        s.real("damping_time", settle.time / 10.0, 0.0, 1e9, true,
+               "the time in seconds over which the settling fluid's velocities decay by 1/e, > 0");
+  }
+  s.finish();
+  d.settle = settle;
+}
+
 // file, scale, translate of a shape from an STL file (3D only): the file must exist; it is read
 // with the geometry (scene/stl_mesh), where an open surface is refused.
 MeshSource readMeshSource(Section& f, const Deck& d) {
@@ -463,6 +492,7 @@ Deck parseDeck(const std::string& text, const std::string& source,
   readOutput(top.sub("output"), d);
   readModels(top.sub("probes"), d, probeEntries());
   readGeometry(top.sub("geometry"), d);
+  readSettle(top.sub("settle"), d);
   for (const ModelEntry& e : probeEntries())
     if (e.checkScene && e.enabled(d))
       e.checkScene(d);
@@ -491,6 +521,7 @@ void checkRestartOverrides(const std::vector<std::string>& overrides) {
       {"operators.radius_laplacian", "n0 and the walls' layers were sized for the radii"},
       {"pressure.source", "the checkpoint holds the history of its own source"},
       {"geometry", "the particles come from the checkpoint, not from the geometry"},
+      {"settle", "the checkpoint's particles settled (or did not) before its run began"},
   };
   for (const auto& o : overrides) {
     const std::string key = o.substr(0, o.find('='));

@@ -5,7 +5,9 @@
 #include "mpsk/scene/slab_start.hpp"
 #endif
 
+#include "mpsk/config/deck_error.hpp"
 #include "mpsk/parallel/runtime.hpp"
+#include "mpsk/run/settle.hpp"
 #include "mpsk/run/state.hpp"
 #include "mpsk/scene/geometry.hpp"
 
@@ -129,6 +131,9 @@ std::unique_ptr<Simulation<Dim>> continueFromPieces(const Deck& deck, const Chec
 template <int Dim>
 RunSummary runDecomposed(const Deck& deck, Checkpoint* restart, RunOptions options) {
 #ifdef MPSK_ENABLE_MPI
+  if (deck.settle && !restart)
+    throw DeckError("[settle]: a settled start is made on one rank: run the deck on one rank to "
+                    "its first checkpoint, then continue it on several (mpsk run --restart)");
   Deck d = deck;
   std::unique_ptr<Simulation<Dim>> continued;
   if (restart && restart->has("pieces") && !restart->has("position")) {
@@ -173,7 +178,10 @@ template <int Dim>
 RunSummary runOneRank(const Deck& deck, Checkpoint* restart, RunOptions options) {
   Deck d = deck;
   auto sim = [&] { // the seed lives only while the simulation copies it
-    const ParticleSeed seed = restart ? seedOf(*restart, d) : buildParticles(deck);
+    const ParticleSeed seed = restart ? seedOf(*restart, d)
+                                      : settledParticles(deck, options.output_directory.empty()
+                                                                   ? deck.output_directory
+                                                                   : options.output_directory);
     return std::make_unique<Simulation<Dim>>(d, seed);
   }();
   if (restart) {

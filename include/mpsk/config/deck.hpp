@@ -129,6 +129,14 @@ inline const char* sourceName(SourceModel m) {
   return m == SourceModel::Kondo2011 ? "kondo2011" : m == SourceModel::Mixed ? "mixed" : "standard";
 }
 
+// [settle]: a quiet start (run/settle.hpp). The fluid at rest settles for `time` under the deck's
+// physics with its velocities decaying as exp(-t / damping_time), or comes from `from`.
+struct SettleSettings {
+  double time = 0.0;         // simulated s before t = 0
+  double damping_time = 0.0; // s
+  std::string from;          // a settled.h5 of this scene (then nothing settles)
+};
+
 struct Deck {
   std::string source; // file the deck came from
   std::string text;   // the deck as written, and the overrides applied: kept in checkpoints
@@ -146,6 +154,7 @@ struct Deck {
   std::optional<std::array<Vec3, 2>> domain;         // particles leaving it stop the run
   std::array<bool, 3> periodic{false, false, false}; // axes that wrap around the domain
   int reorder_interval = 100; // steps between locality sorts of the particles
+  std::optional<SettleSettings> settle;
 
   // [fluid]
   double density = 1000.0;
