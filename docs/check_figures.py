@@ -425,6 +425,41 @@ CLAIMS.append(("docs/validation-core.md", (DRAIN, 1), lambda: worst_height_diffe
 CLAIMS.append(("docs/validation-core.md", (DRAIN, 2), lambda: worst_height_difference("H_a40")))
 
 
+# docs/validation-core.md's quiet-start table: each variant's row against
+# docs/data/quiet_start_hydrostatic_3d_openmp.csv (docs/measure_quiet_start.py).
+QS = "docs/data/quiet_start_hydrostatic_3d_openmp.csv"
+QS_ROWS = (("shipped deck (standard source", "standard"), ("standard source, γ = 0.05", "standard_gamma0.05"),
+           ("Kondo & Koshizuka's source", "kondo2011"), ("standard source, 0.9 l0 hard core", "standard_collision"),
+           ("mixed source (τ = 0.2 s) alone", "mixed"), ("mixed source with the hard core", "mixed_collision"),
+           ("quiet settings (`inputs", "quiet"), ("quiet settings after 1 s of settling", "quiet_settled"),
+           ("quiet settings with water's compressibility", "quiet_compressible"))
+QS_COLS = [(w, k) for w in ("0.5", "1.0") for k in ("bottom_ratio", "rms_error_rho_g_H", "max_speed_sqrt_g_l0")]
+for label, variant in QS_ROWS:
+    number = r"([\d.]+)(?: √\(g l0\))?"
+    pattern = r"\n\| " + re.escape(label) + r"[^|]*\| " + r" \| ".join([number] * 7) + r" \|"
+    for g, (start, key) in enumerate(QS_COLS):
+        CLAIMS.append(("docs/validation-core.md", (pattern, g + 1),
+                       lambda v=variant, st=start, k=key: float(row(QS, variant=v, window_start_s=st)[k])))
+    CLAIMS.append(("docs/validation-core.md", (pattern, 7),
+                   lambda v=variant: float(row(QS, variant=v, window_start_s="0.5")["cg_mean"])))
+SETTLE_LOG = "docs/data/quiet_start_settle_logs.txt"
+
+
+def settle_floor(k):
+    with open(os.path.join(ROOT, SETTLE_LOG)) as f:
+        return [float(x) for x in re.findall(r"\(([\d.]+) sqrt\(g l0\)\)", f.read())][k]
+
+
+CLAIMS.append(("docs/validation-core.md", r"settling itself ends\s+at ([\d.]+) √\(g l0\)", lambda: settle_floor(0)))
+CLAIMS.append(("docs/validation-core.md", r"quiet settings \(([\d.]+) with the standard source\)", lambda: settle_floor(1)))
+for prose, variant in ((r"window to\s+window, ", "standard"), (r"\(mixed alone: ", "mixed"),
+                       (r"quiet settings hold steady \(", "quiet"), (r"A settled start is not quieter: ", "quiet_settled")):
+    pattern = prose + r"([\d.]+),\s+([\d.]+),?\s+(?:and\s+)?([\d.]+)"
+    for g, start in enumerate(("0.1", "0.5", "1.0")):
+        CLAIMS.append(("docs/validation-core.md", (pattern, g + 1),
+                       lambda v=variant, st=start: float(row(QS, variant=v, window_start_s=st)["max_speed_sqrt_g_l0"])))
+
+
 def main():
     failures, checked = [], 0
     texts = {}

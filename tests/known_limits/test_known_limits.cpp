@@ -83,6 +83,13 @@ TEST(KnownLimit, HydrostaticTank2DStaysAtRest) {
 TEST(KnownLimit, HydrostaticTank3DStaysAtRest) {
   expectAtRest("inputs/hydrostatic_3d.toml", 3, "known_at_rest_3d");
 }
+// The same tank with the quiet settings (inputs/hydrostatic_3d_quiet.toml). Measured 2026-12-23
+// over 0.5-1 s of a 2 s run (docs/validation-core.md): 0.199 sqrt(g l0), bottom -4.6 % (the free
+// surface's P = 0 at the top layer puts l0/2 of head less on the bottom: (l0/2) / (H - l0/2) = 5.3
+// %), RMS 6.3 %.
+TEST(KnownLimit, HydrostaticTank3DWithTheQuietSettingsStaysAtRest) {
+  expectAtRest("inputs/hydrostatic_3d_quiet.toml", 3, "known_at_rest_3d_quiet");
+}
 // The stability suite's quiet 10 s column (tests/decks/stability/hydrostatic_long_2d.toml; its
 // stability test asserts only that the noise does not grow), over its last 5 s. Measured
 // 2026-12-22: 0.12 sqrt(g l0) over 2-10 s, RMS 0.056-0.061 rho g H.
