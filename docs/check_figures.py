@@ -442,6 +442,23 @@ for label, variant in QS_ROWS:
                        lambda v=variant, st=start, k=key: float(row(QS, variant=v, window_start_s=st)[k])))
     CLAIMS.append(("docs/validation-core.md", (pattern, 7),
                    lambda v=variant: float(row(QS, variant=v, window_start_s="0.5")["cg_mean"])))
+POOL_KE = "docs/data/pool_kinetic_energy_coarse_openmp.csv"
+
+
+def pool_at_contact(key, percent_of_drop=True):
+    r = table(POOL_KE)[-1]
+    return 100.0 * float(r[key]) / float(r["drop_kinetic_J"]) if percent_of_drop else float(r[key])
+
+
+CLAIMS += [
+    ("docs/validation.md", r"leaves the pool ([\d.]+) % of the\s+drop's", lambda: pool_at_contact("settled_pool_kinetic_J")),
+    ("docs/validation.md", r"at 4\.5 ms against ([\d.]+) %", lambda: pool_at_contact("pool_kinetic_J")),
+    ("docs/validation.md", r"largest pool speed ([\d.]+) against", lambda: pool_at_contact("settled_pool_max_speed", False)),
+    ("docs/validation.md", r"largest pool speed [\d.]+ against ([\d.]+) m/s", lambda: pool_at_contact("pool_max_speed", False)),
+    ("docs/validation-core.md", r"meets the drop with ([\d.]+) % of its", lambda: pool_at_contact("settled_pool_kinetic_J")),
+    ("docs/validation-core.md", r"kinetic energy\s+instead of ([\d.]+) %", lambda: pool_at_contact("pool_kinetic_J")),
+    ("docs/validation.md", r"the crater it digs is the same: ([\d.]+) mm", lambda: log_crater_mm("docs/data/crater_coarse_settled_openmp.log")),
+]
 SETTLE_LOG = "docs/data/quiet_start_settle_logs.txt"
 
 
