@@ -53,10 +53,8 @@ template <int Dim>
 ParticleSeed settle(const Deck& deck, const ParticleSeed& at_rest,
                     const std::array<Vec3, 2>& domain, const std::string& path) {
   const SettleSettings& s = *deck.settle;
-  Deck d = deck; // the settling writes no probes and no frames of its own
+  Deck d = deck; // binned in the whole scene's domain, as the run will be
   d.domain = domain;
-  d.crater.reset();
-  d.sensors.clear();
   Simulation<Dim> sim(d, at_rest);
   double fastest = 0.0; // over the last tenth of the settling
   try {
