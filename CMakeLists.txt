@@ -71,6 +71,7 @@ add_library(mpsk_core STATIC
   src/pressure/solvers/preconditioners/none.cpp
   src/pressure/solvers/preconditioners/polynomial.cpp
   src/pressure/solvers/preconditioners/sgs.cpp
+  src/pressure/solvers/preconditioners/amg.cpp
   src/pressure/solvers/pressure_solver.cpp
   src/pressure/solvers/cg_solver.cpp
   src/pressure/solvers/hypre_solver.cpp

@@ -8,6 +8,7 @@ add_executable(mpsk_unit_tests
   unit/test_neighbours.cpp
   unit/test_particle_fields.cpp
   unit/test_solver.cpp
+  unit/test_multigrid.cpp
   unit/test_deck.cpp
   unit/test_output.cpp
   unit/test_surface_tension.cpp

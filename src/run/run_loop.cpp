@@ -207,6 +207,7 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
     }
     Checkpoint c;
     saveState(sim, c); // collective on a decomposed run
+    sim.setUpSolverAfresh();
     const bool in_pieces = halo && deck.per_rank_checkpoints;
     if (in_pieces) { // this rank's particles to its piece, the rest to rank 0's checkpoint.h5
       Checkpoint piece;

@@ -53,6 +53,29 @@ TEST(Restart, RestartedRunMatchesUninterruptedBitwise) {
     EXPECT_EQ(test::fileText(whole.directory / csv), test::fileText(second.directory / csv)) << csv;
 }
 
+// With the multigrid preconditioner, which keeps its hierarchy from step to step: a checkpoint
+// makes the next step set it up afresh, as the restarted run does, so the two still agree bit for
+// bit.
+TEST(Restart, RestartedRunWithMultigridMatchesUninterruptedBitwise) {
+  const std::string amg = "--set pressure.preconditioner=\"amg\"";
+  const auto whole = test::runDeck(deck, "restart_amg_whole", amg);
+  ASSERT_EQ(whole.exit_code, 0) << test::logOf(whole);
+  const auto first =
+      test::runDeck(deck, "restart_amg_parts", amg + " --set simulation.end_time=0.03");
+  ASSERT_EQ(first.exit_code, 0) << test::logOf(first);
+  const auto ck = first.directory / "checkpoint.h5";
+  ASSERT_TRUE(fs::exists(ck));
+  const auto second =
+      test::runMpsk("run --restart \"" + ck.string() + "\" --set simulation.end_time=0.06 " + amg,
+                    first.directory);
+  ASSERT_EQ(second.exit_code, 0) << test::logOf(second);
+  ASSERT_EQ(whole.frames.size(), second.frames.size());
+  for (std::size_t k = 0; k < whole.frames.size(); ++k)
+    expectSameFrame(whole.frames[k], second.frames[k]);
+  EXPECT_EQ(test::fileText(whole.directory / "timeseries.csv"),
+            test::fileText(second.directory / "timeseries.csv"));
+}
+
 // A restart refuses, before any work, what the checkpoint's particles depend on (here l0 and the
 // geometry: a dam break at l0 = 5 mm continued at 10 mm blew up at once), and its output is left
 // as it was; what may change (the end time, the solver's tolerance) it applies.

@@ -59,6 +59,7 @@ TEST(PressureSolver, PreconditionersMeetToleranceAndBeatJacobi) {
   for (const PreconditionerSettings m : {PreconditionerSettings{"jacobi"},
                                          {"none"},
                                          {"sgs"},
+                                         {"amg"},
                                          {"polynomial", 2},
                                          {"polynomial", 4}}) {
     auto solver = makeCgSolver(m, deck.tolerance, 5000);
@@ -72,6 +73,7 @@ TEST(PressureSolver, PreconditionersMeetToleranceAndBeatJacobi) {
   }
   const int jacobi = iterations["cg+jacobi"];
   EXPECT_LT(iterations["cg+sgs"], 0.8 * jacobi);
+  EXPECT_LT(iterations["cg+amg"], 0.8 * jacobi);
   EXPECT_LT(iterations["cg+polynomial(2)"], 0.8 * jacobi);
   EXPECT_LT(iterations["cg+polynomial(4)"], iterations["cg+polynomial(2)"]);
   for (const auto& [name, it] : iterations)

@@ -191,7 +191,7 @@ struct Deck {
   std::string solver = "cg";             // cg (Kokkos Kernels), hypre-amg (MPI builds)
   double amg_strong_threshold = 0.25;    // hypre-amg: BoomerAMG strength threshold
   int amg_aggressive_levels = 0;         // hypre-amg: aggressively coarsened levels
-  std::string preconditioner = "jacobi"; // cg: jacobi, polynomial, sgs, none
+  std::string preconditioner = "jacobi"; // cg: jacobi, polynomial, sgs, amg, none
   int polynomial_degree = 2;
   double tolerance = 1e-8;
   int max_iterations = 2000;

@@ -58,6 +58,8 @@ public:
   const NeighbourSearch<Dim>& neighbours() const { return _search; }
   const PressurePoissonSystem<Dim>& ppe() const { return _ppe; }
   const PressureSolver& ppeSolver() const { return *_solver; }
+  // A checkpoint is being written: the next step's solver set-up starts afresh, as a restart's.
+  void setUpSolverAfresh() { _solver->setUpAfresh(); }
   const Deck& deck() const { return _deck; }
   // This rank's part of a decomposition (none on one rank).
   const Halo* halo() const { return _halo.get(); }

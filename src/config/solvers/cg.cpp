@@ -13,7 +13,7 @@ ModelEntry cgSolverEntry() {
         // drop and 1.31x on the 1.2e5-particle tank (2026-12-20, three alternating runs each): the
         // polynomial's extra products cost more than the dot products it saves.
         d.preconditioner =
-            s.choice("preconditioner", "jacobi", {"jacobi", "polynomial", "sgs", "none"});
+            s.choice("preconditioner", "jacobi", {"jacobi", "polynomial", "sgs", "amg", "none"});
         d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
         if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
           s.fail("polynomial_degree",

@@ -21,6 +21,7 @@ public:
 
   std::string name() const override { return "cg+" + _m->name(); }
   int spmvPerIteration() const override { return 1 + _m->spmvPerApply(); }
+  void setUpAfresh() override { _m->setUpAfresh(); }
 
   void compute(const CrsMatrix& a) override {
     resize(a.numRows());
@@ -67,6 +68,7 @@ public:
       r_norm = norm(r);
       ++it;
     }
+    _m->solved(it);
     refresh(xs); // the ghosts' pressures, which the gradient reads
     // The recursive residual drifts: report the true one.
     return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, it, _halo);

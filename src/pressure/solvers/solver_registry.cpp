@@ -10,6 +10,7 @@ PressureSolverModel hypreAmgSolver();           // hypre_solver.cpp
 PreconditionerModel jacobiPreconditioner();     // preconditioners/jacobi.cpp
 PreconditionerModel polynomialPreconditioner(); // preconditioners/polynomial.cpp
 PreconditionerModel sgsPreconditioner();        // preconditioners/sgs.cpp
+PreconditionerModel amgPreconditioner();        // preconditioners/amg.cpp
 PreconditionerModel noPreconditioner();         // preconditioners/none.cpp
 
 const std::vector<PressureSolverModel>& pressureSolverModels() {
@@ -19,7 +20,8 @@ const std::vector<PressureSolverModel>& pressureSolverModels() {
 
 const std::vector<PreconditionerModel>& preconditionerModels() {
   static const std::vector<PreconditionerModel> models = {
-      jacobiPreconditioner(), polynomialPreconditioner(), sgsPreconditioner(), noPreconditioner()};
+      jacobiPreconditioner(), polynomialPreconditioner(), sgsPreconditioner(), amgPreconditioner(),
+      noPreconditioner()};
   return models;
 }
 

@@ -7,6 +7,9 @@
 //   sgs         one symmetric (forward, then backward) multicolour Gauss-Seidel sweep from
 //               z = 0 (Kokkos Kernels); the colouring is redone for every new matrix graph;
 //               on several ranks each rank sweeps the block of its owned rows and columns
+//   amg         one symmetric V-cycle of smoothed-aggregation algebraic multigrid, built on the
+//               device; its hierarchy kept across matrices of the same size until CG's
+//               iterations grow by half
 //   none        z = r
 // Each is one file in src/pressure/solvers/preconditioners/ with its registry entry.
 #include "mpsk/core/types.hpp"
@@ -30,6 +33,12 @@ public:
   virtual void compute(const CrsMatrix& a) = 0;
   // z = M^-1 r on the first a.numRows() entries.
   virtual void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) = 0;
+  // After each solve: the iterations it took (a preconditioner that keeps its set-up across
+  // matrices decides from them when to redo it).
+  virtual void solved(int /*iterations*/) {}
+  // The next compute() sets up from that matrix alone, as a run restarted from a checkpoint
+  // written now would: a kept set-up would otherwise make the two runs' frames differ.
+  virtual void setUpAfresh() {}
   // Matrix-vector products one application costs (for the performance model).
   virtual int spmvPerApply() const { return 0; }
   // On several ranks: ghost entries to refresh before each product with A.

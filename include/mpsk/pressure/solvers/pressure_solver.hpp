@@ -24,6 +24,8 @@ public:
   virtual void compute(const CrsMatrix& a) = 0;
   // Solves A x = b from the initial guess in x.
   virtual SolveResult solve(const CrsMatrix& a, const Scalars& b, Scalars& x) = 0;
+  // The next compute() keeps nothing of earlier matrices (Preconditioner::setUpAfresh).
+  virtual void setUpAfresh() {}
   // Matrix-vector products per iteration, the preconditioner's included.
   virtual int spmvPerIteration() const = 0;
   // On several ranks every rank owns its first rows; the rest are ghosts of other ranks' rows.

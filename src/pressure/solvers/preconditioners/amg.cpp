@@ -1,0 +1,609 @@
+// Smoothed-aggregation algebraic multigrid: one symmetric V-cycle a CG iteration, built on the
+// device from the PPE alone (Kokkos Kernels' distance-2 aggregation and SpGEMM), so the same
+// source runs on CUDA and OpenMP. Levels: aggregates of the matrix graph (rows with no neighbour,
+// the Dirichlet and dummy rows, left to the smoother), the prolongator P = (I - w D^-1 A) P_tent,
+// the coarse operator P^T A P; below `coarse_rows` rows a dense Cholesky solve on the host. Damped
+// Jacobi smoothing, `sweeps` before and after: the cycle is symmetric and, the smoother converging,
+// positive definite whatever the coarse levels hold, so a hierarchy built for an earlier matrix of
+// the same size stays a valid CG preconditioner; it is rebuilt when CG's iterations grow by half
+// over those of the solve right after the last build. On several ranks each rank cycles on the
+// block of its owned rows and columns (block Jacobi between ranks).
+#include "mpsk/parallel/ghost_exchange.hpp"
+#include "mpsk/pressure/solvers/solver_registry.hpp"
+
+#include <KokkosBlas1_mult.hpp>
+#include <KokkosBlas1_nrm2.hpp>
+#include <KokkosBlas1_scal.hpp>
+
+// In this order: Kokkos Kernels 3.4's SpGEMM needs the handle's graph headers, and breaks after
+// the distance-2 aggregation's.
+#include <KokkosKernels_Handle.hpp>
+
+#include <KokkosSparse_spgemm.hpp>
+
+#include <KokkosGraph_MIS2.hpp>
+#include <KokkosSparse_spmv.hpp>
+
+#include <cmath>
+#include <type_traits>
+#include <vector>
+
+namespace mpsk {
+
+namespace detail {
+
+namespace {
+
+using Rows = CrsMatrix::row_map_type::non_const_type;
+using Cols = CrsMatrix::index_type::non_const_type;
+using Vals = CrsMatrix::values_type::non_const_type;
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+Vals allocValues(int n, const char* label) {
+  return Vals(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), n);
+}
+Cols allocColumns(int n, const char* label) {
+  return Cols(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), n);
+}
+
+int lastEntry(const Rows& map, int n) {
+  int v = 0;
+  Kokkos::deep_copy(v, Kokkos::subview(map, n));
+  return v;
+}
+
+// Exclusive scan of per-row counts held in map(i + 1), in place.
+void scanCounts(const Rows& map, int n) {
+  Kokkos::parallel_scan(
+      "mpsk::Amg::scan", Policy(0, n + 1), KOKKOS_LAMBDA(int i, int& sum, bool last) {
+        const int c = i < n ? map(i + 1) : 0;
+        if (last)
+          map(i) = sum;
+        sum += c;
+      });
+}
+
+// The graph of a matrix's off-diagonal entries: what the aggregation reads.
+void offDiagonalGraph(const CrsMatrix& a, Rows& map, Cols& cols) {
+  const int n = a.numRows();
+  auto rows = a.graph.row_map;
+  auto entries = a.graph.entries;
+  map = Rows("mpsk::Amg::graph_rows", n + 1);
+  Kokkos::parallel_for(
+      "mpsk::Amg::graphCount", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        int c = 0;
+        for (int k = rows(i); k < rows(i + 1); ++k)
+          c += entries(k) != i;
+        map(i + 1) = c;
+      });
+  scanCounts(map, n);
+  cols = allocColumns(lastEntry(map, n), "mpsk::Amg::graph_columns");
+  Kokkos::parallel_for(
+      "mpsk::Amg::graphFill", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        int c = map(i);
+        for (int k = rows(i); k < rows(i + 1); ++k)
+          if (entries(k) != i)
+            cols(c++) = entries(k);
+      });
+}
+
+CrsMatrix transpose(const CrsMatrix& p);
+
+// The union of a graph and its transpose: the distance-2 aggregation needs a symmetric graph,
+// which a strength test on a matrix symmetric only to round-off need not give.
+CrsMatrix symmetrised(const CrsMatrix& g) {
+  const int n = g.numRows();
+  const CrsMatrix t = transpose(g);
+  auto gr = g.graph.row_map;
+  auto gc = g.graph.entries;
+  auto tr = t.graph.row_map;
+  auto tc = t.graph.entries;
+  // The columns of t's row i not already in g's (rows of the strength graph are short).
+  const auto extra = KOKKOS_LAMBDA(int i, int k) {
+    for (int m = gr(i); m < gr(i + 1); ++m)
+      if (gc(m) == tc(k))
+        return false;
+    return true;
+  };
+  Rows map("mpsk::Amg::symmetric_rows", n + 1);
+  Kokkos::parallel_for(
+      "mpsk::Amg::symmetriseCount", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        int c = gr(i + 1) - gr(i);
+        for (int k = tr(i); k < tr(i + 1); ++k)
+          c += extra(i, k);
+        map(i + 1) = c;
+      });
+  scanCounts(map, n);
+  const int nnz = lastEntry(map, n);
+  Cols cols = allocColumns(nnz, "mpsk::Amg::symmetric_columns");
+  Vals ones("mpsk::Amg::symmetric_values", nnz);
+  Kokkos::deep_copy(ones, 1.0);
+  Kokkos::parallel_for(
+      "mpsk::Amg::symmetriseFill", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        int c = map(i);
+        for (int m = gr(i); m < gr(i + 1); ++m)
+          cols(c++) = gc(m);
+        for (int k = tr(i); k < tr(i + 1); ++k)
+          if (extra(i, k))
+            cols(c++) = tc(k);
+      });
+  return CrsMatrix("mpsk::Amg::strong", n, n, nnz, ones, map, cols);
+}
+
+// The finest level's strength graph, the off-diagonal entries with |a_ij| >= theta max(m_i, m_j),
+// m_i the largest |a_ik| of row i, as a matrix of ones, made symmetric. The PPE's wide stencil
+// would otherwise make aggregates of hundreds of rows.
+CrsMatrix strongGraph(const CrsMatrix& a, double theta) {
+  const int n = a.numRows();
+  auto rows = a.graph.row_map;
+  auto entries = a.graph.entries;
+  auto vals = a.values;
+  Scalars largest(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::largest"), n);
+  Kokkos::parallel_for(
+      "mpsk::Amg::largestOffDiagonal", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        double m = 0.0;
+        for (int k = rows(i); k < rows(i + 1); ++k) {
+          const double v = vals(k) < 0.0 ? -vals(k) : vals(k);
+          if (entries(k) != i && v > m)
+            m = v;
+        }
+        largest(i) = m;
+      });
+  const auto strong = KOKKOS_LAMBDA(int i, int k) {
+    const int j = entries(k);
+    const double v = vals(k) < 0.0 ? -vals(k) : vals(k);
+    const double m = largest(i) > largest(j) ? largest(i) : largest(j);
+    return j != i && v > 0.0 && v >= theta * m;
+  };
+  Rows map("mpsk::Amg::strong_rows", n + 1);
+  Kokkos::parallel_for(
+      "mpsk::Amg::strongCount", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        int c = 0;
+        for (int k = rows(i); k < rows(i + 1); ++k)
+          c += strong(i, k);
+        map(i + 1) = c;
+      });
+  scanCounts(map, n);
+  const int nnz = lastEntry(map, n);
+  Cols cols = allocColumns(nnz, "mpsk::Amg::strong_columns");
+  Vals ones = allocValues(nnz, "mpsk::Amg::strong_values");
+  Kokkos::parallel_for(
+      "mpsk::Amg::strongFill", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        int c = map(i);
+        for (int k = rows(i); k < rows(i + 1); ++k)
+          if (strong(i, k)) {
+            cols(c) = entries(k);
+            ones(c++) = 1.0;
+          }
+      });
+  return symmetrised(CrsMatrix("mpsk::Amg::strong", n, n, nnz, ones, map, cols));
+}
+
+// Aggregates of a symmetric strength graph, labels 0..count-1, -1 for rows without a strong
+// neighbour (an aggregate of their own would never coarsen). Roots: Kokkos Kernels' distance-2
+// maximal independent set, numbered in row order; each root's neighbours join it (one root at
+// most is a neighbour: two would be at distance 2); the rows left, each within distance 2 of a
+// root, join the aggregate most of their neighbours joined (the smallest label on a tie). Every
+// pass reads only the previous one's labels, so the aggregates do not depend on the threads
+// (Kokkos Kernels' own aggregation races there, and frames would differ run to run).
+Cols aggregate(const CrsMatrix& strong, int& count) {
+  const int n = strong.numRows();
+  const auto map = strong.graph.row_map;
+  const auto cols = strong.graph.entries;
+  using Map = std::decay_t<decltype(map)>;
+  using Entries = std::decay_t<decltype(cols)>;
+  Rows id("mpsk::Amg::root_ids", n + 1);
+  if (n > 0) {
+#ifdef KOKKOSKERNELS_VERSION
+    const Cols roots = KokkosGraph::graph_d2_mis<DeviceType, Map, Entries, Cols>(map, cols);
+#else
+    const Cols roots =
+        KokkosGraph::Experimental::graph_d2_mis<DeviceType, Map, Entries, Cols>(map, cols);
+#endif
+    Kokkos::parallel_for(
+        "mpsk::Amg::markRoots", Policy(0, roots.extent(0)), KOKKOS_LAMBDA(int k) {
+          const int v = roots(k);
+          if (map(v + 1) > map(v))
+            id(v + 1) = 1;
+        });
+  }
+  scanCounts(id, n);
+  count = lastEntry(id, n);
+  const auto isRoot = KOKKOS_LAMBDA(int v) {
+    return id(v + 1) > id(v);
+  };
+  Cols near(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::near_labels"), n);
+  Kokkos::parallel_for(
+      "mpsk::Amg::joinRoots", Policy(0, n), KOKKOS_LAMBDA(int v) {
+        int label = isRoot(v) ? id(v) : -1;
+        for (int k = map(v); k < map(v + 1) && label < 0; ++k)
+          if (isRoot(cols(k)))
+            label = id(cols(k));
+        near(v) = label;
+      });
+  Cols labels(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::labels"), n);
+  Kokkos::parallel_for(
+      "mpsk::Amg::joinNeighbours", Policy(0, n), KOKKOS_LAMBDA(int v) {
+        int best = near(v), votes = 0;
+        for (int k = map(v); k < map(v + 1) && near(v) < 0; ++k) {
+          const int c = near(cols(k));
+          if (c < 0)
+            continue;
+          int same = 0;
+          for (int m = map(v); m < map(v + 1); ++m)
+            same += near(cols(m)) == c;
+          if (same > votes || (same == votes && c < best)) {
+            best = c;
+            votes = same;
+          }
+        }
+        labels(v) = best;
+      });
+  return labels;
+}
+
+// P_tent(i, label(i)) = 1: the aggregates' indicator.
+CrsMatrix tentativeProlongator(const Cols& labels, int n, int coarse) {
+  Rows map("mpsk::Amg::tentative_rows", n + 1);
+  Kokkos::parallel_for(
+      "mpsk::Amg::tentativeCount", Policy(0, n),
+      KOKKOS_LAMBDA(int i) { map(i + 1) = labels(i) >= 0; });
+  scanCounts(map, n);
+  const int nnz = lastEntry(map, n);
+  Cols cols = allocColumns(nnz, "mpsk::Amg::tentative_columns");
+  Vals ones = allocValues(nnz, "mpsk::Amg::tentative_values");
+  Kokkos::parallel_for(
+      "mpsk::Amg::tentativeFill", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        if (labels(i) >= 0) {
+          cols(map(i)) = labels(i);
+          ones(map(i)) = 1.0;
+        }
+      });
+  return CrsMatrix("mpsk::Amg::tentative", n, coarse, nnz, ones, map, cols);
+}
+
+// The largest eigenvalue of D^-1 A by ten power iterations from a fixed pseudo-random start:
+// what the smoother's and the prolongator's damping are set from (Gershgorin's bound, 2 on the
+// PPE's rows, is far above it for the wide stencil and would damp both too much).
+double largestEigenvalue(const CrsMatrix& a, const Scalars& inv_diag) {
+  const int n = a.numRows();
+  Scalars v(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::power_v"), n);
+  Scalars y(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::power_y"), n);
+  Kokkos::parallel_for(
+      "mpsk::Amg::powerStart", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        unsigned h = static_cast<unsigned>(i) * 2654435761u;
+        h ^= h >> 16;
+        v(i) = 0.5 + double(h % 1024u) / 1024.0;
+      });
+  KokkosBlas::scal(v, 1.0 / KokkosBlas::nrm2(v), v);
+  double lambda = 1.0;
+  for (int it = 0; it < 10; ++it) { // |v| = 1: |D^-1 A v| tends to the largest eigenvalue
+    KokkosSparse::spmv("N", 1.0, a, v, 0.0, y);
+    KokkosBlas::mult(0.0, v, 1.0, head(inv_diag, n), y);
+    lambda = KokkosBlas::nrm2(v);
+    if (!(lambda > 0.0))
+      return 1.0;
+    KokkosBlas::scal(v, 1.0 / lambda, v);
+  }
+  return lambda;
+}
+
+CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b) {
+  using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
+                                                                  MemSpace, MemSpace>;
+  Handle h;
+  h.create_spgemm_handle(KokkosSparse::SPGEMM_KK);
+  CrsMatrix c;
+  KokkosSparse::spgemm_symbolic(h, a, false, b, false, c);
+  KokkosSparse::spgemm_numeric(h, a, false, b, false, c);
+  return c;
+}
+
+// P^T, its rows sorted so that the products that read it sum in a fixed order.
+CrsMatrix transpose(const CrsMatrix& p) {
+  const int n = p.numRows(), m = p.numCols();
+  auto rows = p.graph.row_map;
+  auto entries = p.graph.entries;
+  auto vals = p.values;
+  Rows map("mpsk::Amg::transpose_rows", m + 1);
+  Kokkos::parallel_for(
+      "mpsk::Amg::transposeCount", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        for (int k = rows(i); k < rows(i + 1); ++k)
+          Kokkos::atomic_increment(&map(entries(k) + 1));
+      });
+  scanCounts(map, m);
+  const int nnz = lastEntry(map, m);
+  Cols cols = allocColumns(nnz, "mpsk::Amg::transpose_columns");
+  Vals tvals = allocValues(nnz, "mpsk::Amg::transpose_values");
+  Rows fill("mpsk::Amg::transpose_fill", m);
+  Kokkos::parallel_for(
+      "mpsk::Amg::transposeFill", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        for (int k = rows(i); k < rows(i + 1); ++k) {
+          const int c = entries(k);
+          const int at = map(c) + Kokkos::atomic_fetch_add(&fill(c), 1);
+          cols(at) = i;
+          tvals(at) = vals(k);
+        }
+      });
+  Kokkos::parallel_for(
+      "mpsk::Amg::transposeSort", Policy(0, m), KOKKOS_LAMBDA(int r) {
+        for (int k = map(r) + 1; k < map(r + 1); ++k) { // insertion sort: aggregates are small
+          const int c = cols(k);
+          const double v = tvals(k);
+          int j = k - 1;
+          for (; j >= map(r) && cols(j) > c; --j) {
+            cols(j + 1) = cols(j);
+            tvals(j + 1) = tvals(j);
+          }
+          cols(j + 1) = c;
+          tvals(j + 1) = v;
+        }
+      });
+  return CrsMatrix("mpsk::Amg::restriction", m, n, nnz, tvals, map, cols);
+}
+
+// P = (I - w D^-1 A) P_tent.
+CrsMatrix smoothedProlongator(const CrsMatrix& a, const CrsMatrix& tentative, const Cols& labels,
+                              double w) {
+  const int n = a.numRows();
+  CrsMatrix p = multiply(a, tentative); // A P_tent: its pattern holds P_tent's (A_ii != 0)
+  auto rows = a.graph.row_map;
+  auto entries = a.graph.entries;
+  auto vals = a.values;
+  auto prow = p.graph.row_map;
+  auto pcol = p.graph.entries;
+  auto pval = p.values;
+  Kokkos::parallel_for(
+      "mpsk::Amg::smoothProlongator", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        double d = 0.0;
+        for (int k = rows(i); k < rows(i + 1); ++k)
+          if (entries(k) == i)
+            d += vals(k);
+        for (int k = prow(i); k < prow(i + 1); ++k)
+          pval(k) = (pcol(k) == labels(i) ? 1.0 : 0.0) - w * pval(k) / d;
+      });
+  return p;
+}
+
+// The next level's strength graph: aggregates I and J are strongly connected when some strong
+// pair joins them (P_tent^T S P_tent less its diagonal). Symmetric as S is, whatever the round-off
+// of the coarse operators, and as sparse as the aggregates' adjacency.
+CrsMatrix coarseGraph(const CrsMatrix& strong, const CrsMatrix& tentative,
+                      const CrsMatrix& tentative_t) {
+  const CrsMatrix joined = multiply(tentative_t, multiply(strong, tentative));
+  Rows map;
+  Cols cols;
+  offDiagonalGraph(joined, map, cols);
+  const int m = joined.numRows(), nnz = cols.extent(0);
+  Vals ones("mpsk::Amg::strong_values", nnz);
+  Kokkos::deep_copy(ones, 1.0);
+  return CrsMatrix("mpsk::Amg::strong", m, m, nnz, ones, map, cols);
+}
+
+// Dense Cholesky of the coarsest operator, factored and applied on the host.
+class DenseCholesky {
+public:
+  bool factor(const CrsMatrix& a) {
+    _n = a.numRows();
+    _l.assign(static_cast<std::size_t>(_n) * _n, 0.0);
+    auto rows = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.graph.row_map);
+    auto cols = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.graph.entries);
+    auto vals = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.values);
+    for (int i = 0; i < _n; ++i)
+      for (int k = rows(i); k < rows(i + 1); ++k)
+        at(i, cols(k)) += vals(k);
+    for (int j = 0; j < _n; ++j) {
+      double d = at(j, j);
+      for (int k = 0; k < j; ++k)
+        d -= at(j, k) * at(j, k);
+      if (!(d > 0.0))
+        return false; // not positive definite in round-off: the caller smooths instead
+      at(j, j) = std::sqrt(d);
+      for (int i = j + 1; i < _n; ++i) {
+        double s = at(i, j);
+        for (int k = 0; k < j; ++k)
+          s -= at(i, k) * at(j, k);
+        at(i, j) = s / at(j, j);
+      }
+    }
+    _b = Kokkos::View<double*, Kokkos::HostSpace>("mpsk::Amg::coarsest_host", _n);
+    return true;
+  }
+  void solve(const Scalars& b, const Scalars& x) {
+    Kokkos::deep_copy(_b, b);
+    for (int i = 0; i < _n; ++i) { // L y = b
+      double s = _b(i);
+      for (int k = 0; k < i; ++k)
+        s -= at(i, k) * _b(k);
+      _b(i) = s / at(i, i);
+    }
+    for (int i = _n - 1; i >= 0; --i) { // L^T x = y
+      double s = _b(i);
+      for (int k = i + 1; k < _n; ++k)
+        s -= at(k, i) * _b(k);
+      _b(i) = s / at(i, i);
+    }
+    Kokkos::deep_copy(x, _b);
+  }
+
+private:
+  double& at(int i, int j) { return _l[static_cast<std::size_t>(i) * _n + j]; }
+  int _n = 0;
+  std::vector<double> _l;
+  Kokkos::View<double*, Kokkos::HostSpace> _b;
+};
+
+struct Level {
+  CrsMatrix a;
+  Scalars weight;      // w / D: damped Jacobi
+  double lambda = 2.0; // largest eigenvalue of D^-1 A
+  CrsMatrix p, r;      // to and from the next coarser level
+  Scalars b, x, t;     // right-hand side, iterate, residual
+};
+
+} // namespace
+
+class SmoothedAggregationAmg final : public Preconditioner {
+public:
+  std::string name() const override { return "amg"; }
+  // The V-cycle's products with the finest matrix (residuals and sweeps): the cost model's unit.
+  int spmvPerApply() const override { return 2 * sweeps; }
+
+  void compute(const CrsMatrix& a) override {
+    const bool ghosts = _halo && _halo->owned() < a.numRows();
+    const CrsMatrix fine = ghosts ? ownedBlock(a, _halo->owned()) : a;
+    if (!_levels.empty() && _levels[0].a.numRows() == fine.numRows() && !_rebuild) {
+      _levels[0].a = fine; // the coarse levels stay: still a positive definite cycle
+      smootherWeights(_levels[0], false);
+      return;
+    }
+    build(fine);
+    _rebuild = false;
+    _fresh_iterations = -1;
+  }
+
+  void solved(int iterations) override {
+    if (_fresh_iterations < 0)
+      _fresh_iterations = iterations;
+    else if (iterations > 1.5 * _fresh_iterations + 2)
+      _rebuild = true;
+  }
+
+  void setUpAfresh() override { _rebuild = true; }
+
+  void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) override {
+    const int n = _levels[0].a.numRows();
+    if (n < a.numRows()) // ghost entries: other ranks' cycles, refreshed before each product
+      Kokkos::deep_copy(Kokkos::subview(z, Kokkos::make_pair(n, a.numRows())), 0.0);
+    cycle(0, head(r, n), head(z, n));
+  }
+
+private:
+  static constexpr int sweeps = 1;        // Jacobi sweeps before and after the coarse correction
+  static constexpr int coarse_rows = 400; // the dense solve's size
+  // The finest level's strong pairs: the nearest neighbours (the next shell's weight is 0.57 of
+  // theirs at r_e = 3.1 l0, 0.44 at 2.1 l0); measured best of 0.3, 0.5, 0.8 on the coarse drop.
+  static constexpr double strength = 0.8;
+  static constexpr int max_levels = 12;
+
+  // The damping from the largest eigenvalue of D^-1 A, estimated afresh or (a kept hierarchy)
+  // the last estimate's: the matrix changes little from one step to the next.
+  void smootherWeights(Level& l, bool estimate = true) {
+    const int n = l.a.numRows();
+    reserve(l.weight, n, "mpsk::Amg::weight");
+    inverseDiagonal(l.a, l.weight);
+    // 4 / (3 lambda): the sweep converges (w lambda_max < 2, which keeps the cycle positive
+    // definite) while the true largest eigenvalue is below 1.5 lambda, far above the power
+    // iteration's error (it estimates from below) and the drift of a kept estimate.
+    if (estimate)
+      l.lambda = largestEigenvalue(l.a, l.weight);
+    KokkosBlas::scal(head(l.weight, n), 4.0 / (3.0 * l.lambda), head(l.weight, n));
+  }
+
+  void build(const CrsMatrix& fine) {
+    _levels.clear();
+    _levels.push_back(Level{fine});
+    CrsMatrix strong = strongGraph(fine, strength);
+    while (true) {
+      Level& l = _levels.back();
+      smootherWeights(l);
+      const int n = l.a.numRows();
+      allocate(l, n);
+      if (n <= coarse_rows || static_cast<int>(_levels.size()) == max_levels)
+        break;
+      int coarse = 0;
+      const Cols labels = aggregate(strong, coarse);
+      if (coarse == 0 || coarse > 0.8 * n) // nothing left to coarsen
+        break;
+      const CrsMatrix tentative = tentativeProlongator(labels, n, coarse);
+      const CrsMatrix tentative_t = transpose(tentative);
+      l.p = smoothedProlongator(l.a, tentative, labels, 4.0 / (3.0 * l.lambda));
+      l.r = transpose(l.p);
+      CrsMatrix next = multiply(l.r, multiply(l.a, l.p));
+      strong = coarseGraph(strong, tentative, tentative_t);
+      _levels.push_back(Level{next});
+    }
+    _direct = _levels.back().a.numRows() <= coarse_rows && _cholesky.factor(_levels.back().a);
+  }
+
+  static void allocate(Level& l, int n) {
+    reserve(l.b, n, "mpsk::Amg::b");
+    reserve(l.x, n, "mpsk::Amg::x");
+    reserve(l.t, n, "mpsk::Amg::t");
+  }
+
+  // x += w (b - A x), or x = w b from zero.
+  static void sweep(const Level& l, const Scalars& b, const Scalars& x, const Scalars& t,
+                    bool from_zero) {
+    const int n = l.a.numRows();
+    auto w = head(l.weight, n);
+    if (from_zero) {
+      KokkosBlas::mult(0.0, x, 1.0, w, b);
+      return;
+    }
+    residual(l, b, x, t);
+    KokkosBlas::mult(1.0, x, 1.0, w, t);
+  }
+
+  static void residual(const Level& l, const Scalars& b, const Scalars& x, const Scalars& t) {
+    Kokkos::deep_copy(t, b);
+    KokkosSparse::spmv("N", -1.0, l.a, x, 1.0, t);
+  }
+
+  void cycle(int k, const Scalars& b, const Scalars& x) {
+    Level& l = _levels[k];
+    const int n = l.a.numRows();
+    auto t = head(l.t, n);
+    if (k + 1 == static_cast<int>(_levels.size())) {
+      if (_direct) {
+        _cholesky.solve(b, x);
+        return;
+      }
+      for (int s = 0; s < 4 * sweeps; ++s) // a coarsest level too large to factor: smooth it
+        sweep(l, b, x, t, s == 0);
+      return;
+    }
+    for (int s = 0; s < sweeps; ++s)
+      sweep(l, b, x, t, s == 0);
+    residual(l, b, x, t);
+    Level& c = _levels[k + 1];
+    const int m = c.a.numRows();
+    auto bc = head(c.b, m), xc = head(c.x, m);
+    KokkosSparse::spmv("N", 1.0, l.r, t, 0.0, bc);
+    cycle(k + 1, bc, xc);
+    KokkosSparse::spmv("N", 1.0, l.p, xc, 1.0, x);
+    for (int s = 0; s < sweeps; ++s)
+      sweep(l, b, x, t, false);
+  }
+
+  std::vector<Level> _levels;
+  DenseCholesky _cholesky;
+  bool _direct = false;
+  bool _rebuild = false;
+  int _fresh_iterations = -1;
+};
+
+} // namespace detail
+
+PreconditionerModel amgPreconditioner() {
+  // Measured against Jacobi (perf/README.md): iterations and cost per iteration on the 2-core
+  // machine; the GPU figures are owed (no H100 or H200 came while it was written), so the
+  // host's iteration ratio and a cost per iteration scaled as the host's are used.
+  return {"amg",
+          [](const Deck&) {
+            return RelativeCost{0.12, 6.0};
+          },
+          [](const Deck&) {
+            return RelativeCost{0.12, 6.0};
+          },
+          // The finest level's smoother weights and three work vectors, its prolongator and
+          // restriction (about as many entries as the PPE) and the coarse levels (a fifth more).
+          [](const LinearSystemSize& s) {
+            return (s.rows * 8 * 4 + s.nonzeros * 12 * 2) * s.slack * 1.2 * s.owned;
+          },
+          [](int) -> std::unique_ptr<Preconditioner> {
+            return std::make_unique<detail::SmoothedAggregationAmg>();
+          }};
+}
+
+} // namespace mpsk
