@@ -12,6 +12,10 @@
 #                               MPI_EXTRAS=0 skips the ring, per-rank output and direct checks
 #   perf/gpu_session.sh scaling the MPI bundle on 1, 2, 4, 8 ranks of a machine with several
 #                               GPUs, one a rank: perf/scaling.py on the study scene
+#   perf/gpu_session.sh multigrid the solver unit tests, then the coarse and the full drop and
+#                               hydrostatic 3D from 1.2e5 to 9e6 particles (l0=0.001 matches
+#                               1.25 mm too) with Jacobi and with
+#                               the multigrid (pressure.preconditioner = "amg"), one record each
 #   perf/gpu_session.sh all     study, tests and a short bench in one call (< 600 s)
 # Results land in $OUT.
 set -u
@@ -47,6 +51,18 @@ tests)
   "$B/mpsk" run inputs/hydrostatic_2d.toml -o "$OUT/h2d" --set output.interval=1.0 \
     --set output.progress_interval=0 | tail -2
   rm -f "$OUT/h2d/frame_000000.h5" "$OUT"/h2d/*.csv "$OUT"/h2d/*.xdmf
+  ;;
+multigrid)
+  echo "== solver unit tests"
+  MPSK_SOURCE_DIR=$PWD timeout 120 "$B/mpsk_unit_tests" \
+    --gtest_filter='Multigrid.*:PressureSolver.*:Memory.*:CostModel.*' > "$OUT/unit_solvers.log" 2>&1
+  echo "unit exit $?"
+  grep -E "^\[  FAILED|PASSED|tests ran|CG iterations" "$OUT/unit_solvers.log"
+  for only in droplet ${MG_TANKS:-l0=0.005 l0=0.0025 l0=0.001}; do
+    timeout "${MG_SECONDS:-150}" python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" \
+      --out "$OUT/mg_$only" --preconditioners jacobi amg --tank-preconditioners amg \
+      --only "$only" --steps "${MG_STEPS:-10}"
+  done
   ;;
 bench)
   python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" --out "$OUT" "$@"

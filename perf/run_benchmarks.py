@@ -35,6 +35,9 @@ def scenes(args):
     h3d = os.path.join(ROOT, "inputs", "hydrostatic_3d.toml")
     for l0 in HYDROSTATIC_L0[args.backend]:
         yield f"hydrostatic_3d_l0={l0:g}", h3d, [f"simulation.l0={l0}"]
+        for m in args.tank_preconditioners:  # the backend's default above, these beside it
+            yield (f"hydrostatic_3d_l0={l0:g}_{m}", h3d,
+                   [f"simulation.l0={l0}", f'pressure.preconditioner="{m}"'])
     if args.amg:
         amg = ['pressure.solver="hypre-amg"']
         yield "droplet_coarse_hypre-amg", coarse, amg
@@ -106,6 +109,9 @@ def main():
     ap.add_argument("--threads", type=int, nargs="*", default=None,
                     help="OpenMP thread counts to run (default: 1 and all)")
     ap.add_argument("--preconditioners", nargs="*", default=["jacobi", "sgs", "polynomial"])
+    ap.add_argument("--tank-preconditioners", nargs="*", default=[],
+                    help="also every hydrostatic tank with each of these (the tanks otherwise "
+                         "run the backend's default preconditioner)")
     ap.add_argument("--full", action="store_true", help="also the full drop-impact scene on CPU")
     ap.add_argument("--amg", action="store_true",
                     help="also every scene with pressure.solver = \"hypre-amg\" (an MPI build's "

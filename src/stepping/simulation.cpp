@@ -179,6 +179,7 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
     const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
     _p.permute(perm);
     _source->permute(perm);
+    _solver->setUpAfresh(); // a kept set-up's rows would be other particles now
   }
   _halo->buildGhosts(_p, _source->carried());
   ensureCapacity();
@@ -424,6 +425,7 @@ template <int Dim> StepReport Simulation<Dim>::step() {
       const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
       _p.permute(perm);
       _source->permute(perm);
+      _solver->setUpAfresh(); // a kept set-up's rows would be other particles now
     }
     if (_boundary_hooks & Boundary<Dim>::Adds)
       addEntering();

@@ -57,6 +57,24 @@ TEST(CostModel, StepsParticleStepsAndIterations) {
   EXPECT_NE(ranks.basis.find("2 ranks counted as threads"), std::string::npos) << ranks.basis;
 }
 
+// The multigrid's iterations are measured flat in the scene's size (7-12 from 2.3e4 to 7e5
+// particles, perf/README.md): 16x the fluid leaves the estimate's iterations as they were, where
+// Jacobi's grow 4x in 2D. Its GPU figures are the host's until measured, and the basis says so.
+TEST(CostModel, MultigridIterationsDoNotGrowWithTheScene) {
+  const std::string amg = "pressure.preconditioner=\"amg\"";
+  const CostEstimate small =
+      estimateRunCost(tank({amg}), SceneCounts{400, 300, 100}, 1.0, "OpenMP", 2);
+  const CostEstimate large =
+      estimateRunCost(tank({amg}), SceneCounts{6400, 1200, 400}, 1.0, "OpenMP", 2);
+  EXPECT_DOUBLE_EQ(small.cg_iterations, large.cg_iterations);
+  const CostEstimate jacobi = estimateRunCost(tank({"pressure.preconditioner=\"jacobi\""}),
+                                              SceneCounts{6400, 1200, 400}, 1.0, "OpenMP", 2);
+  EXPECT_LT(large.cg_iterations, jacobi.cg_iterations);
+  const CostEstimate cuda =
+      estimateRunCost(tank({amg}), SceneCounts{400, 300, 100}, 1.0, "Cuda", 1);
+  EXPECT_NE(cuda.basis.find("other backend only"), std::string::npos) << cuda.basis;
+}
+
 TEST(CostModel, NoWallTimeWithoutMeasuredFigures) {
   const CostEstimate hip = estimateRunCost(tank(), SceneCounts{400, 300, 100}, 1.0, "HIP", 1);
   EXPECT_FALSE(hip.seconds);

@@ -89,12 +89,13 @@ void expectEstimateHolds(const std::string& text, const std::vector<std::string>
 }
 
 TEST(Memory, EstimateHoldsFor3dDropImpactScene) {
-  for (const char* m : {"jacobi", "sgs", "polynomial"})
+  for (const char* m : {"jacobi", "sgs", "polynomial", "amg"})
     expectEstimateHolds<3>(scene3d, {std::string("pressure.preconditioner=\"") + m + "\""});
 }
 
 TEST(Memory, EstimateHoldsFor2dTank) {
-  expectEstimateHolds<2>(scene2d, {});
+  for (const char* m : {"jacobi", "amg"})
+    expectEstimateHolds<2>(scene2d, {std::string("pressure.preconditioner=\"") + m + "\""});
 }
 
 // Mirrored no-slip walls hold every particle's distance to its tank face.

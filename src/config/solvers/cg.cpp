@@ -3,17 +3,26 @@
 
 namespace mpsk {
 
+namespace {
+// The measured best of each backend (perf/README.md). On the host the multigrid: on two CPU
+// cores its solve is 1.8x Jacobi's on the coarse drop and 2.3x on the 1.2e5-particle tank. On
+// CUDA Jacobi until the multigrid is measured there: on one H200 Jacobi was 1.40x faster per step
+// than the polynomial on the study scene (the polynomial's extra products cost more than the dot
+// products it saves).
+#ifdef MPSK_CUDA_DEFAULTS
+const char* const default_preconditioner = "jacobi";
+#else
+const char* const default_preconditioner = "amg";
+#endif
+} // namespace
+
 ModelEntry cgSolverEntry() {
   ModelEntry e{
       "cg",
       [](DeckSection& s, Deck& d) {
         d.solver = "cg";
-        // The measured best on both backends (perf/README.md): on one H200 Jacobi is 1.40x faster
-        // per step than the polynomial on the study scene; on two CPU cores 1.21x on the coarse
-        // drop and 1.31x on the 1.2e5-particle tank (2026-12-20, three alternating runs each): the
-        // polynomial's extra products cost more than the dot products it saves.
-        d.preconditioner =
-            s.choice("preconditioner", "jacobi", {"jacobi", "polynomial", "sgs", "amg", "none"});
+        d.preconditioner = s.choice("preconditioner", default_preconditioner,
+                                    {"jacobi", "polynomial", "sgs", "amg", "none"});
         d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
         if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
           s.fail("polynomial_degree",

@@ -126,12 +126,14 @@ SolveCost cgCost(const Deck& deck, const SolveCostQuery& q) {
   const PreconditionerModel& m = preconditionerModel(deck.preconditioner);
   const RelativeCost pc = q.gpu ? m.gpu(deck) : m.host(deck);
   SolveCost c;
-  c.iterations = jacobi_iterations * pc.iterations *
-                 std::pow(double(std::max(1L, q.counts.fluid)), 1.0 / deck.dim);
+  c.iterations = pc.flat > 0.0 ? pc.flat
+                               : jacobi_iterations * pc.iterations *
+                                     std::pow(double(std::max(1L, q.counts.fluid)), 1.0 / deck.dim);
   const double iteration = (q.gpu ? cuda_iteration : openmp_iteration) * pc.cost;
   c.seconds = c.iterations * iteration;
   std::ostringstream s;
-  s << iteration * 1e9 << " ns per particle per CG iteration (" << deck.preconditioner << ")";
+  s << iteration * 1e9 << " ns per particle per CG iteration (" << deck.preconditioner
+    << (pc.measured ? ")" : "; its ratios to Jacobi measured on the other backend only)");
   c.basis = s.str();
   return c;
 }

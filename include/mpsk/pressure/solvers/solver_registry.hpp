@@ -27,6 +27,8 @@ struct LinearSystemSize {
 struct RelativeCost {
   double iterations = 1.0; // iterations x
   double cost = 1.0;       // cost of one iteration x
+  double flat = 0.0;       // > 0: this many iterations whatever the size (a multigrid's)
+  bool measured = true;    // false: borrowed from the other backend until measured on this one
 };
 
 // Where the cost model runs: the backend and its workers.

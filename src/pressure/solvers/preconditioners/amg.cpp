@@ -327,16 +327,24 @@ CrsMatrix transpose(const CrsMatrix& p) {
       });
   Kokkos::parallel_for(
       "mpsk::Amg::transposeSort", Policy(0, m), KOKKOS_LAMBDA(int r) {
-        for (int k = map(r) + 1; k < map(r + 1); ++k) { // insertion sort: aggregates are small
-          const int c = cols(k);
-          const double v = tvals(k);
-          int j = k - 1;
-          for (; j >= map(r) && cols(j) > c; --j) {
-            cols(j + 1) = cols(j);
-            tvals(j + 1) = tvals(j);
+        // Shell sort (Ciura's gaps): a restriction's rows hold hundreds of entries in 3D, in
+        // the atomics' order.
+        const int gaps[8] = {701, 301, 132, 57, 23, 10, 4, 1};
+        const int first = map(r), len = map(r + 1) - map(r);
+        for (int g : gaps) {
+          if (g >= len)
+            continue;
+          for (int k = g; k < len; ++k) {
+            const int c = cols(first + k);
+            const double v = tvals(first + k);
+            int j = k;
+            for (; j >= g && cols(first + j - g) > c; j -= g) {
+              cols(first + j) = cols(first + j - g);
+              tvals(first + j) = tvals(first + j - g);
+            }
+            cols(first + j) = c;
+            tvals(first + j) = v;
           }
-          cols(j + 1) = c;
-          tvals(j + 1) = v;
         }
       });
   return CrsMatrix("mpsk::Amg::restriction", m, n, nnz, tvals, map, cols);
@@ -586,20 +594,21 @@ private:
 } // namespace detail
 
 PreconditionerModel amgPreconditioner() {
-  // Measured against Jacobi (perf/README.md): iterations and cost per iteration on the 2-core
-  // machine; the GPU figures are owed (no H100 or H200 came while it was written), so the
-  // host's iteration ratio and a cost per iteration scaled as the host's are used.
+  // Measured against Jacobi (perf/README.md, 2026-12-23, 2 threads on the 2-core machine): 7-12
+  // iterations whatever the size (coarse drop 7, hydrostatic 3D 8-12 from 2.3e4 to 7e5
+  // particles, 2D tank 10), each costing 4.8 Jacobi iterations. Not yet measured on a GPU: the
+  // host's figures stand in, and `mpsk check` says so.
   return {"amg",
           [](const Deck&) {
-            return RelativeCost{0.12, 6.0};
+            return RelativeCost{1.0, 4.8, 9.0};
           },
           [](const Deck&) {
-            return RelativeCost{0.12, 6.0};
+            return RelativeCost{1.0, 4.8, 9.0, false};
           },
-          // The finest level's smoother weights and three work vectors, its prolongator and
-          // restriction (about as many entries as the PPE) and the coarse levels (a fifth more).
+          // Four vectors a level, and at the peak (the set-up's products) 1.4 times the PPE's
+          // entries: measured 1.17 and 1.39 on the memory tests' 3D drop and 2D tank.
           [](const LinearSystemSize& s) {
-            return (s.rows * 8 * 4 + s.nonzeros * 12 * 2) * s.slack * 1.2 * s.owned;
+            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.4) * s.slack * s.owned;
           },
           [](int) -> std::unique_ptr<Preconditioner> {
             return std::make_unique<detail::SmoothedAggregationAmg>();
