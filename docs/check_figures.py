@@ -236,7 +236,7 @@ def runs(rel):
 def bench(rel, label, key, scale=1.0):
     for e in runs(rel):
         if e["label"] == label:
-            return scale * e[key]
+            return e[key] if isinstance(e[key], dict) else scale * e[key]
     raise KeyError(f"{rel}: no run {label}")
 
 
@@ -255,6 +255,75 @@ for doc, pattern in (("perf/README.md", r"; ([\d.]+) s, `perf/baselines/openmp-2
 CLAIMS.append(("README.md", r"10-step benchmark of the scene: (\d+) ns per\s+particle-step",
                lambda: bench(f"{H200}/bench.json", "droplet_full_jacobi",
                              "seconds_per_particle_step", 1e9)))
+
+
+# perf/README.md's multigrid table ("| | | amg | 7 | 67.0 | 294.9 | 3040 | 288 |": CG iterations,
+# solve and step ms, ns a particle-step, measured MiB) and README's per-step ratios, against
+# docs/data/multigrid_cpu_2026-12-23.json; the set-up times against the cold first steps.
+MG = "docs/data/multigrid_cpu_2026-12-23.json"
+MG_ROWS = [("coarse drop | 97,027", f"droplet_coarse_{pc}", pc) for pc in ("jacobi", "polynomial", "amg")]
+for l0, name, n in (("0.01", "10", "22,656"), ("0.005", "5", "115,456"), ("0.0025", "2.5", "704,256"),
+                    ("0.002", "2", "1,296,260")):
+    MG_ROWS += [(f"tank, l0 = {name} mm | {n}", f"hydrostatic_3d_l0={l0}_jacobi", "jacobi"),
+                (f"tank, l0 = {name} mm | {n}", f"hydrostatic_3d_l0={l0}", "amg")]
+for lead, label, pc in MG_ROWS:
+    head = (r"\| " + re.escape(lead) + r" \| " + re.escape(pc) +
+            r" \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| (\d+) \| (\d+) \|")
+    for g, derive in ((1, lambda l=label: bench(MG, l, "cg_iterations_mean")),
+                      (2, lambda l=label: 1e3 * bench(MG, l, "phases")["solve"]["seconds_per_step"]),
+                      (3, lambda l=label: bench(MG, l, "seconds_per_step", 1e3)),
+                      (4, lambda l=label: bench(MG, l, "seconds_per_particle_step", 1e9)),
+                      (5, lambda l=label: bench(MG, l, "memory_measured_bytes", 2.0**-20))):
+        CLAIMS.append(("perf/README.md", (head, g), derive))
+
+
+def mg_step_ratio(scene):
+    amg = "droplet_coarse_amg" if scene == "drop" else f"hydrostatic_3d_l0={scene}"
+    jacobi = "droplet_coarse_jacobi" if scene == "drop" else amg + "_jacobi"
+    return bench(MG, jacobi, "seconds_per_step") / bench(MG, amg, "seconds_per_step")
+
+
+def mg_solve_ratio(scene):
+    amg = "droplet_coarse_amg" if scene == "drop" else f"hydrostatic_3d_l0={scene}"
+    jacobi = "droplet_coarse_jacobi" if scene == "drop" else amg + "_jacobi"
+    return (bench(MG, jacobi, "phases")["solve"]["seconds_per_step"] /
+            bench(MG, amg, "phases")["solve"]["seconds_per_step"])
+
+
+RATIOS_MG = (r"\*\*Faster per step\*\*: ([\d.]+)× Jacobi at 2\.3e4, ([\d.]+)× at 1\.2e5, ([\d.]+)× at "
+             r"7\.0e5, ([\d.]+)× at 1\.3e6\s+\(the solve alone ([\d.]+)×, ([\d.]+)×, ([\d.]+)×, ([\d.]+)×\); "
+             r"the coarse drop ([\d.]+)× \(solve ([\d.]+)×\)")
+for g, derive in enumerate([lambda s=s: mg_step_ratio(s) for s in ("0.01", "0.005", "0.0025", "0.002")] +
+                           [lambda s=s: mg_solve_ratio(s) for s in ("0.01", "0.005", "0.0025", "0.002")] +
+                           [lambda: mg_step_ratio("drop"), lambda: mg_solve_ratio("drop")]):
+    CLAIMS.append(("perf/README.md", (RATIOS_MG, g + 1), derive))
+for pattern, scene in ((r"1\.21× faster per step than Jacobi on the coarse drop", "drop"),
+                       (r"and ([\d.]+)× on the 7e5-particle tank", "0.0025")):
+    if scene == "drop":
+        pattern = r"on two CPU cores ([\d.]+)× faster per step than Jacobi on the coarse drop"
+    CLAIMS.append(("README.md", pattern, lambda s=scene: mg_step_ratio(s)))
+SETUP = "docs/data/multigrid_setup_cpu_2026-12-23.jsonl"
+
+
+def setup_s(deck, label):
+    with open(os.path.join(ROOT, SETUP)) as f:
+        for line in f:
+            e = json.loads(line)
+            if e["label"] == label and e["deck"].endswith(deck):
+                return e["phases"]["assembly"]["seconds_per_step"]
+    raise KeyError(label)
+
+
+SETUP_TEXT = (r"\*\*Set-up\*\*: ([\d.]+) s on the coarse drop and ([\d.]+) s at 1\.2e5 particles \(the "
+              r"first step's\s+assembly, ([\d.]+) and ([\d.]+) s, less Jacobi's, ([\d.]+) and ([\d.]+) s")
+for g, derive in enumerate([
+        lambda: setup_s("droplet_impact_coarse.toml", "setup_amg") - setup_s("droplet_impact_coarse.toml", "setup_jacobi"),
+        lambda: setup_s("hydrostatic_3d.toml", "setup_amg") - setup_s("hydrostatic_3d.toml", "setup_jacobi"),
+        lambda: setup_s("droplet_impact_coarse.toml", "setup_amg"),
+        lambda: setup_s("hydrostatic_3d.toml", "setup_amg"),
+        lambda: setup_s("droplet_impact_coarse.toml", "setup_jacobi"),
+        lambda: setup_s("hydrostatic_3d.toml", "setup_jacobi")]):
+    CLAIMS.append(("perf/README.md", (SETUP_TEXT, g + 1), derive))
 
 
 # docs/architecture.md's phase-ratio table ("| one H200, da684d2 | coarse drop, 97 k | 1.004 | ...

@@ -24,6 +24,7 @@
 #include <KokkosGraph_MIS2.hpp>
 #include <KokkosSparse_spmv.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 #include <vector>
@@ -605,10 +606,15 @@ PreconditionerModel amgPreconditioner() {
           [](const Deck&) {
             return RelativeCost{1.0, 4.8, 9.0, false};
           },
-          // Four vectors a level, and at the peak (the set-up's products) 1.4 times the PPE's
-          // entries: measured 1.17 and 1.39 on the memory tests' 3D drop and 2D tank.
+          // Four vectors a level, and at the set-up's peak (its products) a multiple of the
+          // PPE's bytes that grows with the size as the coarse levels fill in: measured 1.17 at
+          // 5.6e3 rows (3D) and 1.39 at 3.6e3 (2D) in the memory tests, 1.65-1.84 from 2.3e4 to
+          // 1.3e6 (docs/data/multigrid_cpu_2026-12-23.json); 1.17 + 0.75 log10(rows / 5563), at
+          // most 1.85, with a tenth for margin.
           [](const LinearSystemSize& s) {
-            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.4) * s.slack * s.owned;
+            const double fill =
+                std::min(1.85, 1.17 + 0.75 * std::max(0.0, std::log10(s.rows / 5563.0)));
+            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill) * s.slack * s.owned;
           },
           [](int) -> std::unique_ptr<Preconditioner> {
             return std::make_unique<detail::SmoothedAggregationAmg>();
