@@ -68,7 +68,7 @@ def knobs(case, sizes):
             yield "radius_gradient", f"{r:g}", [f"operators.radius_gradient={r}"]
         for tol in [1e-4, 1e-6, 1e-10]:
             yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
-        for m in ["jacobi", "sgs"]:
+        for m in ["jacobi", "polynomial", "sgs", "amg"]:
             yield "preconditioner", m, [f'pressure.preconditioner="{m}"']
         if HYPRE:
             yield "solver", "hypre-amg", ['pressure.solver="hypre-amg"']
@@ -92,6 +92,8 @@ def knobs(case, sizes):
             yield "radius_gradient", f"{r:g}", [f"operators.radius_gradient={r}"]
         for tol in [1e-4, 1e-6]:
             yield "tolerance", f"{tol:g}", [f"pressure.tolerance={tol}"]
+        for m in ["jacobi", "amg"]:
+            yield "preconditioner", m, [f'pressure.preconditioner="{m}"']
         if HYPRE:
             yield "solver", "hypre-amg", ['pressure.solver="hypre-amg"']
         yield "wall", "mirror", ['effects.viscosity={wall="mirror"}']
@@ -136,6 +138,8 @@ def knobs(case, sizes):
         yield "sigma", "0.02361", ["effects.surface_tension.sigma=0.02361"]
         yield "gradient", "standard", ['operators.gradient="standard"']
         yield "source", "standard", ['pressure.source="standard"']
+        for m in ["jacobi", "amg"]:
+            yield "preconditioner", m, [f'pressure.preconditioner="{m}"']
         if sizes == "full":
             # Whole multiples of the 25 mm tank and the 7 mm pool (0.4 and 0.3 mm are not).
             for l0 in ["0.0005", "0.00033333333333333", "0.00025"]:

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -47,6 +49,21 @@ double dot(const std::vector<double>& u, const Scalars& v, int n) {
   for (int i = 0; i < n; ++i)
     s += u[i] * h[i];
   return s;
+}
+
+// The same set-up, applied: bit for bit on the host; on CUDA to round-off, since Kokkos Kernels'
+// SpGEMM sums a coarse entry's products in the order its threads arrive.
+void expectSameCycle(const std::vector<double>& a, const std::vector<double>& b) {
+#ifdef KOKKOS_ENABLE_CUDA
+  ASSERT_EQ(a.size(), b.size());
+  double scale = 0.0;
+  for (double v : a)
+    scale = std::max(scale, std::abs(v));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_NEAR(a[i], b[i], 1e-10 * scale) << i;
+#else
+  EXPECT_EQ(a, b);
+#endif
 }
 
 // (M^-1 u, v) = (u, M^-1 v) and (u, M^-1 u) > 0 on random vectors, over the first n entries.
@@ -101,7 +118,8 @@ TEST(Multigrid, IterationsStayFlatAsTheTankIsRefined) {
 
 // The cycle on the matrix it was built for, then on a later step's matrix of the same size with
 // the coarse levels kept: symmetric positive definite both times. After setUpAfresh() (a
-// checkpoint) and after CG's iterations grew by half, the next set-up is a new one's, bit for bit.
+// checkpoint) and after CG's iterations grew by half, the next set-up is a new one's (bit for bit
+// on the host).
 TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
   const Deck deck = parseDeck(tank_deck, "tank", {"simulation.l0=0.005"});
   Simulation<2> sim(deck, buildParticles(deck));
@@ -131,7 +149,7 @@ TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
   EXPECT_NE(kept_result, fresh()); // the kept levels are the first matrix's
   kept->setUpAfresh();
   kept->compute(later);
-  EXPECT_EQ(applied(*kept, later, randomVector(n, 5)), fresh());
+  expectSameCycle(applied(*kept, later, randomVector(n, 5)), fresh());
 
   auto grown = makePreconditioner({"amg"});
   grown->compute(first);
@@ -141,7 +159,7 @@ TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
   EXPECT_NE(applied(*grown, later, randomVector(n, 5)), fresh());
   grown->solved(18); // 18 > 1.5 x 10 + 2: rebuilt at the next set-up
   grown->compute(later);
-  EXPECT_EQ(applied(*grown, later, randomVector(n, 5)), fresh());
+  expectSameCycle(applied(*grown, later, randomVector(n, 5)), fresh());
 }
 
 // A rank that owns the first `owned` rows and has no neighbours to ask.
