@@ -326,6 +326,37 @@ for g, derive in enumerate([
     CLAIMS.append(("perf/README.md", (SETUP_TEXT, g + 1), derive))
 
 
+# docs/accuracy-cost.md's preconditioner rows of 2026-12-23.
+ACC_PC = "docs/data/accuracy_cost_preconditioners_openmp_2026-12-23.csv"
+
+
+def acc_pc(case, value, key, scale=1.0):
+    return scale * float(row(ACC_PC, case=case, knob="preconditioner" if value != "defaults"
+                             else "reference", value=value)[key])
+
+
+ACC_TEXT = (r"hydrostatic ([\d.]+) with the multigrid, the new default, ([\d.]+)\s+Jacobi, ([\d.]+) "
+            r"polynomial, ([\d.]+) SGS; dam break ([\d.]+) % with both; the coarse drop's 20 ms crater"
+            r"\s+([\d.]+) mm with both")
+for g, derive in enumerate([lambda: acc_pc("hydrostatic", "amg", "error"),
+                            lambda: acc_pc("hydrostatic", "jacobi", "error"),
+                            lambda: acc_pc("hydrostatic", "polynomial", "error"),
+                            lambda: acc_pc("hydrostatic", "sgs", "error"),
+                            lambda: acc_pc("dam_break", "amg", "error", 100.0),
+                            lambda: acc_pc("drop", "amg", "crater_mm")]):
+    CLAIMS.append(("docs/accuracy-cost.md", (ACC_TEXT, g + 1), derive))
+ACC_COST = (r"hydrostatic ([\d.]+) in\s+([\d.]+) s against Jacobi's ([\d.]+) in ([\d.]+) s \(polynomial "
+            r"([\d.]+), ([\d.]+) s; SGS ([\d.]+), ([\d.]+) s\); dam break ([\d.]+) in\s+([\d.]+) s against "
+            r"([\d.]+) in ([\d.]+) s; coarse drop ([\d.]+) in ([\d.]+) s against ([\d.]+) in ([\d.]+) s")
+ACC_COST_VALUES = []
+for case, values in (("hydrostatic", ("amg", "jacobi", "polynomial", "sgs")), ("dam_break", ("amg", "jacobi")),
+                     ("drop", ("amg", "jacobi"))):
+    for v in values:
+        ACC_COST_VALUES += [(case, v, "cg_iterations_mean"), (case, v, "wall_seconds")]
+for g, (case, v, key) in enumerate(ACC_COST_VALUES):
+    CLAIMS.append(("docs/accuracy-cost.md", (ACC_COST, g + 1), lambda c=case, v=v, k=key: acc_pc(c, v, k)))
+
+
 # docs/architecture.md's phase-ratio table ("| one H200, da684d2 | coarse drop, 97 k | 1.004 | ...
 # |": new over base, median per phase) against docs/data/architecture_phase_ratios.csv's rows of
 # that machine, commit and scene.
