@@ -326,6 +326,16 @@ for g, derive in enumerate([
     CLAIMS.append(("perf/README.md", (SETUP_TEXT, g + 1), derive))
 
 
+GPU_MG = "docs/data/gpu_h200_2026-12-23_droplet_jacobi.json"
+for g, (label, key, scale) in enumerate((("droplet_coarse_jacobi", "seconds_per_particle_step", 1e9),
+                                         ("droplet_full_jacobi", "seconds_per_particle_step", 1e9),
+                                         ("droplet_coarse_jacobi", "cg_iterations_mean", 1.0),
+                                         ("droplet_full_jacobi", "cg_iterations_mean", 1.0))):
+    CLAIMS.append(("perf/README.md", (r"rows: coarse drop ([\d.]+) and study scene ([\d.]+) ns a particle-step "
+                                      r"\(CG (\d+) and ([\d.]+),", g + 1),
+                   lambda l=label, k=key, c=scale: bench(GPU_MG, l, k, c)))
+
+
 # docs/accuracy-cost.md's preconditioner rows of 2026-12-23.
 ACC_PC = "docs/data/accuracy_cost_preconditioners_openmp_2026-12-23.csv"
 

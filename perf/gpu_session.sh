@@ -60,7 +60,7 @@ multigrid)
   grep -E "^\[  FAILED|PASSED|tests ran|CG iterations" "$OUT/unit_solvers.log"
   for only in droplet ${MG_TANKS:-l0=0.005 l0=0.0025 l0=0.001}; do
     timeout "${MG_SECONDS:-150}" python3 perf/run_benchmarks.py --backend cuda --bench "$B/mpsk_bench" \
-      --out "$OUT/mg_$only" --preconditioners jacobi amg --tank-preconditioners amg \
+      --out "$OUT/mg_${only//=/_}" --preconditioners jacobi amg --tank-preconditioners amg \
       --only "$only" --steps "${MG_STEPS:-10}"
   done
   ;;

@@ -293,7 +293,13 @@ CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b) {
   using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
                                                                   MemSpace, MemSpace>;
   Handle h;
+#ifdef KOKKOS_ENABLE_CUDA
+  // Kokkos Kernels 3.4's hashed SpGEMMs (KK, KK_MEMORY, KK_LP) read out of bounds on an H200
+  // (sm_90, CUDA 13: an illegal address in KokkosSPGEMM_numeric_hash); the dense accumulator runs.
+  h.create_spgemm_handle(KokkosSparse::SPGEMM_KK_DENSE);
+#else
   h.create_spgemm_handle(KokkosSparse::SPGEMM_KK);
+#endif
   CrsMatrix c;
   KokkosSparse::spgemm_symbolic(h, a, false, b, false, c);
   KokkosSparse::spgemm_numeric(h, a, false, b, false, c);
