@@ -4,6 +4,7 @@
 #include "mpsk/app/cost_model.hpp"
 #include "mpsk/io/deck_parser.hpp"
 
+#include <Kokkos_Macros.hpp> // KOKKOS_ENABLE_CUDA
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,6 +62,9 @@ TEST(CostModel, StepsParticleStepsAndIterations) {
 // particles, perf/README.md): 16x the fluid leaves the estimate's iterations as they were, where
 // Jacobi's grow 4x in 2D. Its GPU figures are the host's until measured, and the basis says so.
 TEST(CostModel, MultigridIterationsDoNotGrowWithTheScene) {
+#ifdef KOKKOS_ENABLE_CUDA
+  GTEST_SKIP() << "CUDA decks refuse the multigrid until it runs there (issue 28)";
+#endif
   const std::string amg = "pressure.preconditioner=\"amg\"";
   const CostEstimate small =
       estimateRunCost(tank({amg}), SceneCounts{400, 300, 100}, 1.0, "OpenMP", 2);

@@ -23,6 +23,13 @@ ModelEntry cgSolverEntry() {
         d.solver = "cg";
         d.preconditioner = s.choice("preconditioner", default_preconditioner,
                                     {"jacobi", "polynomial", "sgs", "amg", "none"});
+#ifdef MPSK_CUDA_DEFAULTS
+        // On one H200 the multigrid's solve did not converge on the shipped scenes and its unit
+        // test hung (2026-12-23, perf/README.md): refused before any work until that is fixed.
+        if (d.preconditioner == "amg")
+          s.fail("preconditioner", "\"jacobi\", \"polynomial\", \"sgs\" or \"none\" (the multigrid "
+                                   "does not yet run on CUDA builds, issue 28)");
+#endif
         d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
         if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
           s.fail("polynomial_degree",
