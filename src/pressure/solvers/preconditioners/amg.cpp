@@ -614,12 +614,13 @@ PreconditionerModel amgPreconditioner() {
           },
           // Four vectors a level, and at the set-up's peak (its products) a multiple of the
           // PPE's bytes that grows with the size as the coarse levels fill in: measured 1.17 at
-          // 5.6e3 rows (3D) and 1.39 at 3.6e3 (2D) in the memory tests, 1.65-1.84 from 2.3e4 to
-          // 1.3e6 (docs/data/multigrid_cpu_2026-12-23.json); 1.17 + 0.75 log10(rows / 5563), at
-          // most 1.85, with a tenth for margin.
+          // 5.6e3 rows (3D) and 1.39 at 3.6e3 (2D) in the memory tests with Kokkos Kernels 3.4,
+          // 1.56 and 1.83 with 4.6, and 1.65-1.84 from 2.3e4 to 1.3e6 (3.4;
+          // docs/data/multigrid_cpu_2026-12-23.json): 1.17 + 0.75 log10(rows / 5563) within
+          // [1.5, 1.85], with a tenth for margin.
           [](const LinearSystemSize& s) {
             const double fill =
-                std::min(1.85, 1.17 + 0.75 * std::max(0.0, std::log10(s.rows / 5563.0)));
+                std::clamp(1.17 + 0.75 * std::log10(std::max(1.0, s.rows) / 5563.0), 1.5, 1.85);
             return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill) * s.slack * s.owned;
           },
           [](int) -> std::unique_ptr<Preconditioner> {
