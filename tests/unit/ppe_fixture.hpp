@@ -1,6 +1,7 @@
 #pragma once
 // An assembled PPE for solver tests: a settled 2D tank, and the matrix copied to the host.
 #include "mpsk/io/deck_parser.hpp"
+#include "mpsk/parallel/ghost_exchange.hpp"
 #include "mpsk/scene/geometry.hpp"
 #include "mpsk/stepping/simulation.hpp"
 
@@ -50,6 +51,24 @@ struct HostCrs {
       EXPECT_NEAR(it->second, v, 1e-12 * std::abs(v));
     }
   }
+};
+
+// A rank that owns the first `owned` rows of a matrix and has no neighbours to ask.
+class LoneRank final : public GhostExchange {
+public:
+  explicit LoneRank(int owned) : _owned(owned) {}
+  int owned() const override { return _owned; }
+  void refresh(const Indices&) const override {}
+  void refresh(const Scalars&) const override {}
+  void refresh(const Vectors<2>&) const override {}
+  void refresh(const Vectors<3>&) const override {}
+  void refreshHost(double*) const override {}
+  long sum(long v) const override { return v; }
+  double sum(double v) const override { return v; }
+  double min(double v) const override { return v; }
+
+private:
+  int _owned;
 };
 
 inline std::vector<double> toHost(const Scalars& v, int n) {

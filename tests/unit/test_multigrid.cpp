@@ -3,7 +3,6 @@
 // CG needs) also with a hierarchy kept from an earlier matrix and on a rank's owned block, and a
 // set-up started afresh is the set-up a new preconditioner makes, bit for bit.
 #include "mpsk/io/deck_parser.hpp"
-#include "mpsk/parallel/ghost_exchange.hpp"
 #include "mpsk/scene/geometry.hpp"
 #include "mpsk/stepping/simulation.hpp"
 #include "ppe_fixture.hpp"
@@ -22,6 +21,7 @@ using namespace mpsk;
 
 using test::assembleTankPpe;
 using test::HostCrs;
+using test::LoneRank;
 using test::tank_deck;
 using test::toHost;
 
@@ -171,24 +171,6 @@ TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
   grown->compute(later);
   expectSameCycle(applied(*grown, later, randomVector(n, 5)), fresh());
 }
-
-// A rank that owns the first `owned` rows and has no neighbours to ask.
-class LoneRank final : public GhostExchange {
-public:
-  explicit LoneRank(int owned) : _owned(owned) {}
-  int owned() const override { return _owned; }
-  void refresh(const Indices&) const override {}
-  void refresh(const Scalars&) const override {}
-  void refresh(const Vectors<2>&) const override {}
-  void refresh(const Vectors<3>&) const override {}
-  void refreshHost(double*) const override {}
-  long sum(long v) const override { return v; }
-  double sum(double v) const override { return v; }
-  double min(double v) const override { return v; }
-
-private:
-  int _owned;
-};
 
 // On a rank of a decomposed run the cycle runs on the owned block: zero in the ghost entries
 // (other ranks' cycles), symmetric positive definite on the owned ones.

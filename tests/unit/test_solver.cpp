@@ -24,6 +24,7 @@ using namespace mpsk;
 
 using test::assembleTankPpe;
 using test::HostCrs;
+using test::LoneRank;
 using test::tank_deck;
 using test::toHost;
 
@@ -184,24 +185,6 @@ TEST(PressureSolver, ReportsNonConvergence) {
   Simulation<2> sim(deck, buildParticles(deck));
   EXPECT_THROW(sim.step(), RunError);
 }
-
-// A rank that owns the first `owned` rows of a matrix and has no neighbours to ask.
-class LoneRank final : public GhostExchange {
-public:
-  explicit LoneRank(int owned) : _owned(owned) {}
-  int owned() const override { return _owned; }
-  void refresh(const Indices&) const override {}
-  void refresh(const Scalars&) const override {}
-  void refresh(const Vectors<2>&) const override {}
-  void refresh(const Vectors<3>&) const override {}
-  void refreshHost(double*) const override {}
-  long sum(long v) const override { return v; }
-  double sum(double v) const override { return v; }
-  double min(double v) const override { return v; }
-
-private:
-  int _owned;
-};
 
 // SGS on a rank that owns half the rows sweeps only its block of owned rows and columns: the
 // preconditioner stays symmetric positive definite, reads neither the ghost entries of r nor the
