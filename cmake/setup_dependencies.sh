@@ -102,9 +102,10 @@ EOF
   fi
 }
 
-# Kokkos Kernels 3.4.1 buckets a reverse map (the Gauss-Seidel colouring) with a shift of
-# ceil(log2(n / 1024)), negative below 512 rows: undefined behaviour (UBSan), hit by small SGS
-# blocks. Clamp it at 0, what the bucketing means there. DIR: the sources or an installed include/.
+# Two fixes to Kokkos Kernels 3.4.1; DIR: the sources or an installed include/. It buckets a
+# reverse map (the Gauss-Seidel colouring) with a shift of ceil(log2(n / 1024)), negative below
+# 512 rows: undefined behaviour (UBSan), hit by small SGS blocks. Clamp it at 0, what the
+# bucketing means there.
 patch_kokkos_kernels() {
   local dir=$1 f
   local unpatched='lno_t (ceil(log(double (num_forward_elements) / scale_size)/log(2)))'
@@ -113,6 +114,19 @@ patch_kokkos_kernels() {
   done
   ! grep -rqF "$unpatched;" "$dir" --include='KokkosKernels_*Utils.hpp' ||
     { log "could not patch the reverse map in $dir"; exit 1; }
+  # Its hash-map accumulator (SpGEMM) takes the code path for GPUs whose warp lanes run
+  # independently only on Volta; Turing, Ampere and Hopper run them so too, and there the other
+  # path read out of bounds and the multigrid's set-up hung (an H200, 2026-12-23). Upstream's fix
+  # (kokkos-kernels PR 1927, Trilinos PR 12097) widens the same guards.
+  local volta='defined(KOKKOS_ARCH_VOLTA) || defined(KOKKOS_ARCH_VOLTA70) || defined(KOKKOS_ARCH_VOLTA72)'
+  local later='defined(KOKKOS_ARCH_TURING75) || defined(KOKKOS_ARCH_AMPERE80) || defined(KOKKOS_ARCH_AMPERE86) || defined(KOKKOS_ARCH_HOPPER90)'
+  for f in $(grep -rlF "$volta" "$dir" --include='KokkosKernels_HashmapAccumulator.hpp' \
+    --include='KokkosSparse_spgemm_impl_compression.hpp' || true); do
+    sed -i "s/$volta *\$/$volta || $later/" "$f"
+  done
+  ! grep -rqE "VOLTA72\) *\$" "$dir" --include='KokkosKernels_HashmapAccumulator.hpp' \
+    --include='KokkosSparse_spgemm_impl_compression.hpp' ||
+    { log "could not widen the independent-lanes guards in $dir"; exit 1; }
 }
 
 build_flavour() {

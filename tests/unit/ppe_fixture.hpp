@@ -98,7 +98,7 @@ max = [0.3, 0.3]
 
 // Advances the tank a few steps (so that the source term is not trivially uniform), then
 // assembles the next step's PPE.
-inline StepReport assembleTankPpe(Simulation<2>& sim, const Deck& deck) {
+template <int Dim> StepReport assembleTankPpe(Simulation<Dim>& sim, const Deck& deck) {
   for (int s = 0; s < 5; ++s)
     sim.step();
   sim.buildNeighbours();

@@ -3,6 +3,7 @@
 // CG needs) also with a hierarchy kept from an earlier matrix and on a rank's owned block, and a
 // set-up started afresh is the set-up a new preconditioner makes, bit for bit.
 #include "mpsk/io/deck_parser.hpp"
+#include "mpsk/pressure/solvers/multigrid_parts.hpp"
 #include "mpsk/scene/geometry.hpp"
 #include "mpsk/stepping/simulation.hpp"
 #include "ppe_fixture.hpp"
@@ -10,8 +11,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 
@@ -76,8 +79,8 @@ void expectSymmetricPositive(Preconditioner& m, const CrsMatrix& a, int n) {
   EXPECT_GT(dot(mv, v, n), 0.0);
 }
 
-// On CUDA the multigrid does not run yet (its solve diverged and this suite hung on an H200,
-// 2026-12-23; CUDA decks refuse it): the suite is skipped there.
+// On CUDA the multigrid's solve failed and this suite hung on an H200 (2026-12-23; CUDA decks
+// refuse it): these three are skipped there; the tests of each building block below run.
 #ifdef KOKKOS_ENABLE_CUDA
 #define MPSK_SKIP_ON_CUDA() GTEST_SKIP() << "the multigrid does not yet run on CUDA (issue 28)"
 #else
@@ -189,6 +192,297 @@ TEST(Multigrid, OnSeveralRanksCyclesTheOwnedBlock) {
   for (int i = owned; i < n; ++i)
     ASSERT_EQ(z[i], 0.0) << i;
   expectSymmetricPositive(*amg, a, owned);
+}
+
+// A 3D tank of ~1e4 particles: its coarse strength graphs have 16 and more neighbours a row,
+// where Kokkos Kernels' distance-2 independent set switches to team kernels on a GPU.
+const char* tank_deck_3d = R"(
+[simulation]
+dim = 3
+l0 = 0.01
+dt = 1e-3
+end_time = 0.01
+[effects]
+gravity = [0.0, 0.0, -9.81]
+[pressure]
+tolerance = 1e-9
+clip_negative = false
+[[geometry.fluid]]
+shape = "box"
+min = [0.0, 0.0, 0.0]
+max = [0.2, 0.2, 0.15]
+[[geometry.tank]]
+min = [0.0, 0.0, 0.0]
+max = [0.2, 0.2, 0.2]
+)";
+
+using Rows = std::vector<std::map<int, double>>;
+
+std::vector<int> labelsOnHost(const detail::amg::Labels& v) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  return std::vector<int>(h.data(), h.data() + h.extent(0));
+}
+
+Rows rowsOf(const HostCrs& a) {
+  Rows out(a.n());
+  for (int i = 0; i < a.n(); ++i)
+    for (int k = a.rows[i]; k < a.rows[i + 1]; ++k)
+      out[i][a.cols[k]] += a.vals[k];
+  return out;
+}
+
+// A B by rows: every product a_ik b_kj lands in (i, j), a zero sum too, as in a symbolic phase.
+Rows hostProduct(const Rows& a, const Rows& b) {
+  Rows c(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (const auto& [k, aik] : a[i])
+      for (const auto& [j, bkj] : b[k])
+        c[i][j] += aik * bkj;
+  return c;
+}
+
+// Same pattern, each row's values within round-off of its largest |entry| (the sums' order
+// differs from Kokkos Kernels', 1e-12 leaves room for a few hundred terms at 1e-16 each).
+void expectSameMatrix(const CrsMatrix& device, const Rows& reference, const char* what) {
+  const HostCrs h(device);
+  ASSERT_EQ(h.n(), static_cast<int>(reference.size())) << what;
+  const Rows got = rowsOf(h);
+  int pattern = 0, values = 0;
+  for (int i = 0; i < h.n(); ++i) {
+    double scale = 0.0;
+    for (const auto& [j, v] : reference[i])
+      scale = std::max(scale, std::abs(v));
+    if (got[i].size() != reference[i].size() || h.rows[i + 1] - h.rows[i] != int(got[i].size()))
+      ++pattern; // a missing, extra or repeated column
+    for (const auto& [j, v] : reference[i]) {
+      const auto it = got[i].find(j);
+      if (it == got[i].end())
+        continue;
+      if (!(std::abs(it->second - v) <= 1e-12 * scale))
+        ++values;
+    }
+  }
+  EXPECT_EQ(pattern, 0) << what << ": rows whose columns differ from the host's";
+  EXPECT_EQ(values, 0) << what << ": rows whose values differ from the host's";
+}
+
+void expectSymmetric(const Rows& a, double tolerance, const char* what) {
+  int asymmetric = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (const auto& [j, v] : a[i]) {
+      const auto it = a[j].find(static_cast<int>(i));
+      const double back = it == a[j].end() ? 0.0 : it->second;
+      if (!(std::abs(back - v) <= tolerance * std::abs(v)))
+        ++asymmetric;
+    }
+  EXPECT_EQ(asymmetric, 0) << what;
+}
+
+// Each building block of every level, on the device, against the same step done on the host: the
+// strength graph symmetric without its diagonal, every row with a strong neighbour in an
+// aggregate (the independent set is maximal at distance 2) and the aggregates the same on a
+// second call, P_tent, P^T, P = (I - w D^-1 A) P_tent, P^T A P (symmetric to round-off) and the
+// next strength graph as the host computes them.
+TEST(Multigrid, EachLevelMatchesAHostReference) {
+  const Deck deck = parseDeck(tank_deck_3d, "tank3d");
+  Simulation<3> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  CrsMatrix a = sim.ppe().matrix();
+  CrsMatrix strong = detail::amg::strongGraph(a, 0.8);
+  int levels = 0;
+  while (a.numRows() > 400 && levels < 12) {
+    const int n = a.numRows();
+    const Rows s = rowsOf(HostCrs(strong));
+    expectSymmetric(s, 0.0, "strength graph");
+    for (int i = 0; i < n; ++i)
+      ASSERT_EQ(s[i].count(i), 0u) << "a strength graph's diagonal, row " << i;
+
+    int count = 0, again = 0;
+    const auto labels = labelsOnHost(detail::amg::aggregate(strong, count));
+    EXPECT_EQ(labels, labelsOnHost(detail::amg::aggregate(strong, again))) << "level " << levels;
+    ASSERT_EQ(count, again);
+    ASSERT_GT(count, 0);
+    std::vector<int> size(count, 0);
+    for (int i = 0; i < n; ++i) {
+      ASSERT_GE(labels[i], s[i].empty() ? -1 : 0) << "row " << i << " of level " << levels;
+      ASSERT_LT(labels[i], count);
+      ASSERT_TRUE(!s[i].empty() || labels[i] == -1) << "a row without strong neighbours";
+      if (labels[i] >= 0)
+        ++size[labels[i]];
+    }
+    for (int c = 0; c < count; ++c)
+      ASSERT_GT(size[c], 0) << "aggregate " << c << " is empty";
+
+    const auto device_labels = detail::amg::aggregate(strong, again);
+    const CrsMatrix t = detail::amg::tentativeProlongator(device_labels, n, count);
+    Rows t_ref(n);
+    for (int i = 0; i < n; ++i)
+      if (labels[i] >= 0)
+        t_ref[i][labels[i]] = 1.0;
+    expectSameMatrix(t, t_ref, "P_tent");
+    const CrsMatrix tt = detail::amg::transpose(t);
+    Rows tt_ref(count);
+    for (int i = 0; i < n; ++i)
+      for (const auto& [j, v] : t_ref[i])
+        tt_ref[j][i] = v;
+    expectSameMatrix(tt, tt_ref, "P_tent^T");
+    const HostCrs tt_host(tt);
+    for (int r = 0; r < count; ++r)
+      ASSERT_TRUE(std::is_sorted(tt_host.cols.begin() + tt_host.rows[r],
+                                 tt_host.cols.begin() + tt_host.rows[r + 1]))
+          << "row " << r << " of a transpose";
+
+    const Rows a_ref = rowsOf(HostCrs(a));
+    const double w = 0.7;
+    const CrsMatrix p = detail::amg::smoothedProlongator(a, t, device_labels, w);
+    Rows p_ref = hostProduct(a_ref, t_ref);
+    for (int i = 0; i < n; ++i)
+      for (auto& [j, v] : p_ref[i])
+        v = (j == labels[i] ? 1.0 : 0.0) - w * v / a_ref[i].at(i);
+    expectSameMatrix(p, p_ref, "P");
+    const CrsMatrix r = detail::amg::transpose(p);
+    Rows r_ref(count);
+    for (int i = 0; i < n; ++i)
+      for (const auto& [j, v] : p_ref[i])
+        r_ref[j][i] = v;
+    expectSameMatrix(r, r_ref, "P^T");
+    const CrsMatrix next = detail::amg::multiply(r, detail::amg::multiply(a, p));
+    const Rows next_ref = hostProduct(r_ref, hostProduct(a_ref, p_ref));
+    expectSameMatrix(next, next_ref, "P^T A P");
+    expectSymmetric(next_ref, 1e-10, "the host's P^T A P");
+
+    const CrsMatrix next_strong = detail::amg::coarseGraph(strong, t, tt);
+    Rows g_ref = hostProduct(tt_ref, hostProduct(s, t_ref));
+    for (int c = 0; c < count; ++c) {
+      g_ref[c].erase(c);
+      for (auto& [j, v] : g_ref[c])
+        v = 1.0; // a graph: ones
+    }
+    expectSameMatrix(next_strong, g_ref, "next strength graph");
+    std::printf("level %d: %d rows, %.1f strong neighbours a row, %d aggregates\n", levels, n,
+                double(strong.nnz()) / n, count);
+    if (count > 0.8 * n)
+      break;
+    a = next;
+    strong = next_strong;
+    ++levels;
+  }
+  EXPECT_GE(levels, 2);
+}
+
+// The aggregates of a 27-point lattice graph, 26 neighbours a row (where Kokkos Kernels'
+// distance-2 independent set runs team kernels on a GPU; the tank's graphs have fewer): every
+// row in an aggregate, the same on a second call, and as many aggregates as roots 3 to 5 lattice
+// steps apart allow on a 24^3 lattice (roots at distance > 2 are >= 3 steps apart in some
+// direction, and every row lies within 2 steps of one): between (24/5)^3 = 110 and (24/3)^3 = 512.
+TEST(Multigrid, AggregatesADenseLatticeGraph) {
+  const int m = 24, n = m * m * m;
+  std::vector<int> rows{0}, cols;
+  for (int x = 0; x < m; ++x)
+    for (int y = 0; y < m; ++y)
+      for (int z = 0; z < m; ++z) {
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              const int i = x + dx, j = y + dy, k = z + dz;
+              if ((dx || dy || dz) && i >= 0 && i < m && j >= 0 && j < m && k >= 0 && k < m)
+                cols.push_back((i * m + j) * m + k);
+            }
+        rows.push_back(static_cast<int>(cols.size()));
+      }
+  const int nnz = static_cast<int>(cols.size());
+  CrsMatrix::row_map_type::non_const_type map("map", n + 1);
+  detail::amg::Labels entries("entries", nnz);
+  CrsMatrix::values_type::non_const_type ones("ones", nnz);
+  auto hm = Kokkos::create_mirror_view(map);
+  auto he = Kokkos::create_mirror_view(entries);
+  for (int i = 0; i <= n; ++i)
+    hm(i) = rows[i];
+  for (int k = 0; k < nnz; ++k)
+    he(k) = cols[k];
+  Kokkos::deep_copy(map, hm);
+  Kokkos::deep_copy(entries, he);
+  Kokkos::deep_copy(ones, 1.0);
+  const CrsMatrix graph("lattice", n, n, nnz, ones, map, entries);
+  int count = 0, again = 0;
+  const auto labels = labelsOnHost(detail::amg::aggregate(graph, count));
+  EXPECT_EQ(labels, labelsOnHost(detail::amg::aggregate(graph, again)));
+  std::printf("27-point lattice %d^3: %d aggregates\n", m, count);
+  EXPECT_GE(count, 110);
+  EXPECT_LE(count, 512);
+  std::vector<int> size(std::max(count, 1), 0);
+  for (int i = 0; i < n; ++i) {
+    ASSERT_GE(labels[i], 0) << i;
+    ASSERT_LT(labels[i], count) << i;
+    ++size[labels[i]];
+  }
+  EXPECT_EQ(*std::min_element(size.begin(), size.end()) > 0, true);
+}
+
+// P^T (A P) on the 3D tank's first level with one of Kokkos Kernels' accumulators, against the
+// host's product (each accumulator its own test: on a GPU a failing one can end the process).
+void expectGalerkinProductMatchesTheHost(detail::amg::Accumulator accumulator, const char* name) {
+  const Deck deck = parseDeck(tank_deck_3d, "tank3d");
+  Simulation<3> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const CrsMatrix& a = sim.ppe().matrix();
+  const int n = a.numRows();
+  int count = 0;
+  const auto labels = detail::amg::aggregate(detail::amg::strongGraph(a, 0.8), count);
+  const CrsMatrix p = detail::amg::smoothedProlongator(
+      a, detail::amg::tentativeProlongator(labels, n, count), labels, 0.7);
+  const CrsMatrix r = detail::amg::transpose(p);
+  const auto start = std::chrono::steady_clock::now();
+  const CrsMatrix ap = detail::amg::multiply(a, p, accumulator);
+  const CrsMatrix rap = detail::amg::multiply(r, ap, accumulator);
+  Kokkos::fence();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Rows p_ref = rowsOf(HostCrs(p)), a_ref = rowsOf(HostCrs(a)), r_ref = rowsOf(HostCrs(r));
+  const Rows ap_ref = hostProduct(a_ref, p_ref);
+  expectSameMatrix(ap, ap_ref, name);
+  expectSameMatrix(rap, hostProduct(r_ref, ap_ref), name);
+  std::printf("%s accumulator: A P and P^T (A P) of %d rows in %.3f s\n", name, n, seconds);
+}
+
+TEST(Multigrid, DenseAccumulatorProductMatchesTheHost) {
+  expectGalerkinProductMatchesTheHost(detail::amg::Accumulator::Dense, "dense");
+}
+
+TEST(Multigrid, HashedAccumulatorProductMatchesTheHost) {
+  expectGalerkinProductMatchesTheHost(detail::amg::Accumulator::Hashed, "hashed");
+}
+
+TEST(Multigrid, MemoryAccumulatorProductMatchesTheHost) {
+  expectGalerkinProductMatchesTheHost(detail::amg::Accumulator::Memory, "memory");
+}
+
+// The 3D tank: CG with the multigrid converges to the tolerance in the true residual, in fewer
+// than a third of Jacobi-CG's iterations (10 and 44 on the 2D tank of the same l0 above).
+TEST(Multigrid, SolvesThe3dTank) {
+  const Deck deck = parseDeck(tank_deck_3d, "tank3d");
+  Simulation<3> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const CrsMatrix& a = sim.ppe().matrix();
+  const int n = a.numRows();
+  const HostCrs host(a);
+  const auto b = toHost(sim.ppe().rhs(), n);
+  int iterations[2] = {0, 0};
+  for (int m = 0; m < 2; ++m) {
+    auto solver = makeCgSolver({m == 0 ? "jacobi" : "amg"}, deck.tolerance, 5000);
+    solver->compute(a);
+    Scalars x("x", n);
+    const SolveResult res = solver->solve(a, sim.ppe().rhs(), x);
+    EXPECT_TRUE(res.converged) << m;
+    EXPECT_LT(host.trueRelativeResidual(b, toHost(x, n)), 10 * deck.tolerance) << m;
+    iterations[m] = res.iterations;
+  }
+  std::printf("3D tank, %d rows: CG iterations jacobi %d, amg %d\n", n, iterations[0],
+              iterations[1]);
+  auto amg = makePreconditioner({"amg"});
+  amg->compute(a);
+  expectSymmetricPositive(*amg, a, n);
+  EXPECT_LT(3 * iterations[1], iterations[0]);
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 // over those of the solve right after the last build. On several ranks each rank cycles on the
 // block of its owned rows and columns (block Jacobi between ranks).
 #include "mpsk/parallel/ghost_exchange.hpp"
+#include "mpsk/pressure/solvers/multigrid_parts.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 
 #include <KokkosBlas1_mult.hpp>
@@ -32,6 +33,8 @@
 namespace mpsk {
 
 namespace detail {
+
+namespace amg {
 
 namespace {
 
@@ -88,7 +91,9 @@ void offDiagonalGraph(const CrsMatrix& a, Rows& map, Cols& cols) {
       });
 }
 
-CrsMatrix transpose(const CrsMatrix& p);
+} // namespace
+
+namespace {
 
 // The union of a graph and its transpose: the distance-2 aggregation needs a symmetric graph,
 // which a strength test on a matrix symmetric only to round-off need not give.
@@ -130,6 +135,8 @@ CrsMatrix symmetrised(const CrsMatrix& g) {
       });
   return CrsMatrix("mpsk::Amg::strong", n, n, nnz, ones, map, cols);
 }
+
+} // namespace
 
 // The finest level's strength graph, the off-diagonal entries with |a_ij| >= theta max(m_i, m_j),
 // m_i the largest |a_ik| of row i, as a matrix of ones, made symmetric. The PPE's wide stencil
@@ -187,7 +194,7 @@ CrsMatrix strongGraph(const CrsMatrix& a, double theta) {
 // root, join the aggregate most of their neighbours joined (the smallest label on a tie). Every
 // pass reads only the previous one's labels, so the aggregates do not depend on the threads
 // (Kokkos Kernels' own aggregation races there, and frames would differ run to run).
-Cols aggregate(const CrsMatrix& strong, int& count) {
+Labels aggregate(const CrsMatrix& strong, int& count) {
   const int n = strong.numRows();
   const auto map = strong.graph.row_map;
   const auto cols = strong.graph.entries;
@@ -244,7 +251,7 @@ Cols aggregate(const CrsMatrix& strong, int& count) {
 }
 
 // P_tent(i, label(i)) = 1: the aggregates' indicator.
-CrsMatrix tentativeProlongator(const Cols& labels, int n, int coarse) {
+CrsMatrix tentativeProlongator(const Labels& labels, int n, int coarse) {
   Rows map("mpsk::Amg::tentative_rows", n + 1);
   Kokkos::parallel_for(
       "mpsk::Amg::tentativeCount", Policy(0, n),
@@ -262,6 +269,8 @@ CrsMatrix tentativeProlongator(const Cols& labels, int n, int coarse) {
       });
   return CrsMatrix("mpsk::Amg::tentative", n, coarse, nnz, ones, map, cols);
 }
+
+namespace {
 
 // The largest eigenvalue of D^-1 A by ten power iterations from a fixed pseudo-random start:
 // what the smoother's and the prolongator's damping are set from (Gershgorin's bound, 2 on the
@@ -289,17 +298,24 @@ double largestEigenvalue(const CrsMatrix& a, const Scalars& inv_diag) {
   return lambda;
 }
 
-CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b) {
+} // namespace
+
+CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b, Accumulator accumulator) {
   using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
                                                                   MemSpace, MemSpace>;
-  Handle h;
+  if (accumulator == Accumulator::Backend)
 #ifdef KOKKOS_ENABLE_CUDA
-  // Kokkos Kernels 3.4's hashed SpGEMMs (KK, KK_MEMORY, KK_LP) read out of bounds on an H200
-  // (sm_90, CUDA 13: an illegal address in KokkosSPGEMM_numeric_hash); the dense accumulator runs.
-  h.create_spgemm_handle(KokkosSparse::SPGEMM_KK_DENSE);
+    // Kokkos Kernels 3.4's hashed SpGEMMs (KK, KK_MEMORY, KK_LP) read out of bounds on an H200
+    // (sm_90, CUDA 13: an illegal address in KokkosSPGEMM_numeric_hash); the dense accumulator
+    // runs.
+    accumulator = Accumulator::Dense;
 #else
-  h.create_spgemm_handle(KokkosSparse::SPGEMM_KK);
+    accumulator = Accumulator::Hashed;
 #endif
+  Handle h;
+  h.create_spgemm_handle(accumulator == Accumulator::Dense    ? KokkosSparse::SPGEMM_KK_DENSE
+                         : accumulator == Accumulator::Memory ? KokkosSparse::SPGEMM_KK_MEMORY
+                                                              : KokkosSparse::SPGEMM_KK);
   CrsMatrix c;
   KokkosSparse::spgemm_symbolic(h, a, false, b, false, c);
   KokkosSparse::spgemm_numeric(h, a, false, b, false, c);
@@ -358,7 +374,7 @@ CrsMatrix transpose(const CrsMatrix& p) {
 }
 
 // P = (I - w D^-1 A) P_tent.
-CrsMatrix smoothedProlongator(const CrsMatrix& a, const CrsMatrix& tentative, const Cols& labels,
+CrsMatrix smoothedProlongator(const CrsMatrix& a, const CrsMatrix& tentative, const Labels& labels,
                               double w) {
   const int n = a.numRows();
   CrsMatrix p = multiply(a, tentative); // A P_tent: its pattern holds P_tent's (A_ii != 0)
@@ -394,6 +410,8 @@ CrsMatrix coarseGraph(const CrsMatrix& strong, const CrsMatrix& tentative,
   Kokkos::deep_copy(ones, 1.0);
   return CrsMatrix("mpsk::Amg::strong", m, m, nnz, ones, map, cols);
 }
+
+namespace {
 
 // Dense Cholesky of the coarsest operator, factored and applied on the host.
 class DenseCholesky {
@@ -457,6 +475,10 @@ struct Level {
 };
 
 } // namespace
+
+} // namespace amg
+
+using namespace amg;
 
 class SmoothedAggregationAmg final : public Preconditioner {
 public:
