@@ -39,6 +39,12 @@ VARIANTS = {
                       "the quiet settings after 1 s of damped settling before t = 0"),
     "quiet_compressible": (QUIET, ["--set", "pressure.compressibility=4.5e-10"],
                            "the quiet settings with water's compressibility"),
+    "quiet_surface_depth": (QUIET, ["--set", "pressure.surface_depth=0.5"],
+                            "the quiet settings with the surface's P = 0 l0/2 above the top layer"),
+    "quiet_no_clip": (QUIET, ["--set", "pressure.clip_negative=false"],
+                      "the quiet settings, negative pressures kept"),
+    "standard_surface_depth": (BASE, ["--set", "pressure.surface_depth=0.5"],
+                               "the shipped deck with the surface's P = 0 l0/2 above the top layer"),
 }
 WINDOWS = [(0.1, 0.5), (0.5, 1.0), (1.0, 2.0)]
 H, RHO, G = 0.2, 1000.0, 9.81

@@ -212,6 +212,8 @@ void readPressure(Section s, Deck& d) {
   d.compressibility =
       s.real("compressibility", 0.0, 0.0, 1e-3, false, "the compressibility alpha in 1/Pa, >= 0");
   d.clip_negative = s.boolean("clip_negative", true);
+  d.surface_depth = s.real("surface_depth", 0.0, 0.0, 1.0, false,
+                           "a depth below the free surface in l0, in [0, 1]");
   readChosen(s, d, "solver", "cg", solverEntries(), "solver");
   d.tolerance = s.real("tolerance", 1e-8, 0.0, 0.1, true, "a relative residual in (0, 0.1]");
   d.max_iterations = s.integer("max_iterations", 2000, 1, 100000000, "an iteration limit >= 1");

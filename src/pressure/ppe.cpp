@@ -139,6 +139,51 @@ int PressurePoissonSystem<Dim>::seedFromGhosts(const Particles<Dim>& p,
   return seeded;
 }
 
+// A surface particle stands for a cell whose free surface lies surface_depth above it (l0/2 on
+// the lattice); the pressure there is that depth's head along its outward normal n (the
+// kernel-weighted sum of the unit vectors away from its neighbours), rho max(0, -g.n) depth:
+// rho g l0/2 at a level surface, 0 on an overhang.
+template <int Dim>
+Scalars PressurePoissonSystem<Dim>::surfaceHeads(const Particles<Dim>& p, const NeighbourList& nl,
+                                                 const GhostExchange* halo) {
+  if (!(_s.surface_depth > 0.0))
+    return Scalars();
+  const int n = p.count;
+  if (static_cast<int>(_head.extent(0)) < n)
+    _head = Scalars(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::PPE::surface_head"),
+                    n + n / 8);
+  auto head = _head;
+  auto type = p.type;
+  auto surface = p.free_surface;
+  const NeighbourLoop<Dim> loop(p, nl, _s.laplacian.re);
+  Vec<Dim> g;
+  for (int d = 0; d < Dim; ++d)
+    g[d] = _s.gravity[d];
+  const double rho_depth = _s.density * _s.surface_depth;
+  const Weight w(_s.laplacian.re, _s.l0);
+  Kokkos::parallel_for(
+      "mpsk::PPE::surfaceHeads", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        head(i) = 0.0;
+        if (type(i) == Dummy || !surface(i))
+          return;
+        Vec<Dim> out = Vec<Dim>::zero();
+        loop.forEachWithin(i, [&](int, const Vec<Dim>& r, double r2) {
+          const double d = math::sqrt(r2); // weighted: a pair at the radius counts for nothing
+          for (int k = 0; k < Dim; ++k)
+            out[k] -= d > 0.0 ? w(d) * r[k] / d : 0.0;
+        });
+        double down = 0.0; // -g.out
+        for (int k = 0; k < Dim; ++k)
+          down -= g[k] * out[k];
+        const double norm = math::sqrt(out.norm2());
+        if (norm > 0.0 && down > 0.0)
+          head(i) = rho_depth * down / norm;
+      });
+  if (halo)
+    halo->refresh(head);
+  return head;
+}
+
 template <int Dim>
 PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const NeighbourList& nl,
                                               double dt, const Scalars& source,
@@ -188,6 +233,8 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
   }
   auto entries = _entries;
   auto values = _values;
+  const Scalars head = surfaceHeads(p, nl, halo);
+  const bool heads = head.extent(0) > 0;
   const double coef = 2.0 * Dim / (_s.density * _s.laplacian.lambda * _s.laplacian.n0);
   const double compress = _s.compressibility / (dt * dt);
   const int owned = p.owned;
@@ -199,11 +246,11 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
         entries(k) = i;
         if (!detail::isUnknown(type(i), surface(i))) {
           values(k) = 1.0;
-          rhs(i) = 0.0;
+          rhs(i) = heads ? head(i) : 0.0;
           acc += type(i) != Dummy && i < owned;
           return;
         }
-        double diag = 0.0;
+        double diag = 0.0, known = 0.0; // known: the Dirichlet neighbours' a_ij P_j
         const auto non_dummy = [&](int j) { return type(j) != Dummy; };
         loop.forEachWithin(i, non_dummy, [&](int j, const Vec<Dim>&, double r2) {
           const double a = coef * w(math::sqrt(r2));
@@ -212,6 +259,8 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
             ++k;
             entries(k) = j;
             values(k) = -a;
+          } else if (heads) {
+            known += a * head(j);
           }
         });
         // Textbook remedy for a singular block: strengthen the diagonal of unlinked particles
@@ -219,7 +268,7 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
         if (!connected(i) && !(compress > 0.0))
           diag *= 2.0;
         values(row_map(i)) = diag + compress;
-        rhs(i) = source(i);
+        rhs(i) = heads ? source(i) + known : source(i);
       },
       dirichlet);
 

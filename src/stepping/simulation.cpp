@@ -45,6 +45,9 @@ PpeSettings ppeSettings(const Deck& d, const LatticeConstants& lap) {
   s.density = d.density;
   s.compressibility = d.compressibility;
   s.l0 = d.l0;
+  for (int k = 0; k < 3 && d.gravity; ++k)
+    s.gravity[k] = (*d.gravity)[k];
+  s.surface_depth = d.surface_depth * d.l0;
   return s;
 }
 

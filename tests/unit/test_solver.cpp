@@ -47,6 +47,77 @@ TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
   EXPECT_EQ(r.ppe.unconnected, 0);
 }
 
+// pressure.surface_depth = 0.5 (the free surface's P = 0 l0/2 above the top layer): on the first
+// step of the resting tank, the level surface's particles away from the side walls carry the head
+// rho g l0/2 as their Dirichlet pressure, no surface particle more. The change it makes to the
+// solved pressure, dP, solves the PPE with those heads as its only data; each unknown row
+// averages its neighbours (diagonal = the sum of its links), so by the discrete maximum principle
+// dP of every unknown lies between the smallest and the largest head, here above 0.9 of rho g l0/2
+// (walls near the surface tilt a normal by less than 26 degrees).
+TEST(PressureSolver, SurfaceDepthRaisesThePressureByTheHeadOverTheTopLayer) {
+  StepReport r[2];
+  std::vector<double> p[2], b;
+  std::vector<int> rows;
+  Vectors<2> x;
+  Indices type;
+  for (int k = 0; k < 2; ++k) {
+    const Deck deck =
+        parseDeck(tank_deck, "tank", {"pressure.surface_depth=" + std::string(k ? "0.5" : "0")});
+    Simulation<2> sim(deck, buildParticles(deck));
+    sim.buildNeighbours();
+    sim.explicitStep(deck.dt);
+    sim.assemblePressure(deck.dt, r[k]);
+    sim.solvePressure(r[k]);
+    ASSERT_TRUE(r[k].solve.converged);
+    const int n = sim.particles().count;
+    p[k] = toHost(sim.particles().pressure, n);
+    if (k == 1) {
+      const HostCrs a(sim.ppe().matrix());
+      rows = a.rows;
+      b = toHost(sim.ppe().rhs(), n);
+      x = sim.particles().position;
+      type = sim.particles().type;
+    }
+  }
+  const auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
+  const auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), type);
+  const double l0 = 0.01, head = 1000.0 * 9.81 * l0 / 2;
+  double lowest = head, highest = 0.0, fluid_lowest = head; // the Dirichlet rows' heads
+  int level = 0, unknown = 0;
+  for (std::size_t i = 0; i < p[0].size(); ++i) {
+    if (ht(i) == Dummy || rows[i + 1] - rows[i] != 1)
+      continue;
+    lowest = std::min(lowest, b[i]);
+    highest = std::max(highest, b[i]);
+    if (ht(i) != Fluid)
+      continue;
+    fluid_lowest = std::min(fluid_lowest, b[i]);
+    if (hx(i, 1) > 0.2 - l0 && hx(i, 0) > 4 * l0 && hx(i, 0) < 0.3 - 4 * l0) {
+      EXPECT_NEAR(b[i], head, 1e-9 * head) << i;
+      ++level;
+    }
+  }
+  ASSERT_GT(level, 15);
+  EXPECT_LE(highest, head * (1 + 1e-12));
+  EXPECT_GT(fluid_lowest, 0.9 * head);
+  double bottom = 0.0;
+  int bottoms = 0;
+  for (std::size_t i = 0; i < p[0].size(); ++i)
+    if (ht(i) == Fluid && rows[i + 1] - rows[i] > 1) {
+      ++unknown;
+      const double dp = p[1][i] - p[0][i];
+      ASSERT_GE(dp, lowest - 1e-3) << i; // 1e-3 Pa: the solves' tolerance
+      ASSERT_LE(dp, highest + 1e-3) << i;
+      if (hx(i, 1) < l0) {
+        bottom += dp;
+        ++bottoms;
+      }
+    }
+  std::printf("heads %g to %g (fluid from %g), bottom layer's dP %g of rho g l0/2\n", lowest,
+              highest, fluid_lowest, bottom / bottoms / head);
+  EXPECT_GT(unknown, 400);
+}
+
 // Every preconditioner solves the same assembled PPE to the tolerance (true residual), and the
 // stronger ones need fewer iterations than Jacobi.
 TEST(PressureSolver, PreconditionersMeetToleranceAndBeatJacobi) {

@@ -188,6 +188,9 @@ struct Deck {
   double kondo_gamma = 0.1;
   double compressibility = 0.0; // alpha, 1/Pa
   bool clip_negative = true;
+  // How far below the free surface a surface particle sits, in l0: its Dirichlet pressure is the
+  // head of that depth, rho max(0, -g.n) depth l0 (n its outward normal); 0 is the spec's P = 0.
+  double surface_depth = 0.0;
   std::string solver = "cg";             // cg (Kokkos Kernels), hypre-amg (MPI builds)
   double amg_strong_threshold = 0.25;    // hypre-amg: BoomerAMG strength threshold
   int amg_aggressive_levels = 0;         // hypre-amg: aggressively coarsened levels

@@ -14,6 +14,8 @@ struct PpeSettings {
   double density = 0.0;
   double compressibility = 0.0; // alpha in 1/Pa
   double l0 = 0.0;
+  double gravity[3] = {0.0, 0.0, 0.0};
+  double surface_depth = 0.0; // m: a surface particle's Dirichlet pressure is that depth's head
 };
 
 struct PpeStats {
@@ -42,12 +44,15 @@ public:
   // Seeds the roots of components that a ghost links to a Dirichlet particle on another rank;
   // returns how many were new (public for CUDA).
   int seedFromGhosts(const Particles<Dim>& p, const Indices& ghost_flags);
+  // The head of surface_depth over each free-surface particle; empty at the spec's P = 0.
+  Scalars surfaceHeads(const Particles<Dim>& p, const NeighbourList& nl, const GhostExchange* halo);
   void spreadRootFlags(const Particles<Dim>& p);
 
 private:
   PpeSettings _s;
   Indices _row_map, _entries, _connected, _parent, _ghost_flags;
   Scalars _values, _rhs;
+  Scalars _head; // surface particles' Dirichlet pressures (pressure.surface_depth > 0 only)
   CrsMatrix _matrix;
 };
 
