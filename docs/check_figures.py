@@ -542,7 +542,9 @@ QS_ROWS = (("shipped deck (standard source", "standard"), ("standard source, γ 
            ("Kondo & Koshizuka's source", "kondo2011"), ("standard source, 0.9 l0 hard core", "standard_collision"),
            ("mixed source (τ = 0.2 s) alone", "mixed"), ("mixed source with the hard core", "mixed_collision"),
            ("quiet settings (`inputs", "quiet"), ("quiet settings after 1 s of settling", "quiet_settled"),
-           ("quiet settings with water's compressibility", "quiet_compressible"))
+           ("quiet settings with water's compressibility", "quiet_compressible"),
+           ("quiet settings re-measured", "quiet_rerun"), ("quiet settings with `surface_depth", "quiet_surface_depth"),
+           ("shipped deck with `surface_depth", "standard_surface_depth"))
 QS_COLS = [(w, k) for w in ("0.5", "1.0") for k in ("bottom_ratio", "rms_error_rho_g_H", "max_speed_sqrt_g_l0")]
 for label, variant in QS_ROWS:
     number = r"([\d.]+)(?: √\(g l0\))?"
@@ -561,6 +563,13 @@ def pool_at_contact(key, percent_of_drop=True):
 
 
 CLAIMS += [
+    ("docs/validation-core.md", r"bottom comes within 1 % \(([\d.]+) over 0\.5", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="0.5")["bottom_ratio"])),
+    ("docs/validation-core.md", r"RMS under\s+3 % \(([\d.]+)\)", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="0.5")["rms_error_rho_g_H"])),
+    ("docs/validation-core.md", r"largest speed\s+([\d.]+) √\(g l0\) against", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="0.5")["max_speed_sqrt_g_l0"])),
+    ("docs/validation-core.md", r"√\(g l0\) against ([\d.]+), growing", lambda: float(row(QS, variant="quiet_rerun", window_start_s="0.5")["max_speed_sqrt_g_l0"])),
+    ("docs/validation-core.md", r"growing to ([\d.]+) over 1–2 s", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="1.0")["max_speed_sqrt_g_l0"])),
+    ("docs/validation-core.md", r"bottom drifts to ([\d.]+)", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="1.0")["bottom_ratio"])),
+    ("docs/validation-core.md", r"and the RMS to ([\d.]+)\.", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="1.0")["rms_error_rho_g_H"])),
     ("docs/validation.md", r"leaves the pool ([\d.]+) % of the\s+drop's", lambda: pool_at_contact("settled_pool_kinetic_J")),
     ("docs/validation.md", r"at 4\.5 ms against ([\d.]+) %", lambda: pool_at_contact("pool_kinetic_J")),
     ("docs/validation.md", r"largest pool speed ([\d.]+) against", lambda: pool_at_contact("settled_pool_max_speed", False)),
