@@ -261,6 +261,8 @@ void readSettle(Section s, Deck& d) {
     return;
   SettleSettings settle;
   settle.from = s.text("from", "", "a settled.h5 of this scene, relative to the deck's folder");
+  settle.release_moving =
+      s.choice("moving", "placed", {"placed", "settled"}) == "settled"; // see SettleSettings
   if (!settle.from.empty()) {
     for (const char* k : {"time", "damping_time"})
       if (s.has(k))

@@ -90,4 +90,34 @@ TEST(Settle, ASettledFileOfAnotherSceneIsRefusedBeforeAnyWork) {
   EXPECT_TRUE(wrong.frames.empty()) << "a frame was written";
 }
 
+// settle.moving = "settled": the oscillating drop (no gravity, u = (3x, -3y) about its centre)
+// settles at rest with everything else and takes back, particle by particle, the velocity the
+// deck built for it: the first frame's velocities are the unsettled run's bit for bit, its
+// positions have moved off the lattice by less than a spacing, and the settled file is at rest.
+TEST(Settle, ReleasesTheSettledMovingFluidWithItsBuiltVelocities) {
+  const std::string drop = "inputs/analytic/oscillating_drop_2d.toml";
+  const std::string quick = "--set simulation.end_time=0.0005 --set output.interval=0.0005";
+  const auto built = test::runDeck(drop, "settle_release_built", quick);
+  ASSERT_EQ(built.exit_code, 0) << test::fileText(built.log);
+  const auto released =
+      test::runDeck(drop, "settle_release",
+                    quick + " --set 'settle={time=0.02, damping_time=0.005, moving=\"settled\"}'");
+  ASSERT_EQ(released.exit_code, 0) << test::fileText(released.log);
+  const FrameData a = readFrameHdf5(built.frames.front().string());
+  const FrameData b = readFrameHdf5(released.frames.front().string());
+  const FrameData settled = readFrameHdf5((released.directory / "settled.h5").string());
+  ASSERT_EQ(a.type, b.type);
+  EXPECT_EQ(a.velocity, b.velocity);
+  for (double u : settled.velocity)
+    ASSERT_EQ(u, 0.0);
+  int moved = 0;
+  for (std::size_t i = 0; i < a.count(); ++i) {
+    const double d = std::hypot(a.position[2 * i] - b.position[2 * i],
+                                a.position[2 * i + 1] - b.position[2 * i + 1]);
+    ASSERT_LT(d, a.l0) << i;
+    moved += d > 1e-6 * a.l0;
+  }
+  EXPECT_GT(moved, static_cast<int>(a.count()) / 2); // settled, not the lattice
+}
+
 } // namespace

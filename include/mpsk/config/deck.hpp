@@ -135,6 +135,9 @@ struct SettleSettings {
   double time = 0.0;         // simulated s before t = 0
   double damping_time = 0.0; // s
   std::string from;          // a settled.h5 of this scene (then nothing settles)
+  // The moving fluid (a velocity in the deck) settles too, at rest, and takes its built velocities
+  // back, particle by particle, at t = 0; otherwise it is placed as built, unsettled.
+  bool release_moving = false;
 };
 
 struct Deck {
