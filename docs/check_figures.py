@@ -578,6 +578,25 @@ CLAIMS += [
     ("docs/validation-core.md", r"kinetic energy\s+instead of ([\d.]+) %", lambda: pool_at_contact("pool_kinetic_J")),
     ("docs/validation.md", r"the crater it digs is the same: ([\d.]+) mm", lambda: log_crater_mm("docs/data/crater_coarse_settled_openmp.log")),
 ]
+# docs/models.md: the Kondo drops released from a settled start (2026-12-24).
+KSL = "docs/data/kondo_oscillating_drops_settle_logs_2026-12-24.txt"
+KSC = "docs/data/kondo_oscillating_drops_settled_openmp_2026-12-24.csv"
+
+
+def settle_log(dim, pattern):
+    text = open(os.path.join(ROOT, KSL)).read()
+    part = text if dim is None else text.split("# 2D:")[1 if dim == 2 else 0]
+    return float(re.search(pattern, part, re.M).group(1))
+
+
+CLAIMS += [
+    ("docs/models.md", r"stays at\s+([\d.]+) m/s in 3D", lambda: settle_log(3, r"last tenth ([\d.]+) m/s")),
+    ("docs/models.md", r"0\.095 m/s\) and ([\d.]+) m/s in 2D", lambda: settle_log(2, r"last tenth ([\d.]+) m/s")),
+    ("docs/models.md", r"domain from ([\d.]+) s on", lambda: settle_log(None, r"first removal .* t = ([\d.]+) s$")),
+    ("docs/models.md", r"\((\d+)\s+of its \d+ particles removed", lambda: settle_log(3, r"(\d+) fluid particles left")),
+    ("docs/models.md", r"of its (\d+) particles removed", lambda: settle_log(3, r"settled (\d+) particles")),
+    ("docs/models.md", r"D = ([\d.]+) R² at t = 0", lambda: float(row(KSC, case="2d_kondo_pair_settled", time_s="0.0000")["deformation_over_R2"])),
+]
 SETTLE_LOG = "docs/data/quiet_start_settle_logs.txt"
 
 
