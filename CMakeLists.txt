@@ -52,6 +52,7 @@ add_library(mpsk_core STATIC
   src/core/lattice.cpp
   src/core/neighbours.cpp
   src/core/operators.cpp
+  src/core/particle_shifting.cpp
   src/core/particles.cpp
   src/io/output.cpp
   src/parallel/runtime.cpp

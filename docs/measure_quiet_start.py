@@ -43,6 +43,10 @@ VARIANTS = {
                             "the quiet settings with the surface's P = 0 l0/2 above the top layer"),
     "quiet_no_clip": (QUIET, ["--set", "pressure.clip_negative=false"],
                       "the quiet settings, negative pressures kept"),
+    "quiet_shifting": (QUIET, ["--set", "operators.shifting=2.0"],
+                       "the quiet settings with Fickian particle shifting, A = 2 (Lind et al. 2012)"),
+    "standard_shifting": (BASE, ["--set", "operators.shifting=2.0"],
+                          "the shipped deck with Fickian particle shifting, A = 2"),
     "standard_surface_depth": (BASE, ["--set", "pressure.surface_depth=0.5"],
                                "the shipped deck with the surface's P = 0 l0/2 above the top layer"),
 }

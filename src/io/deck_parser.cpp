@@ -179,6 +179,8 @@ void readOperators(Section s, Deck& d) {
   d.iribe_min_det =
       s.real("iribe_min_det", 0.1, 0.0, 1.0, false,
              "the smallest det(M)/(tr(M)/d)^d kept by the corrected gradient, in [0, 1]");
+  d.shifting = s.real("shifting", 0.0, 0.0, 100.0, false,
+                      "Lind et al.'s shifting coefficient A in [0, 100] (0: no shifting)");
   s.finish();
 }
 

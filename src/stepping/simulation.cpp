@@ -4,6 +4,7 @@
 
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/operators.hpp"
+#include "mpsk/core/particle_shifting.hpp"
 #include "mpsk/core/weight.hpp"
 #include "mpsk/physics/force_registry.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
@@ -452,6 +453,8 @@ template <int Dim> StepReport Simulation<Dim>::step() {
   }
   auto t = _times.scope(Phase::Update);
   correctVelocity(dt, r);
+  if (_deck.shifting > 0.0)
+    shiftParticles(_p, _search.list(), _nd.re, _nd.n0, _deck.l0, _deck.shifting, dt, _shift);
   if (_boundary_hooks & Boundary<Dim>::AfterCorrection) {
     long moved = 0;
     for (auto& b : _boundaries)

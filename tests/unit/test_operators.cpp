@@ -4,9 +4,11 @@
 #include "lattice_scene.hpp"
 #include "mpsk/core/neighbours.hpp"
 #include "mpsk/core/operators.hpp"
+#include "mpsk/core/particle_shifting.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -312,6 +314,61 @@ template <int Dim> void pairGradientConservesMomentum() {
 TEST(Operators, PairGradientConservesMomentumAndAngularMomentum) {
   pairGradientConservesMomentum<2>();
   pairGradientConservesMomentum<3>();
+}
+
+// Fickian shifting (operators.shifting) on a 2D lattice moving at 1 m/s, A = 2, dt = 1 ms: a
+// particle on its lattice site stays put (grad n = 0 by symmetry, to round-off); moved 0.05 l0
+// along x it is shifted back along -x by -A l0 |u| dt grad(n)/n0, grad(n) = sum_j re r_ij / r^3
+// summed here over every particle within re; flagged free-surface it stays put; at 1e4 m/s the
+// shift is capped at 0.1 l0.
+TEST(Operators, ShiftingMovesADisplacedParticleBackAndLeavesTheLatticeAlone) {
+  const double re_l0 = 2.1, A = 2.0, dt = 1e-3;
+  Bulk<2> b(re_l0);
+  const auto k = latticeConstants(2, re_l0, b.l0);
+  const auto shiftOf = [&](double offset, double speed, bool surface) {
+    auto x = Kokkos::create_mirror_view(b.p.position);
+    auto u = Kokkos::create_mirror_view(b.p.velocity);
+    auto s = Kokkos::create_mirror_view(b.p.free_surface);
+    for (int i = 0; i < b.p.count; ++i) {
+      for (int d = 0; d < 2; ++d) {
+        x(i, d) = b.seed.position[2 * i + d];
+        u(i, d) = d == 0 ? speed : 0.0;
+      }
+      s(i) = 0;
+    }
+    x(b.centre, 0) += offset * b.l0;
+    s(b.centre) = surface;
+    Kokkos::deep_copy(b.p.position, x);
+    Kokkos::deep_copy(b.p.velocity, u);
+    Kokkos::deep_copy(b.p.free_surface, s);
+    EXPECT_EQ(b.search.build(b.p.position, b.p.count), -1);
+    double g[2] = {0.0, 0.0}; // grad n at the centre, by hand
+    for (int j = 0; j < b.p.count; ++j) {
+      const double r[2] = {x(j, 0) - x(b.centre, 0), x(j, 1) - x(b.centre, 1)};
+      const double d = std::hypot(r[0], r[1]);
+      if (j != b.centre && d < k.re)
+        for (int c = 0; c < 2; ++c)
+          g[c] += k.re * r[c] / (d * d * d);
+    }
+    Vectors<2> work;
+    const double before[2] = {x(b.centre, 0), x(b.centre, 1)}; // x may alias the device's view
+    shiftParticles(b.p, b.search.list(), k.re, k.n0, b.l0, A, dt, work);
+    auto after = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.p.position);
+    const double expected = -A * b.l0 * speed * dt * g[0] / k.n0;
+    return std::array<double, 3>{after(b.centre, 0) - before[0], after(b.centre, 1) - before[1],
+                                 expected};
+  };
+  const auto still = shiftOf(0.0, 1.0, false);
+  EXPECT_LT(std::hypot(still[0], still[1]), 1e-12 * b.l0);
+  const auto back = shiftOf(0.05, 1.0, false);
+  EXPECT_LT(back[0], 0.0);
+  EXPECT_NEAR(back[0], back[2], 1e-12 * std::abs(back[2]));
+  EXPECT_LT(std::abs(back[1]), 1e-12 * std::abs(back[0]));
+  const auto surface = shiftOf(0.05, 1.0, true);
+  EXPECT_EQ(surface[0], 0.0);
+  EXPECT_EQ(surface[1], 0.0);
+  const auto capped = shiftOf(0.05, 1e4, false);
+  EXPECT_NEAR(capped[0], -0.1 * b.l0, 1e-12 * b.l0);
 }
 
 } // namespace

@@ -182,6 +182,7 @@ struct Deck {
   GradientModel gradient = GradientModel::Standard;
   GradientReference gradient_reference = GradientReference::Minimum; // what P_j is taken against
   double iribe_min_det = 0.1; // det(M)/(tr(M)/d)^d below this: standard gradient instead
+  double shifting = 0.0;      // Lind et al.'s Fickian shifting coefficient A (0: none)
 
   // [pressure]
   SourceModel source_model = SourceModel::Standard;

@@ -131,7 +131,8 @@ private:
   Scalars _source_values;
   PressurePoissonSystem<Dim> _ppe;
   std::unique_ptr<PressureSolver> _solver;
-  Vectors<Dim> _work; // accelerations, then the pressure gradient
+  Vectors<Dim> _work;  // accelerations, then the pressure gradient
+  Vectors<Dim> _shift; // operators.shifting's displacements (allocated when it is on)
   double _time = 0.0;
   int _step = 0;
   double _max_speed = 0.0;
