@@ -544,7 +544,9 @@ QS_ROWS = (("shipped deck (standard source", "standard"), ("standard source, γ 
            ("quiet settings (`inputs", "quiet"), ("quiet settings after 1 s of settling", "quiet_settled"),
            ("quiet settings with water's compressibility", "quiet_compressible"),
            ("quiet settings re-measured", "quiet_rerun"), ("quiet settings with `surface_depth", "quiet_surface_depth"),
-           ("shipped deck with `surface_depth", "standard_surface_depth"))
+           ("shipped deck with `surface_depth", "standard_surface_depth"),
+           ("quiet settings with particle shifting", "quiet_shifting"),
+           ("shipped deck with particle shifting", "standard_shifting"))
 QS_COLS = [(w, k) for w in ("0.5", "1.0") for k in ("bottom_ratio", "rms_error_rho_g_H", "max_speed_sqrt_g_l0")]
 for label, variant in QS_ROWS:
     number = r"([\d.]+)(?: √\(g l0\))?"
@@ -563,6 +565,9 @@ def pool_at_contact(key, percent_of_drop=True):
 
 
 CLAIMS += [
+    ("docs/validation-core.md", r"largest speed reads ([\d.]+) and", lambda: float(row(QS, variant="quiet_shifting", window_start_s="0.5")["max_speed_sqrt_g_l0"])),
+    ("docs/validation-core.md", r"largest speed reads [\d.]+ and ([\d.]+) √", lambda: float(row(QS, variant="quiet_shifting", window_start_s="1.0")["max_speed_sqrt_g_l0"])),
+    ("docs/validation-core.md", r"stays as loud \(([\d.]+) √", lambda: float(row(QS, variant="standard_shifting", window_start_s="0.5")["max_speed_sqrt_g_l0"])),
     ("docs/validation-core.md", r"bottom comes within 1 % \(([\d.]+) over 0\.5", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="0.5")["bottom_ratio"])),
     ("docs/validation-core.md", r"RMS under\s+3 % \(([\d.]+)\)", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="0.5")["rms_error_rho_g_H"])),
     ("docs/validation-core.md", r"largest speed\s+([\d.]+) √\(g l0\) against", lambda: float(row(QS, variant="quiet_surface_depth", window_start_s="0.5")["max_speed_sqrt_g_l0"])),
