@@ -56,9 +56,9 @@ ParticleSeed settle(const Deck& deck, const ParticleSeed& at_rest,
   const SettleSettings& s = *deck.settle;
   Deck d = deck; // binned in the whole scene's domain, as the run will be
   d.domain = domain;
+  // settle.moving = "settled": kept in the built order, so velocities go back by index.
   if (s.release_moving)
-    d.reorder_interval =
-        0; // kept in the built order: the moving fluid's velocities go back by index
+    d.reorder_interval = 0;
   Simulation<Dim> sim(d, at_rest);
   double fastest = 0.0; // over the last tenth of the settling
   try {
@@ -146,29 +146,30 @@ ParticleSeed settledParticles(const Deck& deck, const std::string& directory) {
   if (!deck.settle)
     return seed;
   const std::array<Vec3, 2> domain = sceneDomain(deck, seed);
-  if (deck.settle->release_moving) { // all settle at rest; the moving fluid is released at t = 0
-    ParticleSeed all = seed;
-    std::fill(all.velocity.begin(), all.velocity.end(), 0.0);
-    const std::string path = (std::filesystem::path(directory) / "settled.h5").string();
-    ParticleSeed settled = !deck.settle->from.empty() ? readSettled(deck)
-                           : deck.dim == 2            ? settle<2>(deck, all, domain, path)
-                                                      : settle<3>(deck, all, domain, path);
-    if (settled.count() != seed.count() || settled.type != seed.type)
-      throw DeckError("settle.moving = \"settled\": " + std::to_string(settled.count()) +
-                      " settled particles for the scene's " + std::to_string(seed.count()) +
-                      ": expected every particle of this scene settled in its built order "
-                      "(none removed while settling, or a settled.h5 written with this key)");
-    settled.velocity = seed.velocity;
-    return settled;
+  const bool release = deck.settle->release_moving;
+  SeedParts parts;
+  if (release) { // everything settles at rest; the moving fluid is released at t = 0
+    parts.at_rest = seed;
+    std::fill(parts.at_rest.velocity.begin(), parts.at_rest.velocity.end(), 0.0);
+  } else {
+    parts = splitAtRest(seed);
+    seed = ParticleSeed{};
   }
-  SeedParts parts = splitAtRest(seed);
-  seed = ParticleSeed{};
   const std::string path = (std::filesystem::path(directory) / "settled.h5").string();
   ParticleSeed settled = !deck.settle->from.empty() ? readSettled(deck)
                          : deck.dim == 2            ? settle<2>(deck, parts.at_rest, domain, path)
                                                     : settle<3>(deck, parts.at_rest, domain, path);
-  for (std::size_t i = 0; i < parts.moving.count(); ++i)
-    append(settled, parts.moving, i);
+  if (!release) {
+    for (std::size_t i = 0; i < parts.moving.count(); ++i)
+      append(settled, parts.moving, i);
+    return settled;
+  }
+  if (settled.count() != seed.count() || settled.type != seed.type)
+    throw DeckError("settle.moving = \"settled\": " + std::to_string(settled.count()) +
+                    " settled particles for the scene's " + std::to_string(seed.count()) +
+                    ": expected every particle of this scene settled in its built order "
+                    "(none removed while settling, or a settled.h5 written with this key)");
+  settled.velocity = seed.velocity;
   return settled;
 }
 

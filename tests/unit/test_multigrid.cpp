@@ -241,6 +241,14 @@ Rows hostProduct(const Rows& a, const Rows& b) {
   return c;
 }
 
+Rows hostTranspose(const Rows& a, int columns) {
+  Rows t(columns);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (const auto& [j, v] : a[i])
+      t[j][static_cast<int>(i)] = v;
+  return t;
+}
+
 // Same pattern, each row's values within round-off of its largest |entry| (the sums' order
 // differs from Kokkos Kernels', 1e-12 leaves room for a few hundred terms at 1e-16 each).
 void expectSameMatrix(const CrsMatrix& device, const Rows& reference, const char* what) {
@@ -321,10 +329,7 @@ TEST(Multigrid, EachLevelMatchesAHostReference) {
         t_ref[i][labels[i]] = 1.0;
     expectSameMatrix(t, t_ref, "P_tent");
     const CrsMatrix tt = detail::amg::transpose(t);
-    Rows tt_ref(count);
-    for (int i = 0; i < n; ++i)
-      for (const auto& [j, v] : t_ref[i])
-        tt_ref[j][i] = v;
+    const Rows tt_ref = hostTranspose(t_ref, count);
     expectSameMatrix(tt, tt_ref, "P_tent^T");
     const HostCrs tt_host(tt);
     for (int r = 0; r < count; ++r)
@@ -341,10 +346,7 @@ TEST(Multigrid, EachLevelMatchesAHostReference) {
         v = (j == labels[i] ? 1.0 : 0.0) - w * v / a_ref[i].at(i);
     expectSameMatrix(p, p_ref, "P");
     const CrsMatrix r = detail::amg::transpose(p);
-    Rows r_ref(count);
-    for (int i = 0; i < n; ++i)
-      for (const auto& [j, v] : p_ref[i])
-        r_ref[j][i] = v;
+    const Rows r_ref = hostTranspose(p_ref, count);
     expectSameMatrix(r, r_ref, "P^T");
     const CrsMatrix next = detail::amg::multiply(r, detail::amg::multiply(a, p));
     const Rows next_ref = hostProduct(r_ref, hostProduct(a_ref, p_ref));

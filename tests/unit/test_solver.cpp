@@ -52,8 +52,9 @@ TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
 // rho g l0/2 as their Dirichlet pressure, no surface particle more. The change it makes to the
 // solved pressure, dP, solves the PPE with those heads as its only data; each unknown row
 // averages its neighbours (diagonal = the sum of its links), so by the discrete maximum principle
-// dP of every unknown lies between the smallest and the largest head, here above 0.9 of rho g l0/2
-// (walls near the surface tilt a normal by less than 26 degrees).
+// dP of every unknown lies between the smallest and the largest head of the Dirichlet rows (dry
+// walls included). The fluid's surface heads stay above 0.9 of rho g l0/2: a wall near the
+// surface tilts a normal by less than 26 degrees.
 TEST(PressureSolver, SurfaceDepthRaisesThePressureByTheHeadOverTheTopLayer) {
   StepReport r[2];
   std::vector<double> p[2], b;

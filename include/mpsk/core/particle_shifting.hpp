@@ -9,10 +9,9 @@
 
 namespace mpsk {
 
-// Shifts the owned interior fluid particles in place (`shift` is work space, grown as needed);
-// returns the largest shift in l0.
+// Shifts the owned interior fluid particles in place (`shift` is work space, grown as needed).
 template <int Dim>
-double shiftParticles(Particles<Dim>& p, const NeighbourList& nl, double re, double n0, double l0,
-                      double coefficient, double dt, Vectors<Dim>& shift);
+void shiftParticles(Particles<Dim>& p, const NeighbourList& nl, double re, double n0, double l0,
+                    double coefficient, double dt, Vectors<Dim>& shift);
 
 } // namespace mpsk

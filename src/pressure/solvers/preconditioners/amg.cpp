@@ -91,10 +91,6 @@ void offDiagonalGraph(const CrsMatrix& a, Rows& map, Cols& cols) {
       });
 }
 
-} // namespace
-
-namespace {
-
 // The union of a graph and its transpose: the distance-2 aggregation needs a symmetric graph,
 // which a strength test on a matrix symmetric only to round-off need not give.
 CrsMatrix symmetrised(const CrsMatrix& g) {
