@@ -17,6 +17,7 @@
 #include <map>
 #include <random>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -151,6 +152,74 @@ TEST(PressureSolver, PreconditionersMeetToleranceAndBeatJacobi) {
   EXPECT_LT(iterations["cg+polynomial(4)"], iterations["cg+polynomial(2)"]);
   for (const auto& [name, it] : iterations)
     std::printf("%-20s %d iterations\n", name.c_str(), it);
+}
+
+// Textbook PCG in plain host loops, with M^-1 = diag(d), from x = 0 for `iterations` steps.
+std::vector<double> hostPcg(const HostCrs& a, const std::vector<double>& b,
+                            const std::vector<double>& d, int iterations) {
+  const int n = a.n();
+  std::vector<double> x(n, 0.0), r = b, z(n), p(n), ap(n);
+  const auto dot = [n](const std::vector<double>& u, const std::vector<double>& v) {
+    double s = 0.0;
+    for (int i = 0; i < n; ++i)
+      s += u[i] * v[i];
+    return s;
+  };
+  for (int i = 0; i < n; ++i)
+    p[i] = z[i] = d[i] * r[i];
+  double rz = dot(r, z);
+  for (int it = 0; it < iterations; ++it) {
+    for (int i = 0; i < n; ++i) {
+      ap[i] = 0.0;
+      for (int k = a.rows[i]; k < a.rows[i + 1]; ++k)
+        ap[i] += a.vals[k] * p[a.cols[k]];
+    }
+    const double alpha = rz / dot(p, ap);
+    for (int i = 0; i < n; ++i) {
+      x[i] += alpha * p[i];
+      r[i] -= alpha * ap[i];
+      z[i] = d[i] * r[i];
+    }
+    const double rz_new = dot(r, z);
+    for (int i = 0; i < n; ++i)
+      p[i] = z[i] + rz_new / rz * p[i];
+    rz = rz_new;
+  }
+  return x;
+}
+
+// CG fuses its vector updates with its reductions (with Jacobi, x, r and r.D^-1 r in one pass and
+// the direction in a second). Ten iterations of it, with Jacobi and with none, stopped short of
+// convergence, match ten of the textbook iteration above: the passes differ from it only in the
+// order of the sums' round-off (~1e-13 here), so the iterates must agree far inside the 1e-8 that
+// the solver itself accepts as converged (the bound: that tolerance, relative to ||x||).
+TEST(PressureSolver, CgFollowsTheTextbookIteration) {
+  const Deck deck = parseDeck(tank_deck, "tank");
+  Simulation<2> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const int n = sim.particles().count;
+  const HostCrs a(sim.ppe().matrix());
+  const auto b = toHost(sim.ppe().rhs(), n);
+  std::vector<double> jacobi(n), none(n, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int k = a.rows[i]; k < a.rows[i + 1]; ++k)
+      if (a.cols[k] == i)
+        jacobi[i] = 1.0 / a.vals[k];
+  constexpr int iterations = 10;
+  for (const auto& [kind, d] : {std::pair{"jacobi", jacobi}, std::pair{"none", none}}) {
+    auto solver = makeCgSolver({kind}, 1e-30, iterations);
+    solver->compute(sim.ppe().matrix());
+    Scalars x("x", n);
+    const SolveResult res = solver->solve(sim.ppe().matrix(), sim.ppe().rhs(), x);
+    EXPECT_EQ(res.iterations, iterations) << kind;
+    const auto mine = toHost(x, n), textbook = hostPcg(a, b, d, iterations);
+    double diff = 0.0, size = 0.0;
+    for (int i = 0; i < n; ++i) {
+      diff += (mine[i] - textbook[i]) * (mine[i] - textbook[i]);
+      size += textbook[i] * textbook[i];
+    }
+    EXPECT_LT(std::sqrt(diff / size), deck.tolerance) << kind;
+  }
 }
 
 // Two clusters: one touches a Dirichlet particle, the other has none (a splash droplet that is all
