@@ -326,14 +326,43 @@ for g, derive in enumerate([
     CLAIMS.append(("perf/README.md", (SETUP_TEXT, g + 1), derive))
 
 
-GPU_MG = "docs/data/gpu_h200_2026-12-23_droplet_jacobi.json"
-for g, (label, key, scale) in enumerate((("droplet_coarse_jacobi", "seconds_per_particle_step", 1e9),
-                                         ("droplet_full_jacobi", "seconds_per_particle_step", 1e9),
-                                         ("droplet_coarse_jacobi", "cg_iterations_mean", 1.0),
-                                         ("droplet_full_jacobi", "cg_iterations_mean", 1.0))):
-    CLAIMS.append(("perf/README.md", (r"rows: coarse drop ([\d.]+) and study scene ([\d.]+) ns a particle-step "
-                                      r"\(CG (\d+) and ([\d.]+),", g + 1),
-                   lambda l=label, k=key, c=scale: bench(GPU_MG, l, k, c)))
+# perf/README.md's multigrid-on-CUDA table (one H200, 2026-12-24).
+MG_CUDA = "docs/data/multigrid-cuda-h200-2026-12-24/"
+for scene, csv_name, stem in (("study scene, 5 steps \\(`run_benchmarks.py`\\)", "bench_droplet.csv", "droplet_full"),
+                              ("coarse drop, 5 steps", "bench_droplet.csv", "droplet_coarse"),
+                              ("hydrostatic 3D, l0 = 2.5 mm", "bench_l0_0.0025.csv", "hydrostatic_3d_l0=0.0025"),
+                              ("hydrostatic 3D, l0 = 1.25 mm", "bench_l0_0.00125.csv", "hydrostatic_3d_l0=0.00125")):
+    jacobi = stem + ("_jacobi" if stem.startswith("droplet") else "")
+    amg = stem + "_amg"
+    pattern = (r"\| " + scene + r" \| [\d,]+ \| ([\d.]+)(?: ns/particle-step)?, CG (\d+) \| ([\d.]+), CG (\d+) \| ([\d.]+) \|")
+    rel = MG_CUDA + csv_name
+    derive = [lambda r=rel, l=jacobi: 1e9 * float(row(r, label=l)["seconds_per_particle_step"]),
+              lambda r=rel, l=jacobi: float(row(r, label=l)["cg_iterations_mean"]),
+              lambda r=rel, l=amg: 1e9 * float(row(r, label=l)["seconds_per_particle_step"]),
+              lambda r=rel, l=amg: float(row(r, label=l)["cg_iterations_mean"]),
+              lambda r=rel, j=jacobi, m=amg: float(row(r, label=j)["seconds_per_particle_step"])
+              / float(row(r, label=m)["seconds_per_particle_step"])]
+    for g, d in enumerate(derive):
+        CLAIMS.append(("perf/README.md", (pattern, g + 1), d))
+STUDY_40 = (r"\| study scene, first 40 ms \(800 steps, 5 frames\) \| [\d,]+ \| ([\d.]+) s, CG ([\d.]+) \| "
+            r"([\d.]+) s, CG ([\d.]+) \| ([\d.]+) \|")
+for g, d in enumerate([lambda: log_wall_s(MG_CUDA + "study_jacobi_fused.log"),
+                       lambda: cg_mean(MG_CUDA + "study_jacobi_fused_timeseries.csv"),
+                       lambda: log_wall_s(MG_CUDA + "study_amg_fused.log"),
+                       lambda: cg_mean(MG_CUDA + "study_amg_fused_timeseries.csv"),
+                       lambda: log_wall_s(MG_CUDA + "study_jacobi_fused.log")
+                       / log_wall_s(MG_CUDA + "study_amg_fused.log")]):
+    CLAIMS.append(("perf/README.md", (STUDY_40, g + 1), d))
+MG_README = MG_CUDA + "README.md"
+for tag, group_wall, group_cg, group_crater in (("Jacobi, unfused", "study_jacobi_unfused", 0, 0),
+                                                ("Jacobi, fused", "study_jacobi_fused", 0, 0),
+                                                ("amg, unfused \\(dense accumulator\\)", "study_amg_unfused", 0, 0),
+                                                ("amg, fused \\(hashed accumulator\\)", "study_amg_fused", 0, 0)):
+    pattern = (r"\| " + tag + r" \| ([\d.]+) s \| ([\d.]+) \(\d+\) \| \d+ % \| \d+ % \| ([\d.]+) mm \|")
+    for g, d in enumerate([lambda f=group_wall: log_wall_s(MG_CUDA + f + ".log"),
+                           lambda f=group_wall: cg_mean(MG_CUDA + f + "_timeseries.csv"),
+                           lambda f=group_wall: log_crater_mm(MG_CUDA + f + ".log")]):
+        CLAIMS.append((MG_README, (pattern, g + 1), d))
 
 
 # docs/accuracy-cost.md's preconditioner rows of 2026-12-23.

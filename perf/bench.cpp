@@ -170,10 +170,14 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   if (o.kernel_report)
     KernelClock::report(o.steps);
   const double peak_memory = meter.peakBytes();
-  if (o.memory_report)
+  if (o.memory_report) {
     for (const auto& [label, bytes] : meter.bytesByLabel())
       std::fprintf(stderr, "memory %-45s %12.0f bytes %8.1f per particle\n", label.c_str(),
                    double(bytes), double(bytes) / counts.total());
+    for (const auto& [label, bytes] : meter.peakBytesByLabel())
+      std::fprintf(stderr, "memory at peak %-37s %12.0f bytes %8.1f per particle\n", label.c_str(),
+                   double(bytes), double(bytes) / counts.total());
+  }
   const PhaseTimes phases = sim.phaseTimes();
 
   // SpMV on the last assembled PPE: values and column indices (12 bytes per entry), row map,

@@ -42,6 +42,9 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   system.decomposed = decomposed;
   system.owned = decomposed ? (n - double(ghosts)) / std::max(n, 1.0) : 1.0;
   system.slack = slack;
+#ifdef KOKKOS_ENABLE_CUDA
+  system.device_threads = Kokkos::is_initialized() ? ExecSpace().concurrency() : 0;
+#endif
   bytes += pressureSolverModel(deck.solver).bytes(deck, system);
   for (const ModelEntry& m : effectEntries()) // what each enabled effect holds
     if (m.enabled(deck) && m.bytesPerParticle)

@@ -4,7 +4,6 @@
 #include "mpsk/app/cost_model.hpp"
 #include "mpsk/io/deck_parser.hpp"
 
-#include <Kokkos_Macros.hpp> // KOKKOS_ENABLE_CUDA
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,11 +59,8 @@ TEST(CostModel, StepsParticleStepsAndIterations) {
 
 // The multigrid's iterations are measured flat in the scene's size (7-12 from 2.3e4 to 7e5
 // particles, perf/README.md): 16x the fluid leaves the estimate's iterations as they were, where
-// Jacobi's grow 4x in 2D. Its GPU figures are the host's until measured, and the basis says so.
+// Jacobi's grow 4x in 2D.
 TEST(CostModel, MultigridIterationsDoNotGrowWithTheScene) {
-#ifdef KOKKOS_ENABLE_CUDA
-  GTEST_SKIP() << "CUDA decks refuse the multigrid until it runs there (issue 28)";
-#endif
   const std::string amg = "pressure.preconditioner=\"amg\"";
   const CostEstimate small =
       estimateRunCost(tank({amg}), SceneCounts{400, 300, 100}, 1.0, "OpenMP", 2);
@@ -74,9 +70,6 @@ TEST(CostModel, MultigridIterationsDoNotGrowWithTheScene) {
   const CostEstimate jacobi = estimateRunCost(tank({"pressure.preconditioner=\"jacobi\""}),
                                               SceneCounts{6400, 1200, 400}, 1.0, "OpenMP", 2);
   EXPECT_LT(large.cg_iterations, jacobi.cg_iterations);
-  const CostEstimate cuda =
-      estimateRunCost(tank({amg}), SceneCounts{400, 300, 100}, 1.0, "Cuda", 1);
-  EXPECT_NE(cuda.basis.find("other backend only"), std::string::npos) << cuda.basis;
 }
 
 TEST(CostModel, NoWallTimeWithoutMeasuredFigures) {
@@ -112,6 +105,33 @@ max = [0.025, 0.025, 0.007]
   EXPECT_NE(cuda.basis.find("H200"), std::string::npos);
   const CostEstimate sgs = estimateRunCost(study("sgs"), c, 1.0, "Cuda", 1);
   EXPECT_GT(*sgs.seconds, *cuda.seconds);
+}
+
+// The multigrid on CUDA, fitted to the study scene's first 40 ms on one H200: 55.0 s for 800
+// steps, 8.5 iterations a step (2026-12-24, docs/data/multigrid-cuda-h200-2026-12-24/). The same
+// scene timed over 5 steps by perf/run_benchmarks.py took 56.3 ns per particle-step against the
+// run's 76.5, so the model is good to about 30 %: a factor 2 on the scene it was fitted to, as for
+// Jacobi, and 30 % on the hydrostatic 3D tank at l0 = 1.25 mm it was not fitted to (4,838,656
+// particles: 62.5 ns per particle-step, 9 iterations, same card and day).
+TEST(CostModel, CudaMultigridFromTheMeasuredFigures) {
+  const auto deck = [](double l0) {
+    std::ostringstream t;
+    t << "[simulation]\ndim = 3\nl0 = " << l0 << "\ndt = 5e-5\nend_time = 0.04\n"
+      << "[pressure]\npreconditioner = \"amg\"\n[[geometry.fluid]]\nshape = \"box\"\n"
+      << "min = [0.0, 0.0, 0.0]\nmax = [0.025, 0.025, 0.007]\n";
+    return parseDeck(t.str(), "amg.toml");
+  };
+  const SceneCounts study{538652, 134882, 224951}, tank{4096000, 364832, 377824};
+  const CostEstimate e = estimateRunCost(deck(0.0002), study, 1.0, "Cuda", 1);
+  ASSERT_TRUE(e.seconds);
+  EXPECT_EQ(e.steps, 800);
+  EXPECT_GT(*e.seconds, 55.0 / 2);
+  EXPECT_LT(*e.seconds, 55.0 * 2);
+  EXPECT_NEAR(e.cg_iterations, 8.5, 1e-9);
+  const CostEstimate t = estimateRunCost(deck(0.00125), tank, 1.0, "Cuda", 1);
+  ASSERT_TRUE(t.seconds);
+  EXPECT_NEAR(*t.seconds / t.particle_steps / 62.5e-9, 1.0, 0.30);
+  EXPECT_EQ(t.basis.find("measured on the other backend"), std::string::npos) << t.basis;
 }
 
 // Runs the model was not fitted to: its CUDA figures come from the study scene at R/l0 = 5 on

@@ -12,8 +12,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -67,6 +71,14 @@ min = [0.0, 0.0]
 max = [0.6, 0.4]
 )";
 
+std::vector<std::pair<std::string, std::int64_t>>
+largestFirst(const std::map<std::string, std::int64_t>& bytes, std::size_t count) {
+  std::vector<std::pair<std::string, std::int64_t>> v(bytes.begin(), bytes.end());
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  v.resize(std::min(count, v.size()));
+  return v;
+}
+
 template <int Dim>
 void expectEstimateHolds(const std::string& text, const std::vector<std::string>& overrides) {
   const Deck deck = parseDeck(text, "memory.toml", overrides);
@@ -79,6 +91,9 @@ void expectEstimateHolds(const std::string& text, const std::vector<std::string>
     for (int s = 0; s < 3; ++s)
       sim.step();
     peak = meter.peakBytes();
+    if (estimate < peak || estimate > 1.3 * peak) // what the peak was made of, largest first
+      for (const auto& [label, bytes] : largestFirst(meter.peakBytesByLabel(), 8))
+        std::printf("  at the peak: %8.2f MiB %s\n", bytes / 1048576.0, label.c_str());
   }
   std::printf("%dD, %zu particles, %s: measured %.2f MiB, estimated %.2f MiB (%.2f)\n", Dim,
               seed.count(), deck.preconditioner.c_str(), peak / 1048576, estimate / 1048576,
@@ -89,20 +104,12 @@ void expectEstimateHolds(const std::string& text, const std::vector<std::string>
 }
 
 TEST(Memory, EstimateHoldsFor3dDropImpactScene) {
-#ifdef KOKKOS_ENABLE_CUDA // the multigrid does not yet run there (issue 28)
-  for (const char* m : {"jacobi", "sgs", "polynomial"})
-#else
   for (const char* m : {"jacobi", "sgs", "polynomial", "amg"})
-#endif
     expectEstimateHolds<3>(scene3d, {std::string("pressure.preconditioner=\"") + m + "\""});
 }
 
 TEST(Memory, EstimateHoldsFor2dTank) {
-#ifdef KOKKOS_ENABLE_CUDA // the multigrid does not yet run there (issue 28)
-  for (const char* m : {"jacobi"})
-#else
   for (const char* m : {"jacobi", "amg"})
-#endif
     expectEstimateHolds<2>(scene2d, {std::string("pressure.preconditioner=\"") + m + "\""});
 }
 

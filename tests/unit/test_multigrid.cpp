@@ -79,14 +79,6 @@ void expectSymmetricPositive(Preconditioner& m, const CrsMatrix& a, int n) {
   EXPECT_GT(dot(mv, v, n), 0.0);
 }
 
-// On CUDA the multigrid's solve failed and this suite hung on an H200 (2026-12-23; CUDA decks
-// refuse it): these three are skipped there; the tests of each building block below run.
-#ifdef KOKKOS_ENABLE_CUDA
-#define MPSK_SKIP_ON_CUDA() GTEST_SKIP() << "the multigrid does not yet run on CUDA (issue 28)"
-#else
-#define MPSK_SKIP_ON_CUDA() (void)0
-#endif
-
 struct TankSolve {
   int jacobi = 0, amg = 0, fluid = 0;
 };
@@ -120,7 +112,6 @@ TankSolve solveTank(double l0) {
 // them flat within 30 %. The bound on Jacobi (at least x2, half the x4 it should show) checks that
 // the refinement made the problem harder, so that a flat count means something.
 TEST(Multigrid, IterationsStayFlatAsTheTankIsRefined) {
-  MPSK_SKIP_ON_CUDA();
   const TankSolve coarse = solveTank(0.01), fine = solveTank(0.0025);
   ASSERT_GT(fine.fluid, 12 * coarse.fluid);
   EXPECT_GE(fine.jacobi, 2 * coarse.jacobi);
@@ -133,7 +124,6 @@ TEST(Multigrid, IterationsStayFlatAsTheTankIsRefined) {
 // checkpoint) and after CG's iterations grew by half, the next set-up is a new one's (bit for bit
 // on the host).
 TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
-  MPSK_SKIP_ON_CUDA();
   const Deck deck = parseDeck(tank_deck, "tank", {"simulation.l0=0.005"});
   Simulation<2> sim(deck, buildParticles(deck));
   assembleTankPpe(sim, deck);
@@ -178,7 +168,6 @@ TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
 // On a rank of a decomposed run the cycle runs on the owned block: zero in the ghost entries
 // (other ranks' cycles), symmetric positive definite on the owned ones.
 TEST(Multigrid, OnSeveralRanksCyclesTheOwnedBlock) {
-  MPSK_SKIP_ON_CUDA();
   const Deck deck = parseDeck(tank_deck, "tank");
   Simulation<2> sim(deck, buildParticles(deck));
   assembleTankPpe(sim, deck);

@@ -79,10 +79,6 @@ TEST(Registries, TheParserTakesExactlyTheRegisteredPreconditioners) {
     registered.insert(m.name);
   EXPECT_EQ(namesTheParserTakes("pressure.preconditioner"), registered);
   for (const PreconditionerModel& m : preconditionerModels()) {
-#ifdef KOKKOS_ENABLE_CUDA
-    if (std::string(m.name) == "amg") // CUDA decks refuse it until it runs there (issue 28)
-      continue;
-#endif
     const Deck d = parseDeck(tank, "registry.toml",
                              {std::string("pressure.preconditioner=\"") + m.name + "\""});
     const auto made = makePressureSolver(d);

@@ -33,11 +33,13 @@ public:
   double peakBytes() const { return double(state().peak); }
   // Live bytes per allocation label (what the memory is made of).
   const std::map<std::string, std::int64_t>& bytesByLabel() const { return state().by_label; }
+  // The same at the peak: what the largest footprint was made of.
+  const std::map<std::string, std::int64_t>& peakBytesByLabel() const { return state().at_peak; }
 
 private:
   struct State {
     std::int64_t current = 0, peak = 0;
-    std::map<std::string, std::int64_t> by_label;
+    std::map<std::string, std::int64_t> by_label, at_peak;
   };
   static State& state() {
     static State s;
@@ -53,8 +55,10 @@ private:
     State& s = state();
     s.current += std::int64_t(size);
     s.by_label[label] += std::int64_t(size);
-    if (s.current > s.peak)
+    if (s.current > s.peak) {
       s.peak = s.current;
+      s.at_peak = s.by_label;
+    }
   }
   static void onDeallocate(Kokkos::Profiling::SpaceHandle h, const char* label, const void*,
                            std::uint64_t size) {

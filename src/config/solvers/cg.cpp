@@ -6,9 +6,8 @@ namespace mpsk {
 namespace {
 // The measured best of each backend (perf/README.md). On the host the multigrid: on two CPU
 // cores its solve is 1.8x Jacobi's on the coarse drop and 2.3x on the 1.2e5-particle tank. On
-// CUDA Jacobi until the multigrid is measured there: on one H200 Jacobi was 1.40x faster per step
-// than the polynomial on the study scene (the polynomial's extra products cost more than the dot
-// products it saves).
+// CUDA Jacobi until the CUDA regression and stability suites have run with the multigrid, which
+// on one H200 took the study scene's 40 ms in 55.0 s against Jacobi's 94.3 (2026-12-24).
 #ifdef MPSK_CUDA_DEFAULTS
 const char* const default_preconditioner = "jacobi";
 #else
@@ -23,13 +22,6 @@ ModelEntry cgSolverEntry() {
         d.solver = "cg";
         d.preconditioner = s.choice("preconditioner", default_preconditioner,
                                     {"jacobi", "polynomial", "sgs", "amg", "none"});
-#ifdef MPSK_CUDA_DEFAULTS
-        // On one H200 the multigrid's solve did not converge on the shipped scenes and its unit
-        // test hung (2026-12-23, perf/README.md): refused before any work until that is fixed.
-        if (d.preconditioner == "amg")
-          s.fail("preconditioner", "\"jacobi\", \"polynomial\", \"sgs\" or \"none\" (the multigrid "
-                                   "does not yet run on CUDA builds, issue 28)");
-#endif
         d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
         if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
           s.fail("polynomial_degree",

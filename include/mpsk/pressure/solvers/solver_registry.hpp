@@ -20,7 +20,8 @@ struct LinearSystemSize {
   double nonzeros = 0.0; // PPE entries
   double owned = 1.0;    // the share of rows the rank owns (1 on one rank)
   bool decomposed = false;
-  double slack = 1.125; // capacity growth of the CG vectors and lists
+  double slack = 1.125;        // capacity growth of the CG vectors and lists
+  double device_threads = 0.0; // a GPU's concurrency as Kokkos counts it; 0 on the host
 };
 
 // Measured against Jacobi-preconditioned CG on the same scenes (perf/README.md).

@@ -299,15 +299,11 @@ double largestEigenvalue(const CrsMatrix& a, const Scalars& inv_diag) {
 CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b, Accumulator accumulator) {
   using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
                                                                   MemSpace, MemSpace>;
+  // The hashed accumulator on every backend: with the set-up script's Hopper fix it runs on an
+  // H200, where the memory test's 5,563-particle scene peaked at 317 MiB with it, 624 with the
+  // dense one (2026-12-24).
   if (accumulator == Accumulator::Backend)
-#ifdef KOKKOS_ENABLE_CUDA
-    // Kokkos Kernels 3.4's hashed SpGEMMs (KK, KK_MEMORY, KK_LP) read out of bounds on an H200
-    // (sm_90, CUDA 13: an illegal address in KokkosSPGEMM_numeric_hash); the dense accumulator
-    // runs.
-    accumulator = Accumulator::Dense;
-#else
     accumulator = Accumulator::Hashed;
-#endif
   Handle h;
   h.create_spgemm_handle(accumulator == Accumulator::Dense    ? KokkosSparse::SPGEMM_KK_DENSE
                          : accumulator == Accumulator::Memory ? KokkosSparse::SPGEMM_KK_MEMORY
@@ -619,16 +615,18 @@ private:
 } // namespace detail
 
 PreconditionerModel amgPreconditioner() {
-  // Measured against Jacobi (perf/README.md, 2026-12-23, 2 threads on the 2-core machine): 7-12
+  // Host, against Jacobi (perf/README.md, 2026-12-23, 2 threads on the 2-core machine): 7-12
   // iterations whatever the size (coarse drop 7, hydrostatic 3D 8-12 from 2.3e4 to 7e5
-  // particles, 2D tank 10), each costing 4.8 Jacobi iterations. Not yet measured on a GPU: the
-  // host's figures stand in, and `mpsk check` says so.
+  // particles, 2D tank 10), each costing 4.8 Jacobi iterations.
+  // CUDA, one H200 (2026-12-24, docs/data/multigrid-cuda-h200-2026-12-24/): the study scene's
+  // 40 ms in 55.0 s, 8.5 iterations a step; less the 31 ns per particle-step outside the solve,
+  // 5.35 ns per particle and iteration, the hierarchy's set-up included: 7.6 Jacobi iterations.
   return {"amg",
           [](const Deck&) {
             return RelativeCost{1.0, 4.8, 9.0};
           },
           [](const Deck&) {
-            return RelativeCost{1.0, 4.8, 9.0, false};
+            return RelativeCost{1.0, 7.6, 8.5};
           },
           // Four vectors a level, and at the set-up's peak (its products) a multiple of the
           // PPE's bytes that grows with the size as the coarse levels fill in: measured 1.17 at
@@ -636,10 +634,18 @@ PreconditionerModel amgPreconditioner() {
           // 1.56 and 1.83 with 4.6, and 1.65-1.84 from 2.3e4 to 1.3e6 (3.4;
           // docs/data/multigrid_cpu_2026-12-23.json): 1.17 + 0.75 log10(rows / 5563) within
           // [1.5, 1.85], with a tenth for margin.
+          // On a GPU Kokkos Kernels' SpGEMM also holds a memory pool while it multiplies: a chunk
+          // per (threads / vector length), each sized by the longest row of the product. On one
+          // H200 (270,336 threads) the peak beyond the rest of this estimate was 0.26-0.29 GiB at
+          // 3.6e3-5.6e3 rows, 1.8-2.1 at 1e5, 3.4-3.7 from 7e5 to 4.8e6: bounded by 300 MiB plus
+          // 1,750 MiB a decade above 5e3 rows, at most 3,900 MiB, scaled by the threads.
           [](const LinearSystemSize& s) {
             const double fill =
                 std::clamp(1.17 + 0.75 * std::log10(std::max(1.0, s.rows) / 5563.0), 1.5, 1.85);
-            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill) * s.slack * s.owned;
+            const double pool_mib = std::min(
+                3900.0, 300.0 + 1750.0 * std::max(0.0, std::log10(std::max(1.0, s.rows) / 5e3)));
+            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill) * s.slack * s.owned +
+                   pool_mib * 1048576.0 * s.device_threads / 270336.0;
           },
           [](int) -> std::unique_ptr<Preconditioner> {
             return std::make_unique<detail::SmoothedAggregationAmg>();
