@@ -365,6 +365,16 @@ for tag, group_wall, group_cg, group_crater in (("Jacobi, unfused", "study_jacob
         CLAIMS.append((MG_README, (pattern, g + 1), d))
 
 
+for res in ("6", "8"):
+    stem = MG_CUDA + f"crater_r{res}_amg"
+    pattern = (r"\| R/l0 = " + res + r" \| [\d,]+ \| \d+ \| [\d.]+ s, CG [\d.]+ \| ([\d.]+) s, CG ([\d.]+) \| "
+               r"[\d.]+ / ([\d.]+) mm \|")
+    for g, d in enumerate([lambda f=stem: log_wall_s(f + ".log"),
+                           lambda f=stem: cg_mean(f + "_timeseries.csv.gz"),
+                           lambda f=stem: log_crater_mm(f + ".log")]):
+        CLAIMS.append((MG_README, (pattern, g + 1), d))
+
+
 # docs/accuracy-cost.md's preconditioner rows of 2026-12-23.
 ACC_PC = "docs/data/accuracy_cost_preconditioners_openmp_2026-12-23.csv"
 
