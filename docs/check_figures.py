@@ -375,6 +375,16 @@ for res in ("6", "8"):
         CLAIMS.append((MG_README, (pattern, g + 1), d))
 
 
+for res in ("6", "8"):
+    stem = MG_CUDA + f"crater_r{res}_amg"
+    pattern = (r"\| " + res + r" \| [\d,]+ \| \d+ s \| ([\d.]+) s \| ([\d.]+) \| ([\d.]+) mm \| \+([\d.]+) % \|")
+    for g, d in enumerate([lambda f=stem: log_wall_s(f + ".log"),
+                           lambda f=stem: cg_mean(f + "_timeseries.csv.gz"),
+                           lambda f=stem: log_crater_mm(f + ".log"),
+                           lambda f=stem: 100 * (log_crater_mm(f + ".log") - 4.115) / 4.115]):
+        CLAIMS.append(("docs/accuracy-cost.md", (pattern, g + 1), d))
+
+
 # docs/accuracy-cost.md's preconditioner rows of 2026-12-23.
 ACC_PC = "docs/data/accuracy_cost_preconditioners_openmp_2026-12-23.csv"
 
