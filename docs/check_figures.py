@@ -385,6 +385,20 @@ for res in ("6", "8"):
         CLAIMS.append(("docs/accuracy-cost.md", (pattern, g + 1), d))
 
 
+def fused_ab(build, run):
+    v = [float(l.split()[2]) for l in open(os.path.join(ROOT, "docs/data/cg_fused_ab_openmp_2026-12-24.txt"))
+         if not l.startswith("#") and l.split()[:2] == [build, run]]
+    return sorted(v)[len(v) // 2]
+
+
+FUSED = (r"coarse drop ([\d.]+)\s+against ([\d.]+) ns, tank at l0 = 1 cm ([\d.]+) against ([\d.]+) \(")
+for g, d in enumerate([lambda: fused_ab("new2", "droplet_impact_coarse_jacobi"),
+                       lambda: fused_ab("old", "droplet_impact_coarse_jacobi"),
+                       lambda: fused_ab("new2", "hydrostatic_3d_jacobi"),
+                       lambda: fused_ab("old", "hydrostatic_3d_jacobi")]):
+    CLAIMS.append(("perf/README.md", (FUSED, g + 1), d))
+
+
 # docs/accuracy-cost.md's preconditioner rows of 2026-12-23.
 ACC_PC = "docs/data/accuracy_cost_preconditioners_openmp_2026-12-23.csv"
 

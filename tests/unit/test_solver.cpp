@@ -188,11 +188,11 @@ std::vector<double> hostPcg(const HostCrs& a, const std::vector<double>& b,
   return x;
 }
 
-// CG fuses its vector updates with its reductions (with Jacobi, x, r and r.D^-1 r in one pass and
-// the direction in a second). Ten iterations of it, with Jacobi and with none, stopped short of
-// convergence, match ten of the textbook iteration above: the passes differ from it only in the
-// order of the sums' round-off (~1e-13 here), so the iterates must agree far inside the 1e-8 that
-// the solver itself accepts as converged (the bound: that tolerance, relative to ||x||).
+// Ten iterations of CG (Kokkos Kernels' spmv, dot and axpby), with Jacobi and with none, stopped
+// short of convergence, match ten of the textbook iteration above: the two differ only in the
+// order of the sums' round-off (~1e-13 here), so the iterates must agree far inside the tolerance
+// the solver itself accepts as converged (the bound: that tolerance, relative to ||x||). A fused
+// variant of CG's updates was checked by it (a 0.1 % error in one sum failed it at 6e-3).
 TEST(PressureSolver, CgFollowsTheTextbookIteration) {
   const Deck deck = parseDeck(tank_deck, "tank");
   Simulation<2> sim(deck, buildParticles(deck));

@@ -1,8 +1,6 @@
-// Preconditioned conjugate gradients on the device: Kokkos Kernels' spmv, and the vector updates
-// of an iteration fused with its reductions (two passes over the vectors with Jacobi, not six).
+// Preconditioned conjugate gradients on the device (Kokkos Kernels spmv, dot, axpby).
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 
-#include "mpsk/core/sums.hpp"
 #include "mpsk/parallel/ghost_exchange.hpp"
 
 #include <KokkosBlas1_axpby.hpp>
@@ -15,35 +13,6 @@
 namespace mpsk {
 
 namespace detail {
-
-// x += alpha p and r -= alpha Ap on the first n rows, in one pass that also sums, over the owned
-// rows, r.r and (with an inverse diagonal d, else 0) r.(d r): Jacobi's r.z without storing z.
-Sums<2> updateAndReduce(int n, int owned, double alpha, const Scalars& p, const Scalars& ap,
-                        const Scalars& x, const Scalars& r, const Scalars& d) {
-  const bool scaled = d.extent(0) > 0;
-  Sums<2> s;
-  Kokkos::parallel_reduce(
-      "mpsk::ConjugateGradient::update", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(int i, Sums<2>& sum) {
-        x(i) += alpha * p(i);
-        const double ri = r(i) - alpha * ap(i);
-        r(i) = ri;
-        if (i < owned) {
-          sum.v[0] += ri * ri;
-          if (scaled)
-            sum.v[1] += ri * d(i) * ri;
-        }
-      },
-      Kokkos::Sum<Sums<2>>(s));
-  return s;
-}
-
-// p = d r + beta p: Jacobi's z = D^-1 r applied inside the direction update.
-void scaledDirection(int n, double beta, const Scalars& d, const Scalars& r, const Scalars& p) {
-  Kokkos::parallel_for(
-      "mpsk::ConjugateGradient::direction", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(int i) { p(i) = d(i) * r(i) + beta * p(i); });
-}
 
 class ConjugateGradient final : public PressureSolver {
 public:
@@ -82,10 +51,6 @@ public:
     Kokkos::deep_copy(p, z);
     double rz = dot(r, z);
     double r_norm = norm(r);
-    // Jacobi's diagonal, applied inside CG's own passes; other preconditioners apply themselves.
-    const Scalars d = _m->diagonalScaling();
-    const Scalars dn = d.extent(0) > 0 ? sub(d, n) : d;
-    const int owned = _halo ? _halo->owned() : n;
     int it = 0;
     while (r_norm > _tolerance * b_norm && it < _max_iterations) {
       refresh(p);
@@ -94,19 +59,13 @@ public:
       if (!(pap > 0.0))
         break; // not positive definite along p, or NaN: report non-convergence
       const double alpha = rz / pap;
-      const Sums<2> s = updateAndReduce(n, owned, alpha, p, ap, xs, r, dn);
-      const double rr = _halo ? _halo->sum(s.v[0]) : s.v[0];
-      double rz_new;
-      if (dn.extent(0) > 0) {
-        rz_new = _halo ? _halo->sum(s.v[1]) : s.v[1];
-        scaledDirection(n, rz_new / rz, dn, r, p);
-      } else {
-        _m->apply(a, r, z);
-        rz_new = dot(r, z);
-        KokkosBlas::axpby(1.0, z, rz_new / rz, p); // p = z + beta p
-      }
+      KokkosBlas::axpby(alpha, p, 1.0, xs);  // x += alpha p
+      KokkosBlas::axpby(-alpha, ap, 1.0, r); // r -= alpha A p
+      _m->apply(a, r, z);
+      const double rz_new = dot(r, z);
+      KokkosBlas::axpby(1.0, z, rz_new / rz, p); // p = z + beta p
       rz = rz_new;
-      r_norm = std::sqrt(rr);
+      r_norm = norm(r);
       ++it;
     }
     _m->solved(it);

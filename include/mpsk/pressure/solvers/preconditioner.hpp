@@ -39,9 +39,6 @@ public:
   // The next compute() sets up from that matrix alone, as a run restarted from a checkpoint
   // written now would: a kept set-up would otherwise make the two runs' frames differ.
   virtual void setUpAfresh() {}
-  // When M^-1 is a diagonal (Jacobi's D^-1): that diagonal, which CG then applies inside its own
-  // passes over the vectors; else an empty view.
-  virtual Scalars diagonalScaling() const { return Scalars(); }
   // Matrix-vector products one application costs (for the performance model).
   virtual int spmvPerApply() const { return 0; }
   // On several ranks: ghost entries to refresh before each product with A.

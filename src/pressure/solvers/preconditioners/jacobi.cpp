@@ -17,7 +17,6 @@ public:
   void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) override {
     KokkosBlas::mult(0.0, z, 1.0, head(_inv_diag, a.numRows()), r);
   }
-  Scalars diagonalScaling() const override { return _inv_diag; }
 
 private:
   Scalars _inv_diag;
