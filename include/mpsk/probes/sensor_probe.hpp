@@ -1,12 +1,29 @@
 #pragma once
 // What the sensor probes share (probes/{pressure,velocity,height,force}_probe.cpp): their file and
 // interval from the deck, and sums over the owned particles reduced in one pass and over the ranks.
-#include "mpsk/core/sums.hpp"
 #include "mpsk/probes/probe.hpp"
 
 #include <string>
 
 namespace mpsk {
+
+// N sums reduced together: what one pass over the particles gives a probe.
+template <int N> struct Sums {
+  double v[N];
+  KOKKOS_INLINE_FUNCTION Sums() {
+    for (int k = 0; k < N; ++k)
+      v[k] = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION Sums& operator+=(const Sums& o) {
+    for (int k = 0; k < N; ++k)
+      v[k] += o.v[k];
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile Sums& o) volatile { // Kokkos 3's join
+    for (int k = 0; k < N; ++k)
+      v[k] += o.v[k];
+  }
+};
 
 template <int Dim> class SensorProbe : public Probe<Dim> {
 public:
@@ -68,3 +85,9 @@ struct FaceLayer {
 };
 
 } // namespace mpsk
+
+namespace Kokkos {
+template <int N> struct reduction_identity<mpsk::Sums<N>> {
+  KOKKOS_FORCEINLINE_FUNCTION static mpsk::Sums<N> sum() { return mpsk::Sums<N>(); }
+};
+} // namespace Kokkos
