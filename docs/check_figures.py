@@ -683,6 +683,43 @@ for prose, variant in ((r"window to\s+window, ", "standard"), (r"\(mixed alone: 
                        lambda v=variant, st=start: float(row(QS, variant=v, window_start_s=st)["max_speed_sqrt_g_l0"])))
 
 
+# perf/README.md's filtered-prolongator A/B ("| coarse drop | 97,027 | 0.674 → 0.422 | 7.0 → 7.0 |
+# 11.1 → 9.0 | 288 → 241 |"): set-up (cold less warm assembly), warm CG iterations, warm solve a
+# cycle, the cold run's measured peak; means of the two repetitions.
+FILTER = "docs/data/amg_filtered_openmp_2026-12-24.jsonl"
+
+
+def filter_ab(scene, variant, what):
+    with open(os.path.join(ROOT, FILTER)) as f:
+        recs = [json.loads(line) for line in f]
+
+    def runs_of(kind):
+        return [r for r in recs if r["label"].startswith(f"{variant}_{kind}_{scene}_")]
+
+    def mean(v):
+        return sum(v) / len(v)
+    cold, warm = runs_of("cold"), runs_of("warm")
+    if what == "setup":
+        return (mean([r["phases"]["assembly"]["seconds_per_step"] for r in cold]) -
+                mean([r["phases"]["assembly"]["seconds_per_step"] for r in warm]))
+    if what == "it":
+        return mean([r["cg_iterations_mean"] for r in warm])
+    if what == "cycle":
+        return 1e3 * mean([r["phases"]["solve"]["seconds_per_step"] / r["cg_iterations_mean"]
+                           for r in warm])
+    return cold[0]["memory_measured_bytes"] / 2**20
+
+
+for lead, scene in (("coarse drop | 97,027", "drop"), ("tank, l0 = 5 mm | 115,456", "simulation.l0=0.005"),
+                    ("tank, l0 = 2.5 mm | 704,256", "simulation.l0=0.0025"),
+                    ("tank, l0 = 2 mm | 1,296,260", "simulation.l0=0.002")):
+    pat = (r"\| " + re.escape(lead) + r" \| ([\d.]+) → ([\d.]+) \| ([\d.]+) → ([\d.]+) \| ([\d.]+) → ([\d.]+) \| "
+           r"(\d+) → (\d+) \|")
+    for g, (variant, what) in enumerate([(v, w) for w in ("setup", "it", "cycle", "memory")
+                                         for v in ("unfiltered", "filtered")]):
+        CLAIMS.append(("perf/README.md", (pat, g + 1), lambda s=scene, v=variant, w=what: filter_ab(s, v, w)))
+
+
 def main():
     failures, checked = [], 0
     texts = {}

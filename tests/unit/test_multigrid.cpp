@@ -361,6 +361,50 @@ TEST(Multigrid, EachLevelMatchesAHostReference) {
   EXPECT_GE(levels, 2);
 }
 
+// The finest level's prolongator is smoothed with A filtered: the entries with |a_ij| >= theta
+// max(m_i, m_j) kept (m_i the largest off-diagonal |a_ik| of row i), the others added to the
+// diagonal, so that each row sums as A's does (A's constants stay in its near null space) and the
+// matrix stays symmetric. Against the same filter done on the host, at the multigrid's 0.5.
+TEST(Multigrid, FilteredOperatorKeepsTheStrongEntriesAndTheRowSums) {
+  const Deck deck = parseDeck(tank_deck_3d, "tank3d");
+  Simulation<3> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const CrsMatrix& a = sim.ppe().matrix();
+  const double theta = 0.5;
+  const Rows a_ref = rowsOf(HostCrs(a));
+  const int n = static_cast<int>(a_ref.size());
+  std::vector<double> largest(n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (const auto& [j, v] : a_ref[i])
+      if (j != i)
+        largest[i] = std::max(largest[i], std::abs(v));
+  Rows f_ref(n);
+  for (int i = 0; i < n; ++i) {
+    f_ref[i][i] = 0.0;
+    for (const auto& [j, v] : a_ref[i]) {
+      const bool kept =
+          j != i && std::abs(v) > 0.0 && std::abs(v) >= theta * std::max(largest[i], largest[j]);
+      (kept ? f_ref[i][j] : f_ref[i][i]) += v;
+    }
+  }
+  const CrsMatrix f = detail::amg::filteredOperator(a, theta);
+  expectSameMatrix(f, f_ref, "filtered A");
+  expectSymmetric(rowsOf(HostCrs(f)), 1e-12, "filtered A");
+  const Rows got = rowsOf(HostCrs(f));
+  for (int i = 0; i < n; ++i) {
+    double sum_a = 0.0, sum_f = 0.0, scale = 0.0;
+    for (const auto& [j, v] : a_ref[i]) {
+      sum_a += v;
+      scale = std::max(scale, std::abs(v));
+    }
+    for (const auto& [j, v] : got[i])
+      sum_f += v;
+    ASSERT_NEAR(sum_f, sum_a, 1e-12 * scale * a_ref[i].size()) << "row " << i;
+  }
+  EXPECT_LT(f.nnz(), a.nnz()) << "nothing was filtered";
+  std::printf("filtered A: %.1f entries a row, A %.1f\n", double(f.nnz()) / n, double(a.nnz()) / n);
+}
+
 // The aggregates of a 27-point lattice graph, 26 neighbours a row (where Kokkos Kernels'
 // distance-2 independent set runs team kernels on a GPU; the tank's graphs have fewer): every
 // row in an aggregate, the same on a second call, and as many aggregates as roots 3 to 5 lattice
@@ -433,7 +477,11 @@ void expectGalerkinProductMatchesTheHost(detail::amg::Accumulator accumulator, c
   const Rows ap_ref = hostProduct(a_ref, p_ref);
   expectSameMatrix(ap, ap_ref, name);
   expectSameMatrix(rap, hostProduct(r_ref, ap_ref), name);
-  std::printf("%s accumulator: A P and P^T (A P) of %d rows in %.3f s\n", name, n, seconds);
+  // Reported, not asserted: on a GPU the hashed accumulator adds in the order its threads arrive.
+  const HostCrs once(rap),
+      twice(detail::amg::multiply(r, detail::amg::multiply(a, p, accumulator), accumulator));
+  std::printf("%s accumulator: A P and P^T (A P) of %d rows in %.3f s, %s a second time\n", name, n,
+              seconds, once.vals == twice.vals ? "bit for bit" : "different");
 }
 
 TEST(Multigrid, DenseAccumulatorProductMatchesTheHost) {

@@ -14,6 +14,8 @@ using Labels = CrsMatrix::index_type::non_const_type;
 CrsMatrix strongGraph(const CrsMatrix& a, double theta);
 // Aggregates of a symmetric strength graph grown from a distance-2 independent set of roots.
 Labels aggregate(const CrsMatrix& strong, int& count);
+// A with only the strength graph's off-diagonal entries, the others added to the diagonal.
+CrsMatrix filteredOperator(const CrsMatrix& a, double theta);
 // P_tent(i, label(i)) = 1.
 CrsMatrix tentativeProlongator(const Labels& labels, int n, int coarse);
 // P = (I - w D^-1 A) P_tent.

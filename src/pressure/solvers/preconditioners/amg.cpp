@@ -132,33 +132,51 @@ CrsMatrix symmetrised(const CrsMatrix& g) {
   return CrsMatrix("mpsk::Amg::strong", n, n, nnz, ones, map, cols);
 }
 
-} // namespace
-
-// The finest level's strength graph, the off-diagonal entries with |a_ij| >= theta max(m_i, m_j),
-// m_i the largest |a_ik| of row i, as a matrix of ones, made symmetric. The PPE's wide stencil
-// would otherwise make aggregates of hundreds of rows.
-CrsMatrix strongGraph(const CrsMatrix& a, double theta) {
-  const int n = a.numRows();
+// The largest |a_ik| of each row off the diagonal.
+Scalars largestOffDiagonal(const CrsMatrix& a) {
   auto rows = a.graph.row_map;
   auto entries = a.graph.entries;
   auto vals = a.values;
-  Scalars largest(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::largest"), n);
+  Scalars m(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::largest"), a.numRows());
   Kokkos::parallel_for(
-      "mpsk::Amg::largestOffDiagonal", Policy(0, n), KOKKOS_LAMBDA(int i) {
-        double m = 0.0;
+      "mpsk::Amg::largestOffDiagonal", Policy(0, a.numRows()), KOKKOS_LAMBDA(int i) {
+        double big = 0.0;
         for (int k = rows(i); k < rows(i + 1); ++k) {
           const double v = vals(k) < 0.0 ? -vals(k) : vals(k);
-          if (entries(k) != i && v > m)
-            m = v;
+          if (entries(k) != i && v > big)
+            big = v;
         }
-        largest(i) = m;
+        m(i) = big;
       });
-  const auto strong = KOKKOS_LAMBDA(int i, int k) {
+  return m;
+}
+
+// |a_ij| >= theta max(m_i, m_j), m_i the largest |a_ik| of row i off the diagonal: entry k of
+// row i is strong. Relative to both rows, so that the test is symmetric where A is.
+struct StrongEntry {
+  StrongEntry(const CrsMatrix& a, double theta_)
+      : entries(a.graph.entries), vals(a.values), theta(theta_), largest(largestOffDiagonal(a)) {}
+  KOKKOS_INLINE_FUNCTION bool operator()(int i, int k) const {
     const int j = entries(k);
     const double v = vals(k) < 0.0 ? -vals(k) : vals(k);
     const double m = largest(i) > largest(j) ? largest(i) : largest(j);
     return j != i && v > 0.0 && v >= theta * m;
-  };
+  }
+  CrsMatrix::index_type entries;
+  CrsMatrix::values_type vals;
+  double theta;
+  Scalars largest;
+};
+
+} // namespace
+
+// The finest level's strength graph, the strong off-diagonal entries as a matrix of ones, made
+// symmetric. The PPE's wide stencil would otherwise make aggregates of hundreds of rows.
+CrsMatrix strongGraph(const CrsMatrix& a, double theta) {
+  const int n = a.numRows();
+  auto rows = a.graph.row_map;
+  auto entries = a.graph.entries;
+  const StrongEntry strong(a, theta);
   Rows map("mpsk::Amg::strong_rows", n + 1);
   Kokkos::parallel_for(
       "mpsk::Amg::strongCount", Policy(0, n), KOKKOS_LAMBDA(int i) {
@@ -181,6 +199,44 @@ CrsMatrix strongGraph(const CrsMatrix& a, double theta) {
           }
       });
   return symmetrised(CrsMatrix("mpsk::Amg::strong", n, n, nnz, ones, map, cols));
+}
+
+// A's strong entries, each row's others added to its diagonal: the same row sums (the constants
+// the aggregates carry stay in its near null space) on a sparser pattern.
+CrsMatrix filteredOperator(const CrsMatrix& a, double theta) {
+  const int n = a.numRows();
+  auto rows = a.graph.row_map;
+  auto entries = a.graph.entries;
+  auto vals = a.values;
+  const StrongEntry kept(a, theta);
+  Rows map("mpsk::Amg::filtered_rows", n + 1);
+  Kokkos::parallel_for(
+      "mpsk::Amg::filteredCount", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        int c = 1; // the diagonal
+        for (int k = rows(i); k < rows(i + 1); ++k)
+          c += kept(i, k);
+        map(i + 1) = c;
+      });
+  scanCounts(map, n);
+  const int nnz = lastEntry(map, n);
+  Cols cols = allocColumns(nnz, "mpsk::Amg::filtered_columns");
+  Vals fvals = allocValues(nnz, "mpsk::Amg::filtered_values");
+  Kokkos::parallel_for(
+      "mpsk::Amg::filteredFill", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        const int first = map(i);
+        int c = first + 1;
+        double d = 0.0;
+        for (int k = rows(i); k < rows(i + 1); ++k)
+          if (kept(i, k)) {
+            cols(c) = entries(k);
+            fvals(c++) = vals(k);
+          } else {
+            d += vals(k); // the diagonal and the weak entries, in A's order
+          }
+        cols(first) = i;
+        fvals(first) = d;
+      });
+  return CrsMatrix("mpsk::Amg::filtered", n, n, nnz, fvals, map, cols);
 }
 
 // Aggregates of a symmetric strength graph, labels 0..count-1, -1 for rows without a strong
@@ -514,6 +570,9 @@ private:
   // theirs at r_e = 3.1 l0, 0.44 at 2.1 l0); measured best of 0.3, 0.5, 0.8 on the coarse drop.
   static constexpr double strength = 0.8;
   static constexpr int max_levels = 12;
+  // The finest level's prolongator is smoothed with the entries of at least half the largest:
+  // the two nearest shells (w = 2.1 and 1.19 at r_e = 3.1 l0), against 0.3 and 0.8 measured.
+  static constexpr double prolongator_strength = 0.5;
 
   // The damping from the largest eigenvalue of D^-1 A, estimated afresh or (a kept hierarchy)
   // the last estimate's: the matrix changes little from one step to the next.
@@ -546,13 +605,31 @@ private:
         break;
       const CrsMatrix tentative = tentativeProlongator(labels, n, coarse);
       const CrsMatrix tentative_t = transpose(tentative);
-      l.p = smoothedProlongator(l.a, tentative, labels, 4.0 / (3.0 * l.lambda));
+      l.p = prolongator(l, tentative, labels, _levels.size() == 1);
       l.r = transpose(l.p);
       CrsMatrix next = multiply(l.r, multiply(l.a, l.p));
       strong = coarseGraph(strong, tentative, tentative_t);
       _levels.push_back(Level{next});
     }
     _direct = _levels.back().a.numRows() <= coarse_rows && _cholesky.factor(_levels.back().a);
+  }
+
+  // P = (I - w D^-1 A) P_tent, on the finest level from A filtered: its weak entries widen P and
+  // every product after it. From 1e5 to 1.3e6 particles (2 threads) this took the set-up to
+  // 0.49-0.69 of its time, each cycle to 0.78-0.94 and the memory to 0.76-0.83, at the same 7-8
+  // iterations;
+  // filtering the coarse levels too raised them to 13-21
+  // (docs/data/amg_filtered_openmp_2026-12-24.txt).
+  static CrsMatrix prolongator(const Level& l, const CrsMatrix& tentative, const Cols& labels,
+                               bool finest) {
+    if (!finest)
+      return smoothedProlongator(l.a, tentative, labels, 4.0 / (3.0 * l.lambda));
+    const CrsMatrix filtered = filteredOperator(l.a, prolongator_strength);
+    Scalars inverse(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::filtered_weight"),
+                    filtered.numRows());
+    inverseDiagonal(filtered, inverse);
+    return smoothedProlongator(filtered, tentative, labels,
+                               4.0 / (3.0 * largestEigenvalue(filtered, inverse)));
   }
 
   static void allocate(Level& l, int n) {
@@ -629,19 +706,17 @@ PreconditionerModel amgPreconditioner() {
             return RelativeCost{1.0, 7.6, 8.5};
           },
           // Four vectors a level, and at the set-up's peak (its products) a multiple of the
-          // PPE's bytes that grows with the size as the coarse levels fill in: measured 1.17 at
-          // 5.6e3 rows (3D) and 1.39 at 3.6e3 (2D) in the memory tests with Kokkos Kernels 3.4,
-          // 1.56 and 1.83 with 4.6, and 1.65-1.84 from 2.3e4 to 1.3e6 (3.4;
-          // docs/data/multigrid_cpu_2026-12-23.json): 1.17 + 0.75 log10(rows / 5563) within
-          // [1.5, 1.85], with a tenth for margin.
+          // PPE's bytes: with the filtered prolongator 0.51-0.62 on the 3D tank from 1.2e5 to
+          // 1.3e6 particles (Kokkos Kernels 3.4, docs/data/amg_filtered_openmp_2026-12-24.jsonl),
+          // 0.15 and 0.49 on the memory tests' 3D and 2D scenes with 3.4, 0.33 and 0.70 with 4.6:
+          // 0.9 of them, with a tenth for margin.
           // On a GPU Kokkos Kernels' SpGEMM also holds a memory pool while it multiplies: a chunk
           // per (threads / vector length), each sized by the longest row of the product. On one
           // H200 (270,336 threads) the peak beyond the rest of this estimate was 0.26-0.29 GiB at
           // 3.6e3-5.6e3 rows, 1.8-2.1 at 1e5, 3.4-3.7 from 7e5 to 4.8e6: bounded by 300 MiB plus
           // 1,750 MiB a decade above 5e3 rows, at most 3,900 MiB, scaled by the threads.
           [](const LinearSystemSize& s) {
-            const double fill =
-                std::clamp(1.17 + 0.75 * std::log10(std::max(1.0, s.rows) / 5563.0), 1.5, 1.85);
+            const double fill = 0.9;
             const double pool_mib = std::min(
                 3900.0, 300.0 + 1750.0 * std::max(0.0, std::log10(std::max(1.0, s.rows) / 5e3)));
             return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill) * s.slack * s.owned +
