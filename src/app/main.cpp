@@ -287,6 +287,8 @@ int run(const Deck& deck, const std::string& out_dir, Checkpoint* restart,
     split += item;
   }
   std::printf("mpsk: time per phase: %s\n", split.c_str());
+  if (!s.solver_line.empty())
+    std::printf("mpsk: pressure: %s\n", s.solver_line.c_str());
   for (const std::string& line : s.probe_lines)
     std::printf("mpsk: %s\n", line.c_str());
   if (s.removed > 0)

@@ -353,6 +353,7 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
     sum.halo_transfer = halo->transferName();
   }
   sum.phases = sim.phaseTimes();
+  sum.solver_line = sim.ppeSolver().summary();
   for (const auto& p : probes)
     if (std::string line = p->summary(); !line.empty())
       sum.probe_lines.push_back(line);

@@ -165,6 +165,36 @@ TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
   expectSameCycle(applied(*grown, later, randomVector(n, 5)), fresh());
 }
 
+// The run's summary counts the hierarchy's builds by their cause: the first set-up, a set-up
+// after setUpAfresh() (a locality sort or a checkpoint), one for a matrix of another size (the
+// particle count changed) and one after CG's iterations grew by half; a kept set-up is none.
+TEST(Multigrid, SummaryCountsTheBuildsByTheirCause) {
+  const auto tank = [](double l0) {
+    const Deck deck = parseDeck(tank_deck, "tank", {"simulation.l0=" + std::to_string(l0)});
+    Simulation<2> sim(deck, buildParticles(deck));
+    assembleTankPpe(sim, deck);
+    return CrsMatrix("tank", sim.ppe().matrix());
+  };
+  const CrsMatrix small = tank(0.01), large = tank(0.005);
+  auto m = makePreconditioner({"amg"});
+  m->compute(small); // the first
+  m->solved(10);
+  m->compute(small); // kept
+  m->setUpAfresh();
+  m->compute(small); // afresh
+  m->compute(large); // another size
+  m->solved(10);
+  m->solved(18); // 18 > 1.5 x 10 + 2
+  m->compute(large);
+  m->compute(large); // kept
+  const std::string line = m->summary();
+  EXPECT_NE(line.find("built 4 times"), std::string::npos) << line;
+  EXPECT_NE(line.find("1 at the start, 1 after locality sorts and checkpoints, 1 as the particle "
+                      "count changed, 1 as CG's iterations grew by half"),
+            std::string::npos)
+      << line;
+}
+
 // On a rank of a decomposed run the cycle runs on the owned block: zero in the ghost entries
 // (other ranks' cycles), symmetric positive definite on the owned ones.
 TEST(Multigrid, OnSeveralRanksCyclesTheOwnedBlock) {

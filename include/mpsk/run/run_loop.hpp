@@ -28,6 +28,7 @@ struct RunSummary {
   double halo_seconds = 0;      // its particle moves and ghost refreshes, on the busiest rank
   std::string halo_transfer;    // how those reached MPI (describe(HaloTransfer))
   std::vector<std::string> probe_lines; // the probes' summaries (the crater's maximum depth)
+  std::string solver_line;              // the pressure solver's (the multigrid's set-ups)
   std::string directory;
   PhaseTimes phases; // wall time per phase over the whole run
 };

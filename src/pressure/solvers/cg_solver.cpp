@@ -22,6 +22,7 @@ public:
   std::string name() const override { return "cg+" + _m->name(); }
   int spmvPerIteration() const override { return 1 + _m->spmvPerApply(); }
   void setUpAfresh() override { _m->setUpAfresh(); }
+  std::string summary() const override { return _m->summary(); }
 
   void compute(const CrsMatrix& a) override {
     resize(a.numRows());

@@ -41,6 +41,8 @@ public:
   virtual void setUpAfresh() {}
   // Matrix-vector products one application costs (for the performance model).
   virtual int spmvPerApply() const { return 0; }
+  // A line for the run's summary (what its set-ups cost), or nothing.
+  virtual std::string summary() const { return {}; }
   // On several ranks: ghost entries to refresh before each product with A.
   void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
 

@@ -28,6 +28,8 @@ public:
   virtual void setUpAfresh() {}
   // Matrix-vector products per iteration, the preconditioner's included.
   virtual int spmvPerIteration() const = 0;
+  // A line for the run's summary (the preconditioner's set-ups), or nothing.
+  virtual std::string summary() const { return {}; }
   // On several ranks every rank owns its first rows; the rest are ghosts of other ranks' rows.
   void setGhostExchange(const GhostExchange* halo) { _halo = halo; }
 

@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <type_traits>
 #include <vector>
 
@@ -89,6 +90,17 @@ void offDiagonalGraph(const CrsMatrix& a, Rows& map, Cols& cols) {
           if (entries(k) != i)
             cols(c++) = entries(k);
       });
+}
+
+// A matrix's off-diagonal pattern as a matrix of ones: a graph.
+CrsMatrix onesOffDiagonal(const CrsMatrix& a) {
+  Rows map;
+  Cols cols;
+  offDiagonalGraph(a, map, cols);
+  const int n = a.numRows(), nnz = cols.extent(0);
+  Vals ones("mpsk::Amg::graph_values", nnz);
+  Kokkos::deep_copy(ones, 1.0);
+  return CrsMatrix("mpsk::Amg::graph", n, n, nnz, ones, map, cols);
 }
 
 // The union of a graph and its transpose: the distance-2 aggregation needs a symmetric graph,
@@ -169,37 +181,6 @@ struct StrongEntry {
 };
 
 } // namespace
-
-// The finest level's strength graph, the strong off-diagonal entries as a matrix of ones, made
-// symmetric. The PPE's wide stencil would otherwise make aggregates of hundreds of rows.
-CrsMatrix strongGraph(const CrsMatrix& a, double theta) {
-  const int n = a.numRows();
-  auto rows = a.graph.row_map;
-  auto entries = a.graph.entries;
-  const StrongEntry strong(a, theta);
-  Rows map("mpsk::Amg::strong_rows", n + 1);
-  Kokkos::parallel_for(
-      "mpsk::Amg::strongCount", Policy(0, n), KOKKOS_LAMBDA(int i) {
-        int c = 0;
-        for (int k = rows(i); k < rows(i + 1); ++k)
-          c += strong(i, k);
-        map(i + 1) = c;
-      });
-  scanCounts(map, n);
-  const int nnz = lastEntry(map, n);
-  Cols cols = allocColumns(nnz, "mpsk::Amg::strong_columns");
-  Vals ones = allocValues(nnz, "mpsk::Amg::strong_values");
-  Kokkos::parallel_for(
-      "mpsk::Amg::strongFill", Policy(0, n), KOKKOS_LAMBDA(int i) {
-        int c = map(i);
-        for (int k = rows(i); k < rows(i + 1); ++k)
-          if (strong(i, k)) {
-            cols(c) = entries(k);
-            ones(c++) = 1.0;
-          }
-      });
-  return symmetrised(CrsMatrix("mpsk::Amg::strong", n, n, nnz, ones, map, cols));
-}
 
 // A's strong entries, each row's others added to its diagonal: the same row sums (the constants
 // the aggregates carry stay in its near null space) on a sparser pattern.
@@ -421,6 +402,13 @@ CrsMatrix transpose(const CrsMatrix& p) {
   return CrsMatrix("mpsk::Amg::restriction", m, n, nnz, tvals, map, cols);
 }
 
+// The finest level's strength graph: the filtered operator's off-diagonal entries (A's strong
+// ones) as a matrix of ones, made symmetric. The PPE's wide stencil would otherwise make
+// aggregates of hundreds of rows.
+CrsMatrix strongGraph(const CrsMatrix& a, double theta) {
+  return symmetrised(onesOffDiagonal(filteredOperator(a, theta)));
+}
+
 // P = (I - w D^-1 A) P_tent.
 CrsMatrix smoothedProlongator(const CrsMatrix& a, const CrsMatrix& tentative, const Labels& labels,
                               double w) {
@@ -449,14 +437,7 @@ CrsMatrix smoothedProlongator(const CrsMatrix& a, const CrsMatrix& tentative, co
 // of the coarse operators, and as sparse as the aggregates' adjacency.
 CrsMatrix coarseGraph(const CrsMatrix& strong, const CrsMatrix& tentative,
                       const CrsMatrix& tentative_t) {
-  const CrsMatrix joined = multiply(tentative_t, multiply(strong, tentative));
-  Rows map;
-  Cols cols;
-  offDiagonalGraph(joined, map, cols);
-  const int m = joined.numRows(), nnz = cols.extent(0);
-  Vals ones("mpsk::Amg::strong_values", nnz);
-  Kokkos::deep_copy(ones, 1.0);
-  return CrsMatrix("mpsk::Amg::strong", m, m, nnz, ones, map, cols);
+  return onesOffDiagonal(multiply(tentative_t, multiply(strong, tentative)));
 }
 
 namespace {
@@ -537,24 +518,44 @@ public:
   void compute(const CrsMatrix& a) override {
     const bool ghosts = _halo && _halo->owned() < a.numRows();
     const CrsMatrix fine = ghosts ? ownedBlock(a, _halo->owned()) : a;
-    if (!_levels.empty() && _levels[0].a.numRows() == fine.numRows() && !_rebuild) {
+    const Cause cause = _levels.empty()                            ? Cause::First
+                        : _levels[0].a.numRows() != fine.numRows() ? Cause::Size
+                                                                   : _rebuild;
+    if (cause == Cause::None) {
       _levels[0].a = fine; // the coarse levels stay: still a positive definite cycle
       smootherWeights(_levels[0], false);
       return;
     }
+    Kokkos::Timer timer;
     build(fine);
-    _rebuild = false;
+    Kokkos::fence();
+    _build_seconds += timer.seconds();
+    ++_builds[static_cast<int>(cause)];
+    _rebuild = Cause::None;
     _fresh_iterations = -1;
   }
 
   void solved(int iterations) override {
     if (_fresh_iterations < 0)
       _fresh_iterations = iterations;
-    else if (iterations > 1.5 * _fresh_iterations + 2)
-      _rebuild = true;
+    else if (iterations > 1.5 * _fresh_iterations + 2 && _rebuild == Cause::None)
+      _rebuild = Cause::Iterations;
   }
 
-  void setUpAfresh() override { _rebuild = true; }
+  void setUpAfresh() override { _rebuild = Cause::Afresh; }
+
+  std::string summary() const override {
+    int total = 0;
+    for (int b : _builds)
+      total += b;
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "multigrid hierarchy built %d times in %.3g s: %d at the start, %d after "
+                  "locality sorts and checkpoints, %d as the particle count changed, %d as CG's "
+                  "iterations grew by half",
+                  total, _build_seconds, _builds[1], _builds[2], _builds[3], _builds[4]);
+    return line;
+  }
 
   void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) override {
     const int n = _levels[0].a.numRows();
@@ -682,11 +683,16 @@ private:
       sweep(l, b, x, t, false);
   }
 
+  // Why the next set-up builds the hierarchy anew (None: it keeps the coarse levels).
+  enum class Cause { None, First, Afresh, Size, Iterations };
+
   std::vector<Level> _levels;
   DenseCholesky _cholesky;
   bool _direct = false;
-  bool _rebuild = false;
+  Cause _rebuild = Cause::None;
   int _fresh_iterations = -1;
+  int _builds[5] = {};
+  double _build_seconds = 0.0;
 };
 
 } // namespace detail
