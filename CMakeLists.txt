@@ -116,9 +116,6 @@ endif()
 # the host compiler directly.
 if(Kokkos_ENABLE_CUDA)
   set_source_files_properties(${MPSK_DECK_SOURCES} PROPERTIES COMPILE_OPTIONS --host-only)
-  # The preconditioner a deck gets without naming one is the measured best of its backend.
-  set_source_files_properties(src/config/solvers/cg.cpp PROPERTIES COMPILE_DEFINITIONS
-                                                                   MPSK_CUDA_DEFAULTS)
 endif()
 
 # The commit `mpsk --version` names, refreshed on every build (cmake/git_commit.cmake).

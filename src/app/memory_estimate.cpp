@@ -42,6 +42,7 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   system.decomposed = decomposed;
   system.owned = decomposed ? (n - double(ghosts)) / std::max(n, 1.0) : 1.0;
   system.slack = slack;
+  system.dim = deck.dim;
 #ifdef KOKKOS_ENABLE_CUDA
   system.device_threads = Kokkos::is_initialized() ? ExecSpace().concurrency() : 0;
 #endif

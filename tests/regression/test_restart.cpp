@@ -59,10 +59,6 @@ TEST(Restart, RestartedRunMatchesUninterruptedBitwise) {
 // makes the next step set it up afresh, as the restarted run does, so the two still agree bit for
 // bit.
 TEST(Restart, RestartedRunWithMultigridMatchesUninterruptedBitwise) {
-#ifdef KOKKOS_ENABLE_CUDA
-  GTEST_SKIP() << "on CUDA Kokkos Kernels' SpGEMM sums the coarse levels' entries in the order "
-                  "its threads arrive: a restart matches to round-off there, not bit for bit";
-#endif
   const std::string amg = "--set pressure.preconditioner=\"amg\"";
   const auto whole = test::runDeck(deck, "restart_amg_whole", amg);
   ASSERT_EQ(whole.exit_code, 0) << test::logOf(whole);

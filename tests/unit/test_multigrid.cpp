@@ -54,19 +54,10 @@ double dot(const std::vector<double>& u, const Scalars& v, int n) {
   return s;
 }
 
-// The same set-up, applied: bit for bit on the host; on CUDA to round-off, since Kokkos Kernels'
-// SpGEMM sums a coarse entry's products in the order its threads arrive.
+// The same set-up, applied: bit for bit on every backend (the products' accumulators add each
+// entry in a fixed order and their rows are sorted), which bitwise restarts need.
 void expectSameCycle(const std::vector<double>& a, const std::vector<double>& b) {
-#ifdef KOKKOS_ENABLE_CUDA
-  ASSERT_EQ(a.size(), b.size());
-  double scale = 0.0;
-  for (double v : a)
-    scale = std::max(scale, std::abs(v));
-  for (std::size_t i = 0; i < a.size(); ++i)
-    ASSERT_NEAR(a[i], b[i], 1e-10 * scale) << i;
-#else
   EXPECT_EQ(a, b);
-#endif
 }
 
 // (M^-1 u, v) = (u, M^-1 v) and (u, M^-1 u) > 0 on random vectors, over the first n entries.
@@ -507,11 +498,33 @@ void expectGalerkinProductMatchesTheHost(detail::amg::Accumulator accumulator, c
   const Rows ap_ref = hostProduct(a_ref, p_ref);
   expectSameMatrix(ap, ap_ref, name);
   expectSameMatrix(rap, hostProduct(r_ref, ap_ref), name);
-  // Reported, not asserted: on a GPU the hashed accumulator adds in the order its threads arrive.
+  // Reported, not asserted: the backend's choice is (GalerkinProductRepeatsBitForBit).
   const HostCrs once(rap),
       twice(detail::amg::multiply(r, detail::amg::multiply(a, p, accumulator), accumulator));
   std::printf("%s accumulator: A P and P^T (A P) of %d rows in %.3f s, %s a second time\n", name, n,
               seconds, once.vals == twice.vals ? "bit for bit" : "different");
+}
+
+// The backend's product, four times: the same columns in the same order and the same values,
+// bit for bit (on a GPU, Kokkos Kernels' hashed accumulator adds a long row's products in the order
+// its threads arrive and places columns as they insert them).
+TEST(Multigrid, GalerkinProductRepeatsBitForBit) {
+  const Deck deck = parseDeck(tank_deck_3d, "tank3d");
+  Simulation<3> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const CrsMatrix& a = sim.ppe().matrix();
+  int count = 0;
+  const auto labels = detail::amg::aggregate(detail::amg::strongGraph(a, 0.8), count);
+  const CrsMatrix p = detail::amg::smoothedProlongator(
+      a, detail::amg::tentativeProlongator(labels, a.numRows(), count), labels, 0.7);
+  const CrsMatrix r = detail::amg::transpose(p);
+  const HostCrs first(detail::amg::multiply(r, detail::amg::multiply(a, p)));
+  for (int again = 0; again < 3; ++again) {
+    const HostCrs next(detail::amg::multiply(r, detail::amg::multiply(a, p)));
+    ASSERT_EQ(next.rows, first.rows);
+    ASSERT_EQ(next.cols, first.cols);
+    ASSERT_EQ(next.vals, first.vals) << "product " << again + 2;
+  }
 }
 
 TEST(Multigrid, DenseAccumulatorProductMatchesTheHost) {

@@ -4,16 +4,12 @@
 namespace mpsk {
 
 namespace {
-// The measured best of each backend (perf/README.md). On the host the multigrid: on two CPU
-// cores its solve is 1.8x Jacobi's on the coarse drop and 2.3x on the 1.2e5-particle tank. On
-// CUDA Jacobi: the multigrid took the study scene's 40 ms in 55.0 s against Jacobi's 94.3 on one
-// H200 (2026-12-24), but its runs there differ at round-off from run to run (Kokkos Kernels'
-// SpGEMM sums in the order its threads arrive), which the bitwise restart tests refuse.
-#ifdef MPSK_CUDA_DEFAULTS
-const char* const default_preconditioner = "jacobi";
-#else
+// The measured best of each backend (perf/README.md): the multigrid. On two CPU cores its solve
+// is 1.8x Jacobi's on the coarse drop and 2.3x on the 1.2e5-particle tank; on one H200 it took
+// the study scene's 40 ms in 55.0 s against Jacobi's 94.3 (2026-12-24). On a GPU its products
+// add in a fixed order (the dense accumulator, rows sorted), so its runs repeat bit for bit (one
+// H100, 2026-12-24, docs/data/multigrid-cuda-h100-2026-12-24/).
 const char* const default_preconditioner = "amg";
-#endif
 } // namespace
 
 ModelEntry cgSolverEntry() {

@@ -22,6 +22,7 @@ struct LinearSystemSize {
   bool decomposed = false;
   double slack = 1.125;        // capacity growth of the CG vectors and lists
   double device_threads = 0.0; // a GPU's concurrency as Kokkos counts it; 0 on the host
+  int dim = 3;
 };
 
 // Measured against Jacobi-preconditioned CG on the same scenes (perf/README.md).

@@ -24,6 +24,11 @@
 
 #include <KokkosGraph_MIS2.hpp>
 #include <KokkosSparse_spmv.hpp>
+#ifdef KOKKOSKERNELS_VERSION // 4.x
+#include <KokkosSparse_SortCrs.hpp>
+#else
+#include <KokkosKernels_SparseUtils.hpp>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -336,11 +341,13 @@ double largestEigenvalue(const CrsMatrix& a, const Scalars& inv_diag) {
 CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b, Accumulator accumulator) {
   using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
                                                                   MemSpace, MemSpace>;
-  // The hashed accumulator on every backend: with the set-up script's Hopper fix it runs on an
-  // H200, where the memory test's 5,563-particle scene peaked at 317 MiB with it, 624 with the
-  // dense one (2026-12-24).
+  constexpr bool host_memory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+  // The hashed accumulator on the host. On a GPU it spreads
+  // a long row over a team whose threads add into one entry in the order they arrive (Kokkos
+  // Kernels 3.4's SPREADTEAM kernels), so runs differ at round-off; the dense one adds each
+  // entry's products in A's row order, one thread a row.
   if (accumulator == Accumulator::Backend)
-    accumulator = Accumulator::Hashed;
+    accumulator = host_memory ? Accumulator::Hashed : Accumulator::Dense;
   Handle h;
   h.create_spgemm_handle(accumulator == Accumulator::Dense    ? KokkosSparse::SPGEMM_KK_DENSE
                          : accumulator == Accumulator::Memory ? KokkosSparse::SPGEMM_KK_MEMORY
@@ -348,6 +355,16 @@ CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b, Accumulator accumulat
   CrsMatrix c;
   KokkosSparse::spgemm_symbolic(h, a, false, b, false, c);
   KokkosSparse::spgemm_numeric(h, a, false, b, false, c);
+  // Columns in order on a GPU: its accumulators place them in the order its threads insert them,
+  // and every product and SpMV that reads c sums a row in its stored order (the host's order is
+  // the hash map's, the same on every run).
+  if (!host_memory) {
+#ifdef KOKKOSKERNELS_VERSION // 4.x
+    KokkosSparse::sort_crs_matrix(c);
+#else
+    KokkosKernels::Impl::sort_crs_matrix(c);
+#endif
+  }
   return c;
 }
 
@@ -717,14 +734,19 @@ PreconditionerModel amgPreconditioner() {
           // 0.15 and 0.49 on the memory tests' 3D and 2D scenes with 3.4, 0.33 and 0.70 with 4.6:
           // 0.9 of them, with a tenth for margin.
           // On a GPU Kokkos Kernels' SpGEMM also holds a memory pool while it multiplies: a chunk
-          // per (threads / vector length), each sized by the longest row of the product. On one
-          // H200 (270,336 threads) the peak beyond the rest of this estimate was 0.26-0.29 GiB at
-          // 3.6e3-5.6e3 rows, 1.8-2.1 at 1e5, 3.4-3.7 from 7e5 to 4.8e6: bounded by 300 MiB plus
-          // 1,750 MiB a decade above 5e3 rows, at most 3,900 MiB, scaled by the threads.
+          // per (threads / vector length), each sized by the longest row of the product. With the
+          // dense accumulator and the filtered prolongator, on one H100 (270,336 threads,
+          // 2026-12-24, docs/data/multigrid-cuda-h100-2026-12-24/) the peak beyond the rest of
+          // this estimate was 609 MiB on the memory tests' 3D scene (5.6e3 rows), 242 on the 2D
+          // one (3.6e3), 1.1 and 1.9 GiB on the 3D tank at 2.3e4 and 1.2e5, and within 1.4 GiB
+          // from 7e5 to 4.8e6: 650 MiB plus 1,000 a decade above 5,563 rows, at most 2,000, 0.4 of
+          // it in 2D, scaled by the threads.
           [](const LinearSystemSize& s) {
             const double fill = 0.9;
-            const double pool_mib = std::min(
-                3900.0, 300.0 + 1750.0 * std::max(0.0, std::log10(std::max(1.0, s.rows) / 5e3)));
+            const double pool_mib =
+                (s.dim == 3 ? 1.0 : 0.4) *
+                std::min(2000.0, 650.0 + 1000.0 * std::max(0.0, std::log10(std::max(1.0, s.rows) /
+                                                                           5563.0)));
             return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill) * s.slack * s.owned +
                    pool_mib * 1048576.0 * s.device_threads / 270336.0;
           },
