@@ -547,7 +547,7 @@ public:
     build(fine);
     Kokkos::fence();
     _build_seconds += timer.seconds();
-    ++_builds[static_cast<int>(cause)];
+    ++_builds[int(cause)];
     _rebuild = Cause::None;
     _fresh_iterations = -1;
   }
@@ -570,7 +570,8 @@ public:
                   "multigrid hierarchy built %d times in %.3g s: %d at the start, %d after "
                   "locality sorts and checkpoints, %d as the particle count changed, %d as CG's "
                   "iterations grew by half",
-                  total, _build_seconds, _builds[1], _builds[2], _builds[3], _builds[4]);
+                  total, _build_seconds, builds(Cause::First), builds(Cause::Afresh),
+                  builds(Cause::Size), builds(Cause::Iterations));
     return line;
   }
 
@@ -708,7 +709,8 @@ private:
   bool _direct = false;
   Cause _rebuild = Cause::None;
   int _fresh_iterations = -1;
-  int _builds[5] = {};
+  int _builds[int(Cause::Iterations) + 1] = {};
+  int builds(Cause c) const { return _builds[int(c)]; }
   double _build_seconds = 0.0;
 };
 
