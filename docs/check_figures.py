@@ -720,6 +720,49 @@ for lead, scene in (("coarse drop | 97,027", "drop"), ("tank, l0 = 5 mm | 115,45
         CLAIMS.append(("perf/README.md", (pat, g + 1), lambda s=scene, v=variant, w=what: filter_ab(s, v, w)))
 
 
+# perf/README.md's tables of the hierarchy followed through sorts and removals (one H200,
+# 2026-12-24): wall, CG mean, builds, their seconds and the crater, from each run's log.
+FOLLOW = "docs/data/multigrid-follow-h200-2026-12-24/"
+
+
+def log_figure(rel, what):
+    with open(os.path.join(ROOT, FOLLOW + rel)) as f:
+        text = f.read()
+    found = {"wall": r" in ([\d.]+) s wall", "cg": r"CG iterations mean ([\d.]+)",
+             "builds": r"built (\d+) times", "seconds": r"built \d+ times in ([\d.]+) s",
+             "crater": r"crater: maximum depth ([\d.]+) mm"}[what]
+    return float(re.search(found, text).group(1))
+
+
+for lead, log in (("rebuilt at sorts and removals (main at b603ffb) | 48", "study_rebuilt_console.txt"),
+                  ("**followed (now)** | 47", "study_followed.log"),
+                  ("followed, rebuilt too past 110 extra iterations", "study_followed_amortized110.log"),
+                  ("followed, filter 0.3 | ", "study_followed_theta0.3.log"),
+                  ("followed, filter 0.3, past 110 extra iterations | 47", "study_followed_theta0.3_amortized110.log"),
+                  ("followed, unfiltered, past 110 extra iterations", "study_followed_unfiltered_amortized110.log"),
+                  ("rebuilt at sorts and removals (main at b603ffb) | 20", "crater_r8_rebuilt.log"),
+                  ("**followed (now)** | 19", "crater_r8_followed.log"),
+                  ("followed, past 110 extra iterations (none fired: the same computation)",
+                   "crater_r8_followed_amortized110.log"),
+                  ("followed, filter 0.3, past 110 extra iterations | 18", "crater_r8_followed_theta0.3_amortized110.log")):
+    # the lead may end inside the wall figure (two tables share the row names): match from its start
+    head, _, digits = lead.partition(" | ")
+    pat = (r"\| " + re.escape(head) + r" \| (" + re.escape(digits) + r"[\d.]*) s \| ([\d.]+) \| (\d+) \| ([\d.]+) s \| ([\d.]+) mm \|")
+    for g, what in enumerate(("wall", "cg", "builds", "seconds", "crater")):
+        CLAIMS.append(("perf/README.md", (pat, g + 1), lambda r=log, w=what: log_figure(r, w)))
+
+
+ACC = "docs/accuracy-cost.md"
+CLAIMS += [
+    (ACC, r"R/l0 = 8\ntook ([\d.]+) s \(CG", lambda: log_figure("crater_r8_followed.log", "wall")),
+    (ACC, r"took [\d.]+ s \(CG ([\d.]+), crater", lambda: log_figure("crater_r8_followed.log", "cg")),
+    (ACC, r"CG [\d.]+, crater ([\d.]+) mm, \+3", lambda: log_figure("crater_r8_followed.log", "crater")),
+    (ACC, r"crater [\d.]+ mm, (\+[\d.]+) %\)", lambda: 100 * (log_figure("crater_r8_followed.log", "crater") / 4.115 - 1)),
+    (ACC, r"and ([\d.]+) s with the hierarchy rebuilt", lambda: log_figure("crater_r8_rebuilt.log", "wall")),
+    (ACC, r"sort and removal as on main at b603ffb \(([\d.]+) mm\)", lambda: log_figure("crater_r8_rebuilt.log", "crater")),
+]
+
+
 def main():
     failures, checked = [], 0
     texts = {}

@@ -183,7 +183,7 @@ template <int Dim> void Simulation<Dim>::exchangeParticles() {
     const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
     _p.permute(perm);
     _source->permute(perm);
-    _solver->setUpAfresh(); // a kept set-up's rows would be other particles now
+    _solver->renumbered(perm, _p.count);
   }
   _halo->buildGhosts(_p, _source->carried());
   ensureCapacity();
@@ -213,6 +213,7 @@ template <int Dim> int Simulation<Dim>::removeLeaving() {
       continue;
     _p.permute(r.order);
     _source->permute(r.order);
+    _solver->renumbered(r.order, r.kept);
     removed += _p.count - r.kept;
     _p.count = _p.owned = r.kept; // before the ghosts are appended on a decomposed run
   }
@@ -429,7 +430,7 @@ template <int Dim> StepReport Simulation<Dim>::step() {
       const auto perm = Kokkos::subview(_search.cellOrder(), Kokkos::make_pair(0, _p.count));
       _p.permute(perm);
       _source->permute(perm);
-      _solver->setUpAfresh(); // a kept set-up's rows would be other particles now
+      _solver->renumbered(perm, _p.count);
     }
     if (_boundary_hooks & Boundary<Dim>::Adds)
       addEntering();

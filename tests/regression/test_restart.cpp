@@ -55,13 +55,18 @@ TEST(Restart, RestartedRunMatchesUninterruptedBitwise) {
     EXPECT_EQ(test::fileText(whole.directory / csv), test::fileText(second.directory / csv)) << csv;
 }
 
-// With the multigrid preconditioner, which keeps its hierarchy from step to step: a checkpoint
+// With the multigrid preconditioner, which keeps its hierarchy from step to step and follows its
+// particles through locality sorts (every 70 steps here, off the checkpoints' 100): a checkpoint
 // makes the next step set it up afresh, as the restarted run does, so the two still agree bit for
 // bit.
 TEST(Restart, RestartedRunWithMultigridMatchesUninterruptedBitwise) {
-  const std::string amg = "--set pressure.preconditioner=\"amg\"";
+  const std::string amg =
+      "--set pressure.preconditioner=\"amg\" --set simulation.reorder_interval=70";
   const auto whole = test::runDeck(deck, "restart_amg_whole", amg);
   ASSERT_EQ(whole.exit_code, 0) << test::logOf(whole);
+  EXPECT_NE(test::logOf(whole).find("followed the particles through 8 locality sorts"),
+            std::string::npos)
+      << test::logOf(whole);
   const auto first =
       test::runDeck(deck, "restart_amg_parts", amg + " --set simulation.end_time=0.03");
   ASSERT_EQ(first.exit_code, 0) << test::logOf(first);

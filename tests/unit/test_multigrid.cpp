@@ -1,7 +1,8 @@
 // The smoothed-aggregation multigrid preconditioner (pressure.preconditioner = "amg"): CG's
 // iterations do not grow as the tank is refined, the cycle is symmetric positive definite (what
-// CG needs) also with a hierarchy kept from an earlier matrix and on a rank's owned block, and a
-// set-up started afresh is the set-up a new preconditioner makes, bit for bit.
+// CG needs) also with a hierarchy kept from an earlier matrix and on a rank's owned block, the
+// hierarchy follows its particles through sorts and removals, and a set-up started afresh is the
+// set-up a new preconditioner makes, bit for bit.
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/pressure/solvers/multigrid_parts.hpp"
 #include "mpsk/scene/geometry.hpp"
@@ -156,8 +157,150 @@ TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
   expectSameCycle(applied(*grown, later, randomVector(n, 5)), fresh());
 }
 
+template <class View = Indices>
+View toDevice(const std::vector<typename View::non_const_value_type>& h) {
+  View v("copy", h.size());
+  auto m = Kokkos::create_mirror_view(v);
+  for (std::size_t i = 0; i < h.size(); ++i)
+    m(i) = h[i];
+  Kokkos::deep_copy(v, m);
+  return v;
+}
+
+// Row i of the result is row order[i] of a, for i < kept, its columns renumbered alike and the
+// dropped rows' columns left out: the PPE after a locality sort and a removal.
+CrsMatrix renumberedMatrix(const CrsMatrix& a, const std::vector<int>& order, int kept) {
+  const HostCrs h(a);
+  std::vector<int> at(h.n(), -1), rows{0}, cols;
+  std::vector<double> vals;
+  for (int i = 0; i < kept; ++i)
+    at[order[i]] = i;
+  for (int i = 0; i < kept; ++i) {
+    for (int k = h.rows[order[i]]; k < h.rows[order[i] + 1]; ++k)
+      if (at[h.cols[k]] >= 0) {
+        cols.push_back(at[h.cols[k]]);
+        vals.push_back(h.vals[k]);
+      }
+    rows.push_back(static_cast<int>(cols.size()));
+  }
+  return CrsMatrix("renumbered", kept, kept, static_cast<int>(vals.size()), toDevice<Scalars>(vals),
+                   toDevice<CrsMatrix::row_map_type::non_const_type>(rows), toDevice(cols));
+}
+
+Scalars renumberedVector(const Scalars& x, const std::vector<int>& order, int kept) {
+  const auto h = toHost(x, static_cast<int>(order.size()));
+  Scalars v("renumbered", kept);
+  auto m = Kokkos::create_mirror_view(v);
+  for (int i = 0; i < kept; ++i)
+    m(i) = h[order[i]];
+  Kokkos::deep_copy(v, m);
+  return v;
+}
+
+// A locality sort renumbers the particles and a removal drops some: the hierarchy follows them
+// (its finest prolongator's rows renumbered or dropped) instead of being built again. After the
+// sort it is the same cycle in the new numbering, to the round-off of sums taken in another order;
+// after a removal it is still symmetric positive definite, and CG on the remaining rows needs no
+// more iterations than the run's rule for building afresh allows (1.5 x a fresh build's + 2).
+TEST(Multigrid, HierarchyFollowsTheParticlesThroughSortsAndRemovals) {
+  const Deck deck = parseDeck(tank_deck, "tank", {"simulation.l0=0.005"});
+  Simulation<2> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const CrsMatrix a("a", sim.ppe().matrix());
+  const int n = a.numRows();
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i)
+    order[i] = i;
+  std::mt19937 gen(7);
+  std::shuffle(order.begin(), order.end(), gen);
+
+  auto m = makePreconditioner({"amg"});
+  m->compute(a);
+  const Scalars r = randomVector(n, 5);
+  const auto z = applied(*m, a, r);
+  m->renumbered(toDevice(order), n);
+  const CrsMatrix sorted = renumberedMatrix(a, order, n);
+  m->compute(sorted);
+  const auto zs = applied(*m, sorted, renumberedVector(r, order, n));
+  double worst = 0.0, largest = 0.0;
+  for (int i = 0; i < n; ++i) {
+    worst = std::max(worst, std::abs(zs[i] - z[order[i]]));
+    largest = std::max(largest, std::abs(z[i]));
+  }
+  EXPECT_LT(worst, 1e-12 * largest);
+
+  // A removal of particles off the liquid (free-surface rows, the diagonal alone: splash leaving
+  // the domain), a stable partition with the kept rows first: followed.
+  const auto removalOf = [](const std::vector<char>& gone) {
+    std::vector<int> order;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int i = 0; i < static_cast<int>(gone.size()); ++i)
+        if (gone[i] == pass)
+          order.push_back(i);
+    return order;
+  };
+  const HostCrs host(sorted);
+  std::vector<char> surface(n, 0);
+  int dropped = 0;
+  for (int i = 0; i < n && dropped < 40; ++i)
+    if (host.rows[i + 1] - host.rows[i] == 1 && i % 3 == 0)
+      surface[i] = 1, ++dropped;
+  ASSERT_EQ(dropped, 40);
+  const int kept = n - dropped;
+  const std::vector<int> removal = removalOf(surface);
+  m->renumbered(toDevice(removal), kept);
+  const CrsMatrix fewer = renumberedMatrix(sorted, removal, kept);
+  m->compute(fewer);
+  expectSymmetricPositive(*m, fewer, kept);
+  EXPECT_NE(m->summary().find("built 1 times"), std::string::npos) << m->summary();
+  EXPECT_NE(m->summary().find("through 2 locality sorts and removals"), std::string::npos);
+
+  const auto iterations = [&](bool follow) {
+    auto solver = makeCgSolver({"amg"}, deck.tolerance, 5000);
+    solver->compute(follow ? a : fewer);
+    if (follow) {
+      solver->renumbered(toDevice(order), n);
+      solver->compute(sorted);
+      solver->renumbered(toDevice(removal), kept);
+      solver->compute(fewer);
+    }
+    const Scalars b = randomVector(kept, 9);
+    Scalars x("x", kept);
+    const SolveResult res = solver->solve(fewer, b, x);
+    EXPECT_TRUE(res.converged);
+    return res.iterations;
+  };
+  const int fresh = iterations(false), followed = iterations(true);
+  std::printf("CG iterations after a sort and a removal: %d with the hierarchy followed, %d built "
+              "afresh\n",
+              followed, fresh);
+  EXPECT_LE(followed, 1.5 * fresh + 2);
+
+  // Unknowns removed (2 % of the rows, spread through the tank): a hole in the coarse space,
+  // built again.
+  std::vector<char> inside(kept, 0);
+  for (int i = 0; i < kept; i += 50)
+    inside[(i * 7919) % kept] = 1;
+  const int left = kept - static_cast<int>(std::count(inside.begin(), inside.end(), 1));
+  m->renumbered(toDevice(removalOf(inside)), left);
+  m->compute(renumberedMatrix(fewer, removalOf(inside), left));
+  EXPECT_NE(m->summary().find("1 after renumberings it could not follow"), std::string::npos)
+      << m->summary();
+
+  // Rows it never saw (particles added since the last set-up): built again.
+  auto added = makePreconditioner({"amg"});
+  added->compute(fewer);
+  std::vector<int> longer(kept + 3);
+  for (int i = 0; i < kept + 3; ++i)
+    longer[i] = i;
+  added->renumbered(toDevice(longer), kept + 3);
+  added->compute(fewer);
+  EXPECT_NE(added->summary().find("1 after renumberings it could not follow"), std::string::npos)
+      << added->summary();
+}
+
 // The run's summary counts the hierarchy's builds by their cause: the first set-up, a set-up
-// after setUpAfresh() (a locality sort or a checkpoint), one for a matrix of another size (the
+// after setUpAfresh() (a checkpoint), one for a matrix of another size (the
 // particle count changed) and one after CG's iterations grew by half; a kept set-up is none.
 TEST(Multigrid, SummaryCountsTheBuildsByTheirCause) {
   const auto tank = [](double l0) {
@@ -180,8 +323,8 @@ TEST(Multigrid, SummaryCountsTheBuildsByTheirCause) {
   m->compute(large); // kept
   const std::string line = m->summary();
   EXPECT_NE(line.find("built 4 times"), std::string::npos) << line;
-  EXPECT_NE(line.find("1 at the start, 1 after locality sorts and checkpoints, 1 as the particle "
-                      "count changed, 1 as CG's iterations grew by half"),
+  EXPECT_NE(line.find("1 at the start, 1 after checkpoints, 0 after renumberings it could not "
+                      "follow, 1 as the particle count changed, 1 as CG's iterations grew by half"),
             std::string::npos)
       << line;
 }

@@ -22,6 +22,7 @@ public:
   std::string name() const override { return "cg+" + _m->name(); }
   int spmvPerIteration() const override { return 1 + _m->spmvPerApply(); }
   void setUpAfresh() override { _m->setUpAfresh(); }
+  void renumbered(const Indices& order, int kept) override { _m->renumbered(order, kept); }
   std::string summary() const override { return _m->summary(); }
 
   void compute(const CrsMatrix& a) override {

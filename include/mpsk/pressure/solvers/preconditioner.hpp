@@ -8,8 +8,8 @@
 //               z = 0 (Kokkos Kernels); the colouring is redone for every new matrix graph;
 //               on several ranks each rank sweeps the block of its owned rows and columns
 //   amg         one symmetric V-cycle of smoothed-aggregation algebraic multigrid, built on the
-//               device; its hierarchy kept across matrices of the same size until CG's
-//               iterations grow by half
+//               device; its hierarchy kept across matrices, its finest rows following the
+//               particles through sorts and removals, until CG's iterations grow by half
 //   none        z = r
 // Each is one file in src/pressure/solvers/preconditioners/ with its registry entry.
 #include "mpsk/core/types.hpp"
@@ -39,6 +39,10 @@ public:
   // The next compute() sets up from that matrix alone, as a run restarted from a checkpoint
   // written now would: a kept set-up would otherwise make the two runs' frames differ.
   virtual void setUpAfresh() {}
+  // The unknowns were renumbered (a locality sort, particles removed): row i of the next matrix
+  // is row order(i) of the last one, for i < kept, and the others are gone. A set-up that can
+  // follow its rows keeps itself; the rest set up afresh.
+  virtual void renumbered(const Indices& /*order*/, int /*kept*/) { setUpAfresh(); }
   // Matrix-vector products one application costs (for the performance model).
   virtual int spmvPerApply() const { return 0; }
   // A line for the run's summary (what its set-ups cost), or nothing.

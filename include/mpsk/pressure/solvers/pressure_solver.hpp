@@ -26,6 +26,8 @@ public:
   virtual SolveResult solve(const CrsMatrix& a, const Scalars& b, Scalars& x) = 0;
   // The next compute() keeps nothing of earlier matrices (Preconditioner::setUpAfresh).
   virtual void setUpAfresh() {}
+  // The unknowns were renumbered (Preconditioner::renumbered).
+  virtual void renumbered(const Indices& /*order*/, int /*kept*/) { setUpAfresh(); }
   // Matrix-vector products per iteration, the preconditioner's included.
   virtual int spmvPerIteration() const = 0;
   // A line for the run's summary (the preconditioner's set-ups), or nothing.

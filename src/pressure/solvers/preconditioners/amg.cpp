@@ -419,6 +419,44 @@ CrsMatrix transpose(const CrsMatrix& p) {
   return CrsMatrix("mpsk::Amg::restriction", m, n, nnz, tvals, map, cols);
 }
 
+// Rows order(0), ..., order(kept - 1) of p, in that order: a prolongator whose fine rows were
+// renumbered (a locality sort) or dropped (particles removed). Each row keeps its stored order.
+CrsMatrix selectedRows(const CrsMatrix& p, const Indices& order, int kept) {
+  auto rows = p.graph.row_map;
+  auto entries = p.graph.entries;
+  auto vals = p.values;
+  Rows map("mpsk::Amg::selected_rows", kept + 1);
+  Kokkos::parallel_for(
+      "mpsk::Amg::selectedCount", Policy(0, kept),
+      KOKKOS_LAMBDA(int i) { map(i + 1) = rows(order(i) + 1) - rows(order(i)); });
+  scanCounts(map, kept);
+  const int nnz = lastEntry(map, kept);
+  Cols cols = allocColumns(nnz, "mpsk::Amg::selected_columns");
+  Vals svals = allocValues(nnz, "mpsk::Amg::selected_values");
+  Kokkos::parallel_for(
+      "mpsk::Amg::selectedFill", Policy(0, kept), KOKKOS_LAMBDA(int i) {
+        const int from = rows(order(i));
+        for (int k = map(i); k < map(i + 1); ++k) {
+          cols(k) = entries(from + k - map(i));
+          svals(k) = vals(from + k - map(i));
+        }
+      });
+  return CrsMatrix("mpsk::Amg::prolongator", kept, p.numCols(), nnz, svals, map, cols);
+}
+
+// Whether a dropped row reaches the coarse levels (its prolongator row holds entries). A splash
+// particle leaving the domain does not: on the free surface, its row of the PPE is its diagonal
+// alone, so no aggregate holds it. An unknown's removal would leave a hole in the coarse space
+// (measured on the 2D tank: 2 % of the rows dropped at random took CG from 9 to 19 iterations).
+bool reachedRowsDropped(const CrsMatrix& p, const Indices& order, int kept) {
+  auto rows = p.graph.row_map;
+  int reached = 0;
+  Kokkos::parallel_reduce(
+      "mpsk::Amg::droppedReached", Policy(kept, static_cast<int>(order.extent(0))),
+      KOKKOS_LAMBDA(int i, int& sum) { sum += rows(order(i) + 1) > rows(order(i)); }, reached);
+  return reached > 0;
+}
+
 // The finest level's strength graph: the filtered operator's off-diagonal entries (A's strong
 // ones) as a matrix of ones, made symmetric. The PPE's wide stencil would otherwise make
 // aggregates of hundreds of rows.
@@ -535,9 +573,10 @@ public:
   void compute(const CrsMatrix& a) override {
     const bool ghosts = _halo && _halo->owned() < a.numRows();
     const CrsMatrix fine = ghosts ? ownedBlock(a, _halo->owned()) : a;
-    const Cause cause = _levels.empty()                            ? Cause::First
-                        : _levels[0].a.numRows() != fine.numRows() ? Cause::Size
-                                                                   : _rebuild;
+    const Cause cause = _levels.empty()           ? Cause::First
+                        : _rebuild != Cause::None ? _rebuild
+                        : _rows != fine.numRows() ? Cause::Size
+                                                  : Cause::None;
     if (cause == Cause::None) {
       _levels[0].a = fine; // the coarse levels stay: still a positive definite cycle
       smootherWeights(_levels[0], false);
@@ -548,6 +587,7 @@ public:
     Kokkos::fence();
     _build_seconds += timer.seconds();
     ++_builds[int(cause)];
+    _rows = fine.numRows();
     _rebuild = Cause::None;
     _fresh_iterations = -1;
   }
@@ -561,17 +601,40 @@ public:
 
   void setUpAfresh() override { _rebuild = Cause::Afresh; }
 
+  // The hierarchy follows its particles: the finest prolongator's rows are renumbered or dropped
+  // with them, R = P^T again, and the coarse levels stay (P^T A P from the last build's A and P,
+  // positive definite, so the cycle still is). A hierarchy whose finest level is its coarsest (a
+  // direct solve of the matrix itself), one on a rank's owned block (the rows move between ranks
+  // unannounced), a renumbering of rows it never saw (particles added since) or one dropping rows
+  // the coarse levels reach is built again.
+  void renumbered(const Indices& order, int kept) override {
+    if (_levels.empty() || _rebuild != Cause::None)
+      return;
+    if (_levels.size() < 2 || _halo || static_cast<int>(order.extent(0)) != _rows ||
+        reachedRowsDropped(_levels[0].p, order, kept)) {
+      _rebuild = Cause::Renumbered;
+      return;
+    }
+    Level& l = _levels[0];
+    l.p = selectedRows(l.p, order, kept);
+    l.r = transpose(l.p);
+    _rows = kept;
+    ++_followed;
+  }
+
   std::string summary() const override {
     int total = 0;
     for (int b : _builds)
       total += b;
-    char line[320];
+    char line[400];
     std::snprintf(line, sizeof line,
                   "multigrid hierarchy built %d times in %.3g s: %d at the start, %d after "
-                  "locality sorts and checkpoints, %d as the particle count changed, %d as CG's "
-                  "iterations grew by half",
+                  "checkpoints, %d after renumberings it could not follow, %d as the particle "
+                  "count changed, %d as CG's iterations grew by half; its rows followed the "
+                  "particles through %d locality sorts and removals",
                   total, _build_seconds, builds(Cause::First), builds(Cause::Afresh),
-                  builds(Cause::Size), builds(Cause::Iterations));
+                  builds(Cause::Renumbered), builds(Cause::Size), builds(Cause::Iterations),
+                  _followed);
     return line;
   }
 
@@ -702,13 +765,15 @@ private:
   }
 
   // Why the next set-up builds the hierarchy anew (None: it keeps the coarse levels).
-  enum class Cause { None, First, Afresh, Size, Iterations };
+  enum class Cause { None, First, Afresh, Renumbered, Size, Iterations };
 
   std::vector<Level> _levels;
   DenseCholesky _cholesky;
   bool _direct = false;
   Cause _rebuild = Cause::None;
   int _fresh_iterations = -1;
+  int _rows = 0;     // the finest level's, as its prolongator now numbers them
+  int _followed = 0; // renumberings the hierarchy followed
   int _builds[int(Cause::Iterations) + 1] = {};
   int builds(Cause c) const { return _builds[int(c)]; }
   double _build_seconds = 0.0;
