@@ -763,6 +763,27 @@ CLAIMS += [
 ]
 
 
+# docs/validation.md's crater spread across solver settings (one H200, 2026-12-24).
+R5 = ["study_rebuilt_console.txt", "study_followed.log", "study_followed_amortized110.log",
+      "study_followed_theta0.3.log", "study_followed_theta0.3_amortized110.log",
+      "study_followed_unfiltered_amortized110.log"]
+R8 = ["crater_r8_rebuilt.log", "crater_r8_followed.log", "crater_r8_followed_theta0.3_amortized110.log"]
+
+
+def spread(logs):
+    d = [log_figure(r, "crater") for r in logs]
+    return min(d), max(d), max(d) - min(d), 100 * (max(d) - min(d)) / (sum(d) / len(d))
+
+
+for lead, logs in (("| 5 | 6 |", R5), ("| 8 | 3 |", R8)):
+    pat = (re.escape(lead) + r" ([\d.]+)–([\d.]+) mm \| ([\d.]+) mm \(([\d.]+) %\) \| "
+           r"(\+[\d.]+) to (\+[\d.]+) % \|")
+    for g in range(4):
+        CLAIMS.append(("docs/validation.md", (pat, g + 1), lambda l=logs, k=g: spread(l)[k]))
+    for g, k in ((5, 0), (6, 1)):
+        CLAIMS.append(("docs/validation.md", (pat, g), lambda l=logs, k=k: 100 * (spread(l)[k] / 4.115 - 1)))
+
+
 def main():
     failures, checked = [], 0
     texts = {}
