@@ -784,6 +784,38 @@ for lead, logs in (("| 5 | 6 |", R5), ("| 8 | 3 |", R8)):
         CLAIMS.append(("docs/validation.md", (pat, g), lambda l=logs, k=k: 100 * (spread(l)[k] / 4.115 - 1)))
 
 
+# perf/README.md's host refit of the multigrid's cost (2026-12-24, fourth session).
+COST = "docs/data/amg_cost_openmp_2026-12-24/"
+
+
+def cost_run(file, label):
+    with open(os.path.join(ROOT, COST + file)) as f:
+        return {r["label"]: r for r in json.load(f)}[label]
+
+
+def cg_per_iteration(file, label):
+    r = cost_run(file, label)
+    return r["phases"]["solve"]["seconds_per_step"] / r["cg_iterations_mean"] / r["particles"]
+
+
+SCENES = (("bench_drop.json", "droplet_coarse"), ("bench_l0_0.005.json", "hydrostatic_3d_l0=0.005"),
+          ("bench_l0_0.0025.json", "hydrostatic_3d_l0=0.0025"))
+pat = r"A multigrid iteration costs ([\d.]+), ([\d.]+) and\n  ([\d.]+) Jacobi iterations"
+for g, (f, l) in enumerate(SCENES):
+    CLAIMS.append(("perf/README.md", (pat, g + 1),
+                   lambda f=f, l=l: cg_per_iteration(f, l + "_amg") / cg_per_iteration(f, l + "_jacobi")))
+pat = r"Per step the multigrid is ([\d.]+)×, ([\d.]+)× and ([\d.]+)× faster than Jacobi"
+for g, (f, l) in enumerate(SCENES):
+    CLAIMS.append(("perf/README.md", (pat, g + 1),
+                   lambda f=f, l=l: cost_run(f, l + "_jacobi")["seconds_per_particle_step"] /
+                   cost_run(f, l + "_amg")["seconds_per_particle_step"]))
+DROP_AMG = cost_run("bench_drop.json", "droplet_coarse_amg")
+pat = r"(\d+) of its (\d+) ns per particle-step\n    are outside the solve"
+CLAIMS += [
+    ("perf/README.md", (pat, 1), lambda: 1e9 * (DROP_AMG["seconds_per_step"] - DROP_AMG["phases"]["solve"]["seconds_per_step"]) / DROP_AMG["particles"]),
+    ("perf/README.md", (pat, 2), lambda: 1e9 * DROP_AMG["seconds_per_particle_step"]),
+]
+
 def main():
     failures, checked = [], 0
     texts = {}

@@ -784,13 +784,15 @@ private:
 PreconditionerModel amgPreconditioner() {
   // Host, against Jacobi (perf/README.md, 2026-12-23, 2 threads on the 2-core machine): 7-12
   // iterations whatever the size (coarse drop 7, hydrostatic 3D 8-12 from 2.3e4 to 7e5
-  // particles, 2D tank 10), each costing 4.8 Jacobi iterations.
+  // particles, 2D tank 10). With the filtered prolongator (2026-12-24, quiet, same machine,
+  // docs/data/amg_cost_openmp_2026-12-24/) each costs 3.82, 3.89 and 4.48 Jacobi iterations on
+  // the coarse drop and the 3D tank at l0 = 5 and 2.5 mm: 4.0 (4.8 before the filter).
   // CUDA, one H200 (2026-12-24, docs/data/multigrid-cuda-h200-2026-12-24/): the study scene's
   // 40 ms in 55.0 s, 8.5 iterations a step; less the 31 ns per particle-step outside the solve,
   // 5.35 ns per particle and iteration, the hierarchy's set-up included: 7.6 Jacobi iterations.
   return {"amg",
           [](const Deck&) {
-            return RelativeCost{1.0, 4.8, 9.0};
+            return RelativeCost{1.0, 4.0, 9.0};
           },
           [](const Deck&) {
             return RelativeCost{1.0, 7.6, 8.5};
