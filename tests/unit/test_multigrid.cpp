@@ -157,13 +157,9 @@ TEST(Multigrid, CycleIsSymmetricPositiveDefiniteAlsoWithAKeptHierarchy) {
   expectSameCycle(applied(*grown, later, randomVector(n, 5)), fresh());
 }
 
-template <class View = Indices>
-View toDevice(const std::vector<typename View::non_const_value_type>& h) {
-  View v("copy", h.size());
-  auto m = Kokkos::create_mirror_view(v);
-  for (std::size_t i = 0; i < h.size(); ++i)
-    m(i) = h[i];
-  Kokkos::deep_copy(v, m);
+Indices toDevice(const std::vector<int>& h) {
+  Indices v("copy", h.size());
+  deviceCopy(std::vector<double>(h.begin(), h.end()), v);
   return v;
 }
 
@@ -183,17 +179,19 @@ CrsMatrix renumberedMatrix(const CrsMatrix& a, const std::vector<int>& order, in
       }
     rows.push_back(static_cast<int>(cols.size()));
   }
-  return CrsMatrix("renumbered", kept, kept, static_cast<int>(vals.size()), toDevice<Scalars>(vals),
-                   toDevice<CrsMatrix::row_map_type::non_const_type>(rows), toDevice(cols));
+  Scalars v("values", vals.size());
+  deviceCopy(vals, v);
+  return CrsMatrix("renumbered", kept, kept, static_cast<int>(vals.size()), v, toDevice(rows),
+                   toDevice(cols));
 }
 
 Scalars renumberedVector(const Scalars& x, const std::vector<int>& order, int kept) {
   const auto h = toHost(x, static_cast<int>(order.size()));
-  Scalars v("renumbered", kept);
-  auto m = Kokkos::create_mirror_view(v);
+  std::vector<double> picked(kept);
   for (int i = 0; i < kept; ++i)
-    m(i) = h[order[i]];
-  Kokkos::deep_copy(v, m);
+    picked[i] = h[order[i]];
+  Scalars v("renumbered", kept);
+  deviceCopy(picked, v);
   return v;
 }
 

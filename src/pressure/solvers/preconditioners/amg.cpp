@@ -419,6 +419,8 @@ CrsMatrix transpose(const CrsMatrix& p) {
   return CrsMatrix("mpsk::Amg::restriction", m, n, nnz, tvals, map, cols);
 }
 
+namespace {
+
 // Rows order(0), ..., order(kept - 1) of p, in that order: a prolongator whose fine rows were
 // renumbered (a locality sort) or dropped (particles removed). Each row keeps its stored order.
 CrsMatrix selectedRows(const CrsMatrix& p, const Indices& order, int kept) {
@@ -456,6 +458,8 @@ bool reachedRowsDropped(const CrsMatrix& p, const Indices& order, int kept) {
       KOKKOS_LAMBDA(int i, int& sum) { sum += rows(order(i) + 1) > rows(order(i)); }, reached);
   return reached > 0;
 }
+
+} // namespace
 
 // The finest level's strength graph: the filtered operator's off-diagonal entries (A's strong
 // ones) as a matrix of ones, made symmetric. The PPE's wide stencil would otherwise make
@@ -573,10 +577,10 @@ public:
   void compute(const CrsMatrix& a) override {
     const bool ghosts = _halo && _halo->owned() < a.numRows();
     const CrsMatrix fine = ghosts ? ownedBlock(a, _halo->owned()) : a;
-    const Cause cause = _levels.empty()           ? Cause::First
-                        : _rebuild != Cause::None ? _rebuild
-                        : _rows != fine.numRows() ? Cause::Size
-                                                  : Cause::None;
+    const Cause cause = _levels.empty()                ? Cause::First
+                        : _rebuild != Cause::None      ? _rebuild
+                        : fineRows() != fine.numRows() ? Cause::Size
+                                                       : Cause::None;
     if (cause == Cause::None) {
       _levels[0].a = fine; // the coarse levels stay: still a positive definite cycle
       smootherWeights(_levels[0], false);
@@ -587,7 +591,6 @@ public:
     Kokkos::fence();
     _build_seconds += timer.seconds();
     ++_builds[int(cause)];
-    _rows = fine.numRows();
     _rebuild = Cause::None;
     _fresh_iterations = -1;
   }
@@ -610,7 +613,7 @@ public:
   void renumbered(const Indices& order, int kept) override {
     if (_levels.empty() || _rebuild != Cause::None)
       return;
-    if (_levels.size() < 2 || _halo || static_cast<int>(order.extent(0)) != _rows ||
+    if (_levels.size() < 2 || _halo || static_cast<int>(order.extent(0)) != fineRows() ||
         reachedRowsDropped(_levels[0].p, order, kept)) {
       _rebuild = Cause::Renumbered;
       return;
@@ -618,7 +621,6 @@ public:
     Level& l = _levels[0];
     l.p = selectedRows(l.p, order, kept);
     l.r = transpose(l.p);
-    _rows = kept;
     ++_followed;
   }
 
@@ -772,10 +774,14 @@ private:
   bool _direct = false;
   Cause _rebuild = Cause::None;
   int _fresh_iterations = -1;
-  int _rows = 0;     // the finest level's, as its prolongator now numbers them
   int _followed = 0; // renumberings the hierarchy followed
   int _builds[int(Cause::Iterations) + 1] = {};
   int builds(Cause c) const { return _builds[int(c)]; }
+  // The finest level's rows as the hierarchy numbers them now: its prolongator's, which follow
+  // the renumberings (the matrix there is the last set-up's until the next one).
+  int fineRows() const {
+    return _levels.size() > 1 ? _levels[0].p.numRows() : _levels[0].a.numRows();
+  }
   double _build_seconds = 0.0;
 };
 
