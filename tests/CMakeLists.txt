@@ -6,6 +6,7 @@ add_executable(mpsk_unit_tests
   unit/test_lattice.cpp
   unit/test_operators.cpp
   unit/test_neighbours.cpp
+  unit/test_row_lanes.cpp
   unit/test_particle_fields.cpp
   unit/test_solver.cpp
   unit/test_multigrid.cpp

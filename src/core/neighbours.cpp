@@ -1,5 +1,7 @@
 #include "mpsk/core/neighbours.hpp"
 
+#include "mpsk/core/row_lanes.hpp"
+
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <cmath>
@@ -86,23 +88,36 @@ template <int Dim> struct CellGrid {
       idx = idx * n[d] + c[d];
     return idx;
   }
-  // Calls f(j) for every particle j in the 3^Dim cells around cell coordinates c.
+  // Calls f(j) for every particle j in the 3^Dim cells around cell coordinates c that can hold
+  // one within the cutoff of xi: a cell whose face is a cutoff or more from xi is skipped (a
+  // quarter of the 3D stencil on average; its particles would all fail the distance test, so
+  // the lists are the same). Outermost cells also hold clamped particles, all beyond their face.
   template <class F>
-  KOKKOS_INLINE_FUNCTION void forEachNearby(const int* c, const Indices& start,
-                                            const Indices& members, F&& f) const {
+  KOKKOS_INLINE_FUNCTION void forEachNearby(const int* c, const double* xi, double cut2,
+                                            const Indices& start, const Indices& members,
+                                            F&& f) const {
     constexpr int stencil = Dim == 2 ? 9 : 27;
+    double below[Dim], above[Dim]; // xi's distance to its own cell's lower and upper faces
+    for (int d = 0; d < Dim; ++d) {
+      const double face = lo[d] + (c[d] + first[d]) / inv_cell[d];
+      below[d] = math::max(0.0, xi[d] - face);
+      above[d] = math::max(0.0, face + 1.0 / inv_cell[d] - xi[d]);
+    }
     for (int s = 0; s < stencil; ++s) {
       int nb[Dim];
       int rest = s;
       bool inside = true;
+      double gap2 = 0.0;
       for (int d = 0; d < Dim; ++d) {
-        nb[d] = c[d] + rest % 3 - 1;
+        const int o = rest % 3 - 1;
         rest /= 3;
+        nb[d] = c[d] + o;
+        gap2 += o < 0 ? below[d] * below[d] : o > 0 ? above[d] * above[d] : 0.0;
         if (periodic.length[d] > 0.0)
           nb[d] = (nb[d] + n[d]) % n[d];
         inside = inside && nb[d] >= 0 && nb[d] < n[d];
       }
-      if (!inside)
+      if (!inside || gap2 > cut2 * (1.0 + 1e-12))
         continue;
       const int cell = linear(nb);
       for (int k = start(cell); k < start(cell + 1); ++k)
@@ -189,9 +204,11 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
   // Neighbour lists: count, scan, fill.
   const double cut2 = _cutoff * _cutoff;
   auto offsets = _list.offsets;
-  auto cellCoords = KOKKOS_LAMBDA(int i, int* c) {
-    for (int d = 0; d < Dim; ++d)
-      c[d] = math::min(grid.coord(x(i, d), d), grid.n[d] - 1);
+  auto cellCoords = KOKKOS_LAMBDA(int i, int* c, double* xi) {
+    for (int d = 0; d < Dim; ++d) {
+      xi[d] = x(i, d);
+      c[d] = math::min(grid.coord(xi[d], d), grid.n[d] - 1);
+    }
   };
   // One pass into fixed-capacity rows; a particle with more neighbours than the capacity only
   // counts them, and the build then falls back to counting first and filling second.
@@ -209,10 +226,11 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
         "mpsk::Neighbours::gatherPairs", Policy(0, n),
         KOKKOS_LAMBDA(int i, int& most) {
           int c[Dim];
-          cellCoords(i, c);
+          double xi[Dim];
+          cellCoords(i, c, xi);
           const long base = long(i) * cap;
           int count = 0;
-          grid.forEachNearby(c, cell_start, members, [&](int j) {
+          grid.forEachNearby(c, xi, cut2, cell_start, members, [&](int j) {
             if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2) {
               if (count < cap)
                 scratch(base + count) = j;
@@ -228,9 +246,10 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
         "mpsk::Neighbours::countPairs", Policy(0, n),
         KOKKOS_LAMBDA(int i, int& most) {
           int c[Dim];
-          cellCoords(i, c);
+          double xi[Dim];
+          cellCoords(i, c, xi);
           int count = 0;
-          grid.forEachNearby(c, cell_start, members, [&](int j) {
+          grid.forEachNearby(c, xi, cut2, cell_start, members, [&](int j) {
             if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2)
               ++count;
           });
@@ -261,19 +280,21 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
   if (gathered) {
     auto scratch = _scratch;
     const int cap = _capacity;
-    Kokkos::parallel_for(
-        "mpsk::Neighbours::compactPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
+    forEachRow(
+        "mpsk::Neighbours::compactPairs", n, KOKKOS_LAMBDA(int i, const RowLanes& lanes) {
           const long base = long(i) * cap;
-          for (int k = offsets(i); k < offsets(i + 1); ++k)
-            indices(k) = scratch(base + k - offsets(i));
+          const int first = offsets(i);
+          lanes.forEach(offsets(i + 1) - first,
+                        [&](int k) { indices(first + k) = scratch(base + k); });
         });
   } else {
     Kokkos::parallel_for(
         "mpsk::Neighbours::fillPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
           int c[Dim];
-          cellCoords(i, c);
+          double xi[Dim];
+          cellCoords(i, c, xi);
           int k = offsets(i);
-          grid.forEachNearby(c, cell_start, members, [&](int j) {
+          grid.forEachNearby(c, xi, cut2, cell_start, members, [&](int j) {
             if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2)
               indices(k++) = j;
           });

@@ -1,6 +1,7 @@
 #include "mpsk/pressure/ppe.hpp"
 
 #include "mpsk/core/neighbour_loop.hpp"
+#include "mpsk/core/row_lanes.hpp"
 #include "mpsk/core/weight.hpp"
 
 namespace mpsk {
@@ -238,39 +239,55 @@ PpeStats PressurePoissonSystem<Dim>::assemble(const Particles<Dim>& p, const Nei
   const double coef = 2.0 * Dim / (_s.density * _s.laplacian.lambda * _s.laplacian.n0);
   const double compress = _s.compressibility / (dt * dt);
   const int owned = p.owned;
-  int dirichlet = 0;
-  Kokkos::parallel_reduce(
-      "mpsk::PPE::fillRows", Policy(0, n),
-      KOKKOS_LAMBDA(int i, int& acc) {
-        int k = row_map(i);
-        entries(k) = i;
+  // A row's entries are the diagonal, then its unknown neighbours in list order: the lanes'
+  // scan gives each its slot.
+  forEachRow(
+      "mpsk::PPE::fillRows", n, KOKKOS_LAMBDA(int i, const RowLanes& lanes) {
+        const int row = row_map(i);
         if (!detail::isUnknown(type(i), surface(i))) {
-          values(k) = 1.0;
-          rhs(i) = heads ? head(i) : 0.0;
-          acc += type(i) != Dummy && i < owned;
+          lanes.once([&]() {
+            entries(row) = i;
+            values(row) = 1.0;
+            rhs(i) = heads ? head(i) : 0.0;
+          });
           return;
         }
-        double diag = 0.0, known = 0.0; // known: the Dirichlet neighbours' a_ij P_j
+        double diag = 0.0, known = 0.0; // this lane's part; known: the Dirichlet a_ij P_j
         const auto non_dummy = [&](int j) { return type(j) != Dummy; };
-        loop.forEachWithin(i, non_dummy, [&](int j, const Vec<Dim>&, double r2) {
-          const double a = coef * w(math::sqrt(r2));
-          diag += a;
-          if (detail::isUnknown(type(j), surface(j))) {
-            ++k;
-            entries(k) = j;
-            values(k) = -a;
-          } else if (heads) {
-            known += a * head(j);
-          }
+        const int first = loop.off(i);
+        lanes.scan(loop.off(i + 1) - first, [&](int k, int& slot, bool final) {
+          loop.atWithin(i, first + k, non_dummy, [&](int j, const Vec<Dim>&, double r2) {
+            const bool unknown = detail::isUnknown(type(j), surface(j));
+            if (final) {
+              const double a = coef * w(math::sqrt(r2));
+              diag += a;
+              if (unknown) {
+                entries(row + 1 + slot) = j;
+                values(row + 1 + slot) = -a;
+              } else if (heads) {
+                known += a * head(j);
+              }
+            }
+            slot += unknown ? 1 : 0;
+          });
         });
+        diag = lanes.total(diag);
+        if (heads)
+          known = lanes.total(known);
         // Textbook remedy for a singular block: strengthen the diagonal of unlinked particles
         // (a compressibility already makes the block regular: a closed periodic channel).
         if (!connected(i) && !(compress > 0.0))
           diag *= 2.0;
-        values(row_map(i)) = diag + compress;
-        rhs(i) = heads ? source(i) + known : source(i);
-      },
-      dirichlet);
+        lanes.once([&]() {
+          entries(row) = i;
+          values(row) = diag + compress;
+          rhs(i) = heads ? source(i) + known : source(i);
+        });
+      });
+  int dirichlet = 0; // owned particles on the free surface: Dirichlet rows
+  Kokkos::parallel_reduce(
+      "mpsk::PPE::countDirichlet", Policy(0, owned),
+      KOKKOS_LAMBDA(int i, int& acc) { acc += type(i) != Dummy && surface(i) ? 1 : 0; }, dirichlet);
 
   auto e = Kokkos::subview(entries, Kokkos::make_pair(0, nnz));
   auto v = Kokkos::subview(values, Kokkos::make_pair(0, nnz));

@@ -35,18 +35,24 @@ template <int Dim> struct NeighbourLoop {
   // separation is formed) and that lie within the radius.
   template <class Take, class Pair>
   KOKKOS_INLINE_FUNCTION void forEachWithin(int i, Take&& take, Pair&& pair) const {
-    for (int k = off(i); k < off(i + 1); ++k) {
-      const int j = nb(k);
-      if (!take(j))
-        continue;
-      const Vec<Dim> r = separation<Dim>(x, i, j, per);
-      const double r2 = r.norm2();
-      if (r2 < radius2)
-        pair(j, r, r2);
-    }
+    for (int k = off(i); k < off(i + 1); ++k)
+      atWithin(i, k, take, pair);
   }
   template <class Pair> KOKKOS_INLINE_FUNCTION void forEachWithin(int i, Pair&& pair) const {
     forEachWithin(i, AnyNeighbour{}, pair);
+  }
+
+  // The pair in slot k of the list (i's row is off(i) .. off(i + 1) - 1) as forEachWithin takes
+  // it: for kernels that spread i's row over lanes (row_lanes.hpp).
+  template <class Take, class Pair>
+  KOKKOS_INLINE_FUNCTION void atWithin(int i, int k, Take&& take, Pair&& pair) const {
+    const int j = nb(k);
+    if (!take(j))
+      return;
+    const Vec<Dim> r = separation<Dim>(x, i, j, per);
+    const double r2 = r.norm2();
+    if (r2 < radius2)
+      pair(j, r, r2);
   }
 };
 
