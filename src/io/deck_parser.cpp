@@ -248,9 +248,14 @@ void readOutput(Section s, Deck& d) {
   d.per_rank_frames = s.choice("frames", "gathered", {"gathered", "per_rank"}) == "per_rank";
   d.progress_interval = s.real("progress_interval", 5.0, 0.0, 1e6, false,
                                "wall-clock seconds between progress lines, >= 0 (0: off)");
-  // One checkpoint.h5, replaced atomically: a killed run restarts from the latest.
+  // One checkpoint.h5, replaced atomically: a killed run restarts from the latest. By default at
+  // frames, as many as make it 100 steps (simulation.dt) or more after the last: each sets the
+  // multigrid up afresh (restarts stay bitwise), a few steps' work; 1 ms frames of a 23 ms run
+  // at R/l0 = 8 paid 22 set-ups every 32 steps, 9 % of the run.
+  const double frames_a_checkpoint =
+      std::max(1.0, std::ceil(100.0 * d.dt / d.output_interval - 1e-9));
   d.checkpoint_interval =
-      s.real("checkpoint_interval", d.output_interval, 0.0, 1e9, false,
+      s.real("checkpoint_interval", frames_a_checkpoint * d.output_interval, 0.0, 1e9, false,
              "the simulated time between checkpoints in seconds, >= 0 (0: none)");
   // On several MPI ranks: the particles of a checkpoint gathered to rank 0 or a file a rank.
   d.per_rank_checkpoints = s.choice("checkpoints", d.per_rank_frames ? "per_rank" : "gathered",

@@ -46,6 +46,22 @@ TEST(Deck, MinimalDeckParsesWithDefaults) {
   EXPECT_EQ(buildParticles(d).count(), 100u);
 }
 
+// Checkpoints come at frames: every frame, or every few where frames are under 100 steps apart
+// (each sets the multigrid up afresh); an explicit interval is kept as written.
+TEST(Deck, CheckpointsDefaultToFramesAtLeast100StepsApart) {
+  auto interval = [](const std::vector<std::string>& set) {
+    return parseDeck(base, "deck.toml", set).checkpoint_interval;
+  };
+  // base: dt = 1 ms, frames every end_time / 20 = 5 ms (5 steps): 20 frames span 100 steps.
+  EXPECT_NEAR(interval({}), 0.1, 1e-12);
+  EXPECT_NEAR(interval({"output.interval=0.1"}), 0.1, 1e-12); // 100 steps: every frame
+  EXPECT_NEAR(interval({"output.interval=0.15"}), 0.15, 1e-12);
+  // R/l0 = 8's study: 1 ms frames of 32 steps of 31.25 us, so every 4th frame (128 steps).
+  EXPECT_NEAR(interval({"simulation.dt=3.125e-5", "output.interval=0.001"}), 0.004, 1e-12);
+  EXPECT_NEAR(interval({"output.checkpoint_interval=0.005"}), 0.005, 1e-12);
+  EXPECT_EQ(interval({"output.checkpoint_interval=0"}), 0.0);
+}
+
 TEST(Deck, ErrorsNameKeyValueAndExpectation) {
   struct Case {
     std::string text;
