@@ -816,6 +816,33 @@ CLAIMS += [
     ("perf/README.md", (pat, 2), lambda: 1e9 * DROP_AMG["seconds_per_particle_step"]),
 ]
 
+# perf/README.md's per-kernel table of a row's writes shared by a warp (2026-12-24, fifth
+# session): ms per step from each call's kernel report.
+LANES = "docs/data/row-lanes-2026-12-24/"
+
+
+def kernel_ms(rel, kernel, nth=0):
+    with open(os.path.join(ROOT, LANES + rel)) as f:
+        hits = re.findall(r"kernel " + re.escape(kernel) + r"\s+([\d.]+) ms per step", f.read())
+    return float(hits[nth])
+
+
+for lead, kernel in (("neighbour lists' compaction (`compactPairs`)", "mpsk::Neighbours::compactPairs"),
+                     ("PPE rows (`fillRows`)", "mpsk::PPE::fillRows"),
+                     ("pair search (`gatherPairs`)", "mpsk::Neighbours::gatherPairs"),
+                     ("Iribe's gradient", "mpsk::Operators::iribeGradient"),
+                     ("fine-level SpMV (25.9 a step)", "KokkosSparse::spmv<NoTranspose,Dynamic>")):
+    pat = r"\| " + re.escape(lead) + r" \| ([\d.]+) \| ([\d.]+) \| ([\d.]+)"
+    for g, rel in enumerate(("h100_call1_main_kernels_study.txt", "h200_call2_alllanes_kernels_study_old.txt",
+                             "h200_call2_alllanes_kernels_study_new.txt")):
+        CLAIMS.append(("perf/README.md", (pat, g + 1), lambda r=rel, k=kernel: kernel_ms(r, k)))
+# The host's pair search, new against main (the kernel reports at the end of the A/B file).
+CLAIMS += [
+    ("perf/README.md", r"the search took ([\d.]+) against", lambda: kernel_ms("openmp_ab_2threads.txt", "mpsk::Neighbours::gatherPairs", 0)),
+    ("perf/README.md", r"the search took [\d.]+ against ([\d.]+) ms", lambda: kernel_ms("openmp_ab_2threads.txt", "mpsk::Neighbours::gatherPairs", 1)),
+]
+
+
 def main():
     failures, checked = [], 0
     texts = {}
