@@ -12,10 +12,10 @@ namespace {
 using namespace mpsk;
 
 // Values exact in binary, so that any order of summation gives the same sum.
-double valueAt(int k) {
+KOKKOS_INLINE_FUNCTION double valueAt(int k) {
   return (k % 7) + 0.25 * (k % 3);
 }
-bool selected(int k) {
+KOKKOS_INLINE_FUNCTION bool selected(int k) {
   return k % 3 == 0;
 }
 
@@ -30,7 +30,7 @@ struct RowProbe {
     int count = 0;
     lanes.forEach(n, [&](int k) { sum += value(first + k); });
     lanes.scan(n, [&](int k, int& slot, bool final) {
-      const bool take = (first + k) % 3 == 0; // selected(), on the device
+      const bool take = selected(first + k);
       if (take && final) {
         picked(first + slot) = first + k;
         ++count;

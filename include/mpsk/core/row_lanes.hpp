@@ -3,7 +3,7 @@
 // a GPU the 32 lanes of a warp take a row together, so its entries are written in whole cache
 // lines, where one thread a row strides over them. On a CPU a row is one thread's plain loop.
 // Kernels that only sum over a row stay one thread a row: on an H200 the lanes' reductions made
-// those 1.1-4.7x slower (perf/README.md, "A row's writes shared by a warp").
+// most of those slower, up to 4.7x (perf/README.md, "A row's writes shared by a warp's lanes").
 #include "mpsk/core/types.hpp"
 
 namespace mpsk {
