@@ -173,6 +173,12 @@ TEST(Deck, PressureSolverChoice) {
               "pressure.solver = \"gmres\": expected one of \"cg\" \"hypre-amg\"");
   expectError({"pressure.amg_strong_threshold=0.5"},
               "pressure.amg_strong_threshold = 0.5: expected solver = \"hypre-amg\"");
+  // The multigrid's finest level in single precision unless the deck asks for double.
+  EXPECT_TRUE(parseDeck(base, "deck.toml").multigrid_single_values);
+  EXPECT_FALSE(parseDeck(base, "deck.toml", {"pressure.multigrid_values=\"double\""})
+                   .multigrid_single_values);
+  expectError({"pressure.multigrid_values=\"half\""},
+              "pressure.multigrid_values = \"half\": expected one of \"single\" \"double\"");
 #ifdef MPSK_ENABLE_MPI
   const Deck d = parseDeck(base, "deck.toml", {"pressure.solver=\"hypre-amg\""});
   EXPECT_EQ(d.solver, "hypre-amg");

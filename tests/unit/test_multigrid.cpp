@@ -367,6 +367,92 @@ min = [0.0, 0.0, 0.0]
 max = [0.2, 0.2, 0.2]
 )";
 
+// The finest level's residual t = b - A x, from A's values as stored and rounded to single
+// precision, against the host's sums over each row in order, on the 3D tank's PPE (up to ~125
+// entries a row). Bounds: a sum of m products in double is within m 2^-53 sum |a_k x_k| of the
+// exact one, for the host's order and the GPU lanes' alike, so two orders differ by at most
+// twice that; with values rounded to single precision the same holds against the host's sum of
+// the rounded values, and that sum differs from A's by about 2^-24 sum |a_k x_k| (each rounding
+// within 2^-24 |a_k|), which the double one must not. D^-1 from the same pass is inverseDiagonal's.
+TEST(Multigrid, FinestResidualSumsInDoubleFromStoredOrSingleValues) {
+  const Deck deck = parseDeck(tank_deck_3d, "tank");
+  Simulation<3> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const CrsMatrix& a = sim.ppe().matrix();
+  const int n = a.numRows();
+  const HostCrs host(a);
+  const Scalars x = randomVector(n, 7), b = randomVector(n, 8);
+  const auto xh = toHost(x, n), bh = toHost(b, n);
+  detail::amg::SingleValues single;
+  Scalars inverse("inverse", n), reference_inverse("reference_inverse", n);
+  detail::amg::singleValuesAndInverseDiagonal(a, single, inverse);
+  inverseDiagonal(a, reference_inverse);
+  EXPECT_EQ(toHost(inverse, n), toHost(reference_inverse, n));
+  Scalars t("t", n), ts("ts", n);
+  detail::amg::fineResidual(a, b, x, t);
+  detail::amg::fineResidual(a, single, b, x, ts);
+  const auto th = toHost(t, n), tsh = toHost(ts, n);
+  int longest = 0;
+  double largest_rounding = 0.0; // over rows, |single sum - double sum| / sum |a_k x_k|
+  for (int i = 0; i < n; ++i) {
+    double ax = 0.0, ax_single = 0.0, magnitude = 0.0;
+    const int first = host.rows[i], m = host.rows[i + 1] - first;
+    longest = std::max(longest, m);
+    for (int k = first; k < first + m; ++k) {
+      ax += host.vals[k] * xh[host.cols[k]];
+      ax_single += double(float(host.vals[k])) * xh[host.cols[k]];
+      magnitude += std::abs(host.vals[k] * xh[host.cols[k]]);
+    }
+    const double order = 2.0 * m * std::ldexp(magnitude, -53) + std::ldexp(std::abs(bh[i]), -52);
+    ASSERT_NEAR(th[i], bh[i] - ax, order) << "row " << i;
+    ASSERT_NEAR(tsh[i], bh[i] - ax_single, order) << "row " << i;
+    ASSERT_LE(std::abs(ax_single - ax), std::ldexp(magnitude, -24) * 1.0000001) << "row " << i;
+    if (magnitude > 0.0)
+      largest_rounding = std::max(largest_rounding, std::abs(tsh[i] - th[i]) / magnitude);
+  }
+  EXPECT_GE(longest, 100);                           // the 3D Laplacian's rows at r_e = 3.1 l0
+  EXPECT_GT(largest_rounding, std::ldexp(1.0, -30)); // the single values were rounded
+}
+
+// With the finest level in single precision the cycle stays symmetric positive definite and CG
+// converges to the same true residual in about as many iterations: the cycle differs from the
+// double one by ~2^-24 relative, far below what changes CG's rate, so at most one iteration more
+// or fewer (where the residual crosses the tolerance). On the 2D tank at three sizes and the 3D
+// tank.
+TEST(Multigrid, SinglePrecisionFinestLevelKeepsCgsIterations) {
+  const auto check = [](auto& sim, const Deck& deck, const char* what) {
+    assembleTankPpe(sim, deck);
+    const CrsMatrix& a = sim.ppe().matrix();
+    const int n = a.numRows();
+    const HostCrs host(a);
+    const auto b = toHost(sim.ppe().rhs(), n);
+    int iterations[2] = {};
+    for (const bool single : {true, false}) {
+      auto m = makePreconditioner({"amg", 2, single});
+      m->compute(a);
+      expectSymmetricPositive(*m, a, n);
+      auto solver = makeCgSolver({"amg", 2, single}, deck.tolerance, 5000);
+      solver->compute(a);
+      Scalars x("x", n);
+      const SolveResult res = solver->solve(a, sim.ppe().rhs(), x);
+      EXPECT_TRUE(res.converged) << what << (single ? " single" : " double");
+      EXPECT_LT(host.trueRelativeResidual(b, toHost(x, n)), 10 * deck.tolerance) << what;
+      iterations[single] = res.iterations;
+    }
+    std::printf("%s: CG iterations, finest level single %d, double %d\n", what, iterations[1],
+                iterations[0]);
+    EXPECT_NEAR(iterations[1], iterations[0], 1) << what;
+  };
+  for (const char* l0 : {"0.01", "0.005", "0.0025"}) {
+    const Deck deck = parseDeck(tank_deck, "tank", {std::string("simulation.l0=") + l0});
+    Simulation<2> sim(deck, buildParticles(deck));
+    check(sim, deck, (std::string("2D tank, l0 = ") + l0).c_str());
+  }
+  const Deck deck = parseDeck(tank_deck_3d, "tank");
+  Simulation<3> sim(deck, buildParticles(deck));
+  check(sim, deck, "3D tank");
+}
+
 using Rows = std::vector<std::map<int, double>>;
 
 std::vector<int> labelsOnHost(const detail::amg::Labels& v) {

@@ -2,8 +2,10 @@
 // Kernels that write one CRS row a particle (the neighbour lists' compaction, the PPE's rows): on
 // a GPU the 32 lanes of a warp take a row together, so its entries are written in whole cache
 // lines, where one thread a row strides over them. On a CPU a row is one thread's plain loop.
-// Kernels that only sum over a row stay one thread a row: on an H200 the lanes' reductions made
-// most of those slower, up to 4.7x (perf/README.md, "A row's writes shared by a warp's lanes").
+// Kernels that only sum over a row's neighbours stay one thread a row: on an H200 the lanes'
+// reductions made most of those slower, up to 4.7x (perf/README.md, "A row's writes shared by a
+// warp's lanes"). A matrix's product with a vector, which streams its row's values and nothing
+// else, is summed by the lanes, as Kokkos Kernels' own product is (the multigrid's finest level).
 #include "mpsk/core/types.hpp"
 
 namespace mpsk {
@@ -38,6 +40,19 @@ struct RowLanes {
     } else {
       Kokkos::parallel_scan(Kokkos::ThreadVectorRange(*member, n), f);
     }
+  }
+
+  // The sum of what f(k, sum) adds for k in [0, n), spread over the row's lanes; every lane gets
+  // it. On a CPU the entries are added in order.
+  template <class T, class F> KOKKOS_INLINE_FUNCTION T sum(int n, const F& f) const {
+    T s{};
+    if constexpr (on_host) {
+      for (int k = 0; k < n; ++k)
+        f(k, s);
+    } else {
+      Kokkos::parallel_reduce(Kokkos::ThreadVectorRange(*member, n), f, s);
+    }
+    return s;
   }
 
   // The sum over the row's lanes of each lane's own `partial`, on every lane: every lane takes

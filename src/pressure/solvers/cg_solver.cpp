@@ -143,18 +143,18 @@ SolveCost cgCost(const Deck& deck, const SolveCostQuery& q) {
 } // namespace
 
 PressureSolverModel cgSolver() {
-  return {
-      "cg",
-      true,
-      "",
-      [](const Deck& d, const LinearSystemSize& s) {
-        return s.rows * 4 * 8 * s.slack + // CG vectors r, z, p, Ap
-               preconditionerModel(d.preconditioner).bytes(s);
-      },
-      cgCost,
-      [](const Deck& d) {
-        return makeCgSolver({d.preconditioner, d.polynomial_degree}, d.tolerance, d.max_iterations);
-      }};
+  return {"cg",
+          true,
+          "",
+          [](const Deck& d, const LinearSystemSize& s) {
+            return s.rows * 4 * 8 * s.slack + // CG vectors r, z, p, Ap
+                   preconditionerModel(d.preconditioner).bytes(d, s);
+          },
+          cgCost,
+          [](const Deck& d) {
+            return makeCgSolver({d.preconditioner, d.polynomial_degree, d.multigrid_single_values},
+                                d.tolerance, d.max_iterations);
+          }};
 }
 
 } // namespace mpsk

@@ -33,7 +33,7 @@ void reserve(Scalars& v, int n, const char* label) {
 } // namespace detail
 
 std::unique_ptr<Preconditioner> makePreconditioner(const PreconditionerSettings& s) {
-  return preconditionerModel(s.kind).make(s.degree);
+  return preconditionerModel(s.kind).make(s);
 }
 
 } // namespace mpsk

@@ -24,6 +24,13 @@ CrsMatrix smoothedProlongator(const CrsMatrix& a, const CrsMatrix& tentative, co
 // The next level's strength graph: P_tent^T S P_tent less its diagonal, as ones.
 CrsMatrix coarseGraph(const CrsMatrix& strong, const CrsMatrix& tentative,
                       const CrsMatrix& tentative_t);
+// The finest level's values in single precision (`values` grown to hold them), and D^-1.
+using SingleValues = DeviceView<float*>;
+void singleValuesAndInverseDiagonal(const CrsMatrix& a, SingleValues& values, Scalars inverse);
+// t = b - A x on the finest level, A's entries as stored or from `values`, summed in double.
+void fineResidual(const CrsMatrix& a, const Scalars& b, const Scalars& x, const Scalars& t);
+void fineResidual(const CrsMatrix& a, const SingleValues& values, const Scalars& b,
+                  const Scalars& x, const Scalars& t);
 // The transpose, its rows sorted by column.
 CrsMatrix transpose(const CrsMatrix& p);
 // Kokkos Kernels' SpGEMM accumulators: the backend's choice, or one named.

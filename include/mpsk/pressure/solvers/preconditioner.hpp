@@ -57,6 +57,9 @@ protected:
 struct PreconditionerSettings {
   std::string kind = "jacobi"; // a name in preconditionerModels() (solver_registry.hpp)
   int degree = 2;              // polynomial degree (even)
+  // amg: the finest level's residuals read the matrix's values rounded to single precision
+  // (4 bytes an entry instead of 8; sums and vectors stay double)
+  bool single_values = true;
 };
 
 std::unique_ptr<Preconditioner> makePreconditioner(const PreconditionerSettings& s);

@@ -50,11 +50,11 @@ struct SolveCost {
 };
 
 struct PreconditionerModel {
-  const char* name;                                    // pressure.preconditioner
-  RelativeCost (*host)(const Deck&);                   // OpenMP, 2-core machine
-  RelativeCost (*gpu)(const Deck&);                    // CUDA, H200
-  double (*bytes)(const LinearSystemSize&);            // device memory it holds
-  std::unique_ptr<Preconditioner> (*make)(int degree); // polynomial degree (even; others ignore)
+  const char* name;                                      // pressure.preconditioner
+  RelativeCost (*host)(const Deck&);                     // OpenMP, 2-core machine
+  RelativeCost (*gpu)(const Deck&);                      // CUDA, H200
+  double (*bytes)(const Deck&, const LinearSystemSize&); // device memory it holds
+  std::unique_ptr<Preconditioner> (*make)(const PreconditionerSettings&);
 };
 
 struct PressureSolverModel {

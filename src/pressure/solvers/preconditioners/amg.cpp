@@ -8,6 +8,7 @@
 // the same size stays a valid CG preconditioner; it is rebuilt when CG's iterations grow by half
 // over those of the solve right after the last build. On several ranks each rank cycles on the
 // block of its owned rows and columns (block Jacobi between ranks).
+#include "mpsk/core/row_lanes.hpp"
 #include "mpsk/parallel/ghost_exchange.hpp"
 #include "mpsk/pressure/solvers/multigrid_parts.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
@@ -554,8 +555,68 @@ private:
   Kokkos::View<double*, Kokkos::HostSpace> _b;
 };
 
+} // namespace
+
+void singleValuesAndInverseDiagonal(const CrsMatrix& a, SingleValues& values, Scalars inverse) {
+  const int nnz = a.nnz();
+  if (static_cast<int>(values.extent(0)) < nnz) // room for the next steps' pairs too
+    values = SingleValues(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("mpsk::Amg::single_values")),
+        nnz + nnz / 8);
+  auto rows = a.graph.row_map;
+  auto cols = a.graph.entries;
+  auto vals = a.values;
+  auto single = values;
+  forEachRow(
+      "mpsk::Amg::singleValues", a.numRows(), KOKKOS_LAMBDA(int i, RowLanes lanes) {
+        const int first = rows(i);
+        const int n = rows(i + 1) - first;
+        lanes.forEach(n, [&](int k) { single(first + k) = static_cast<float>(vals(first + k)); });
+        const double d = lanes.sum<double>(n, [&](int k, double& s) {
+          if (cols(first + k) == i)
+            s += vals(first + k);
+        });
+        lanes.once([&] { inverse(i) = d != 0.0 ? 1.0 / d : 1.0; });
+      });
+}
+
+namespace {
+
+// t = b - A x with A's entries read from `values`, summed in double in each row's order.
+template <class Values>
+void residualWith(const CrsMatrix& a, const Values& values, const Scalars& b, const Scalars& x,
+                  const Scalars& t) {
+  auto rows = a.graph.row_map;
+  auto cols = a.graph.entries;
+  forEachRow(
+      "mpsk::Amg::fineResidual", a.numRows(), KOKKOS_LAMBDA(int i, RowLanes lanes) {
+        const int first = rows(i);
+        const double ax = lanes.sum<double>(rows(i + 1) - first, [&](int k, double& s) {
+          s += static_cast<double>(values(first + k)) * x(cols(first + k));
+        });
+        lanes.once([&] { t(i) = b(i) - ax; });
+      });
+}
+
+} // namespace
+
+void fineResidual(const CrsMatrix& a, const Scalars& b, const Scalars& x, const Scalars& t) {
+  residualWith(a, a.values, b, x, t);
+}
+
+void fineResidual(const CrsMatrix& a, const SingleValues& values, const Scalars& b,
+                  const Scalars& x, const Scalars& t) {
+  residualWith(a, values, b, x, t);
+}
+
+namespace {
+
 struct Level {
   CrsMatrix a;
+  // The finest level's residuals run mpsk's product, from `single` when it holds A's values in
+  // single precision; the coarse levels' run Kokkos Kernels'.
+  bool finest = false;
+  SingleValues single;
   Scalars weight;      // w / D: damped Jacobi
   double lambda = 2.0; // largest eigenvalue of D^-1 A
   CrsMatrix p, r;      // to and from the next coarser level
@@ -570,6 +631,7 @@ using namespace amg;
 
 class SmoothedAggregationAmg final : public Preconditioner {
 public:
+  explicit SmoothedAggregationAmg(bool single_values) : _single_values(single_values) {}
   std::string name() const override { return "amg"; }
   // The V-cycle's products with the finest matrix (residuals and sweeps): the cost model's unit.
   int spmvPerApply() const override { return 2 * sweeps; }
@@ -663,7 +725,10 @@ private:
   void smootherWeights(Level& l, bool estimate = true) {
     const int n = l.a.numRows();
     reserve(l.weight, n, "mpsk::Amg::weight");
-    inverseDiagonal(l.a, l.weight);
+    if (l.finest && _single_values)
+      singleValuesAndInverseDiagonal(l.a, l.single, l.weight);
+    else
+      inverseDiagonal(l.a, l.weight);
     // 4 / (3 lambda): the sweep converges (w lambda_max < 2, which keeps the cycle positive
     // definite) while the true largest eigenvalue is below 1.5 lambda, far above the power
     // iteration's error (it estimates from below) and the drift of a kept estimate.
@@ -674,7 +739,7 @@ private:
 
   void build(const CrsMatrix& fine) {
     _levels.clear();
-    _levels.push_back(Level{fine});
+    _levels.push_back(Level{fine, true});
     CrsMatrix strong = strongGraph(fine, strength);
     while (true) {
       Level& l = _levels.back();
@@ -736,6 +801,10 @@ private:
   }
 
   static void residual(const Level& l, const Scalars& b, const Scalars& x, const Scalars& t) {
+    if (l.finest && l.single.extent(0) > 0)
+      return fineResidual(l.a, l.single, b, x, t);
+    if (l.finest)
+      return fineResidual(l.a, b, x, t);
     Kokkos::deep_copy(t, b);
     KokkosSparse::spmv("N", -1.0, l.a, x, 1.0, t);
   }
@@ -769,6 +838,7 @@ private:
   // Why the next set-up builds the hierarchy anew (None: it keeps the coarse levels).
   enum class Cause { None, First, Afresh, Renumbered, Size, Iterations };
 
+  bool _single_values;
   std::vector<Level> _levels;
   DenseCholesky _cholesky;
   bool _direct = false;
@@ -816,17 +886,18 @@ PreconditionerModel amgPreconditioner() {
           // one (3.6e3), 1.1 and 1.9 GiB on the 3D tank at 2.3e4 and 1.2e5, and within 1.4 GiB
           // from 7e5 to 4.8e6: 650 MiB plus 1,000 a decade above 5,563 rows, at most 2,000, 0.4 of
           // it in 2D, scaled by the threads.
-          [](const LinearSystemSize& s) {
+          [](const Deck& d, const LinearSystemSize& s) {
             const double fill = 0.9;
+            const double single = d.multigrid_single_values ? s.nonzeros * 4 : 0.0;
             const double pool_mib =
                 (s.dim == 3 ? 1.0 : 0.4) *
                 std::min(2000.0, 650.0 + 1000.0 * std::max(0.0, std::log10(std::max(1.0, s.rows) /
                                                                            5563.0)));
-            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill) * s.slack * s.owned +
+            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill + single) * s.slack * s.owned +
                    pool_mib * 1048576.0 * s.device_threads / 270336.0;
           },
-          [](int) -> std::unique_ptr<Preconditioner> {
-            return std::make_unique<detail::SmoothedAggregationAmg>();
+          [](const PreconditionerSettings& s) -> std::unique_ptr<Preconditioner> {
+            return std::make_unique<detail::SmoothedAggregationAmg>(s.single_values);
           }};
 }
 

@@ -25,11 +25,13 @@ private:
 } // namespace detail
 
 PreconditionerModel jacobiPreconditioner() {
-  return {
-      "jacobi", [](const Deck&) { return RelativeCost{}; },
-      [](const Deck&) { return RelativeCost{}; },
-      [](const LinearSystemSize& s) { return s.rows * 8 * s.slack; }, // the inverse diagonal
-      [](int) -> std::unique_ptr<Preconditioner> { return std::make_unique<detail::Jacobi>(); }};
+  return {"jacobi", [](const Deck&) { return RelativeCost{}; },
+          [](const Deck&) { return RelativeCost{}; },
+          // The inverse diagonal.
+          [](const Deck&, const LinearSystemSize& s) { return s.rows * 8 * s.slack; },
+          [](const PreconditionerSettings&) -> std::unique_ptr<Preconditioner> {
+            return std::make_unique<detail::Jacobi>();
+          }};
 }
 
 } // namespace mpsk

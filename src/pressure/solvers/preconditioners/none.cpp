@@ -20,9 +20,10 @@ PreconditionerModel noPreconditioner() {
   // Measured: as many iterations as Jacobi's on the PPE (its diagonal is nearly uniform), each
   // 0.9 of the cost.
   const auto cost = [](const Deck&) { return RelativeCost{1.0, 0.9}; };
-  return {
-      "none", cost, cost, [](const LinearSystemSize&) { return 0.0; },
-      [](int) -> std::unique_ptr<Preconditioner> { return std::make_unique<detail::Identity>(); }};
+  return {"none", cost, cost, [](const Deck&, const LinearSystemSize&) { return 0.0; },
+          [](const PreconditionerSettings&) -> std::unique_ptr<Preconditioner> {
+            return std::make_unique<detail::Identity>();
+          }};
 }
 
 } // namespace mpsk

@@ -56,8 +56,9 @@ PreconditionerModel polynomialPreconditioner() {
             return RelativeCost{0.54 / k, 2.7 * k};
           },
           // The inverse diagonal and the sweeps' residual.
-          [](const LinearSystemSize& s) { return s.rows * 8 * s.slack * 2; },
-          [](int degree) -> std::unique_ptr<Preconditioner> {
+          [](const Deck&, const LinearSystemSize& s) { return s.rows * 8 * s.slack * 2; },
+          [](const PreconditionerSettings& s) -> std::unique_ptr<Preconditioner> {
+            const int degree = s.degree;
             if (degree < 2 || degree % 2 != 0)
               throw std::invalid_argument("polynomial preconditioner degree must be even and >= 2");
             return std::make_unique<detail::JacobiPolynomial>(degree);

@@ -103,11 +103,11 @@ PreconditionerModel sgsPreconditioner() {
           // SGS sweeps the owned rows and columns only: on a rank of a decomposed run a block of
           // them is cut out, and Kokkos Kernels keeps a permuted copy of what it sweeps, and
           // colours.
-          [](const LinearSystemSize& s) {
+          [](const Deck&, const LinearSystemSize& s) {
             return (s.nonzeros * 12 * s.slack + s.rows * 16) * s.owned +
                    (s.decomposed ? s.nonzeros * 12 * s.owned : 0.0);
           },
-          [](int) -> std::unique_ptr<Preconditioner> {
+          [](const PreconditionerSettings&) -> std::unique_ptr<Preconditioner> {
             return std::make_unique<detail::SymmetricGaussSeidel>();
           }};
 }
