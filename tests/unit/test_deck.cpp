@@ -1,5 +1,6 @@
 // Deck validation: every error names the key, the value and what was expected.
 #include "mpsk/io/deck_parser.hpp"
+#include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/scene/geometry.hpp"
 
 #include <gtest/gtest.h>
@@ -173,10 +174,12 @@ TEST(Deck, PressureSolverChoice) {
               "pressure.solver = \"gmres\": expected one of \"cg\" \"hypre-amg\"");
   expectError({"pressure.amg_strong_threshold=0.5"},
               "pressure.amg_strong_threshold = 0.5: expected solver = \"hypre-amg\"");
-  // The multigrid's finest level in single precision unless the deck asks for double.
-  EXPECT_TRUE(parseDeck(base, "deck.toml").multigrid_single_values);
-  EXPECT_FALSE(parseDeck(base, "deck.toml", {"pressure.multigrid_values=\"double\""})
-                   .multigrid_single_values);
+  // The multigrid's finest level in single precision by default on a GPU, in double on a CPU.
+  EXPECT_EQ(multigridSingleValues(parseDeck(base, "deck.toml")), single_values_by_default);
+  EXPECT_FALSE(multigridSingleValues(
+      parseDeck(base, "deck.toml", {"pressure.multigrid_values=\"double\""})));
+  EXPECT_TRUE(multigridSingleValues(
+      parseDeck(base, "deck.toml", {"pressure.multigrid_values=\"single\""})));
   expectError({"pressure.multigrid_values=\"half\""},
               "pressure.multigrid_values = \"half\": expected one of \"single\" \"double\"");
 #ifdef MPSK_ENABLE_MPI

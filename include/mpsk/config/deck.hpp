@@ -200,7 +200,9 @@ struct Deck {
   int amg_aggressive_levels = 0;         // hypre-amg: aggressively coarsened levels
   std::string preconditioner = "jacobi"; // cg: jacobi, polynomial, sgs, amg, none
   int polynomial_degree = 2;
-  bool multigrid_single_values = true; // amg: the finest level's values as float in its cycle
+  // amg: its finest level's values, "single" or "double"; empty: the backend's default
+  // (multigridSingleValues in pressure/solvers/solver_registry.hpp)
+  std::string multigrid_values;
   double tolerance = 1e-8;
   int max_iterations = 2000;
   FailurePolicy on_failure = FailurePolicy::Stop;

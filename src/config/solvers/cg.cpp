@@ -22,18 +22,14 @@ ModelEntry cgSolverEntry() {
         d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
         // amg: its finest level's residuals from the matrix's values rounded to single precision
         // (sums and vectors in double; CG's own products and its true residual in double).
-        d.multigrid_single_values =
-            s.choice("multigrid_values", "single", {"single", "double"}) == "single";
+        if (s.has("multigrid_values")) // absent: the backend's choice, made where it is known
+          d.multigrid_values = s.choice("multigrid_values", "double", {"single", "double"});
         if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
           s.fail("polynomial_degree",
                  "an even degree in [2, 16] (odd degrees are not positive definite)");
       },
       [](const Deck& d) { return d.solver == "cg"; },
-      [](const Deck& d) {
-        const bool single = d.preconditioner == "amg" && d.multigrid_single_values;
-        return "CG (" + d.preconditioner + (single ? ", its finest level's values single" : "") +
-               ")";
-      }};
+      [](const Deck& d) { return "CG (" + d.preconditioner + ")"; }};
   e.keys = {"preconditioner", "polynomial_degree", "multigrid_values"};
   return e;
 }

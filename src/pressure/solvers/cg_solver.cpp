@@ -152,7 +152,7 @@ PressureSolverModel cgSolver() {
           },
           cgCost,
           [](const Deck& d) {
-            return makeCgSolver({d.preconditioner, d.polynomial_degree, d.multigrid_single_values},
+            return makeCgSolver({d.preconditioner, d.polynomial_degree, multigridSingleValues(d)},
                                 d.tolerance, d.max_iterations);
           }};
 }

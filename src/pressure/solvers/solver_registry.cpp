@@ -43,6 +43,11 @@ const PreconditionerModel& preconditionerModel(const std::string& name) {
   return named(preconditionerModels(), name, "preconditioner");
 }
 
+bool multigridSingleValues(const Deck& deck) {
+  return deck.multigrid_values.empty() ? single_values_by_default
+                                       : deck.multigrid_values == "single";
+}
+
 std::unique_ptr<PressureSolver> makePressureSolver(const Deck& deck) {
   return pressureSolverModel(deck.solver).make(deck);
 }

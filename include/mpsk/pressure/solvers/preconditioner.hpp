@@ -54,12 +54,18 @@ protected:
   const GhostExchange* _halo = nullptr;
 };
 
+// amg's finest level in single precision by default on a GPU only: on one H200 its residuals took
+// 7.27 against 8.16 ms a step of the study scene's 38.9; on two CPU cores the run took as long
+// as with double and 8 % more memory (perf/README.md, "The multigrid's finest residuals").
+constexpr bool single_values_by_default =
+    !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+
 struct PreconditionerSettings {
   std::string kind = "jacobi"; // a name in preconditionerModels() (solver_registry.hpp)
   int degree = 2;              // polynomial degree (even)
   // amg: the finest level's residuals read the matrix's values rounded to single precision
   // (4 bytes an entry instead of 8; sums and vectors stay double)
-  bool single_values = true;
+  bool single_values = single_values_by_default;
 };
 
 std::unique_ptr<Preconditioner> makePreconditioner(const PreconditionerSettings& s);

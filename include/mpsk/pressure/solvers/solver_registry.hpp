@@ -74,4 +74,8 @@ const PreconditionerModel& preconditionerModel(const std::string& name);
 
 std::unique_ptr<PressureSolver> makePressureSolver(const Deck& deck);
 
+// pressure.multigrid_values as this backend takes it: the deck's word, else
+// single_values_by_default (single on a GPU, double on a CPU).
+bool multigridSingleValues(const Deck& deck);
+
 } // namespace mpsk

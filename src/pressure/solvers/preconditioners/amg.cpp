@@ -888,7 +888,7 @@ PreconditionerModel amgPreconditioner() {
           // it in 2D, scaled by the threads.
           [](const Deck& d, const LinearSystemSize& s) {
             const double fill = 0.9;
-            const double single = d.multigrid_single_values ? s.nonzeros * 4 : 0.0;
+            const double single = multigridSingleValues(d) ? s.nonzeros * 4 : 0.0;
             const double pool_mib =
                 (s.dim == 3 ? 1.0 : 0.4) *
                 std::min(2000.0, 650.0 + 1000.0 * std::max(0.0, std::log10(std::max(1.0, s.rows) /
