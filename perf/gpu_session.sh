@@ -103,8 +103,11 @@ mpi | scaling)
   export OMPI_MCA_pml=ob1 OMPI_MCA_btl=self,vader,tcp OMPI_MCA_osc=sm,rdma OMPI_MCA_mtl=^ofi
   export OMPI_MCA_btl_base_warn_component_unused=0 OMPI_MCA_plm_rsh_agent=false
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+  # One process, under mpirun: a bare machine's OpenMPI cannot start a singleton (it looks for
+  # orted outside the bundle, and MPI_Init fails).
+  one() { mpirun -np 1 --oversubscribe --bind-to none "$M/bin/mpsk" "$@"; }
   ldd "$M/bin/mpsk" | grep -i "not found"
-  "$M/bin/mpsk" --version
+  one --version
   if [ "$what" = scaling ]; then
     # Several GPUs: one a rank (Kokkos takes the node-local rank modulo the GPUs; the run
     # prints where each rank ran). The study scene against mpsk's CG on one GPU.
@@ -129,7 +132,7 @@ mpi | scaling)
       echo "exit $?"
       grep -E "MPI ranks|done:|phase|halo|crater:|balance:" "$log"
       last=$(ls /tmp/mpi_${solver}_$n/frame_*.h5 | tail -1)
-      [ $n != 1 ] && "$M/bin/mpsk" compare "$(ls /tmp/mpi_${solver}_1/frame_*.h5 | tail -1)" "$last"
+      [ $n != 1 ] && one compare "$(ls /tmp/mpi_${solver}_1/frame_*.h5 | tail -1)" "$last"
     done
   done
   [ "${MPI_EXTRAS:-1}" = 0 ] && exit # the solver comparison only (a short call)
@@ -143,7 +146,7 @@ mpi | scaling)
     echo "exit $?"
     grep -E "slabs|done:" "$OUT/mpi_ring_${n}ranks.log"
   done
-  "$M/bin/mpsk" compare "$(ls /tmp/mpi_ring_1/frame_*.h5 | tail -1)" \
+  one compare "$(ls /tmp/mpi_ring_1/frame_*.h5 | tail -1)" \
     "$(ls /tmp/mpi_ring_3/frame_*.h5 | tail -1)"
   echo "== frames and checkpoints a piece a rank: the dam break on 2 ranks to 0.05 s, on 1 to 0.1 s"
   pieces="--set simulation.reorder_interval=0 --set output.progress_interval=0"
@@ -152,13 +155,13 @@ mpi | scaling)
     > "$OUT/mpi_pieces.log" 2>&1
   echo "exit $?"
   ls /tmp/mpi_pieces | grep -c rank
-  timeout 60 "$M/bin/mpsk" run --restart /tmp/mpi_pieces/checkpoint.h5 \
+  timeout 60 mpirun -np 1 --oversubscribe --bind-to none "$M/bin/mpsk" run --restart /tmp/mpi_pieces/checkpoint.h5 \
     --set simulation.end_time=0.1 >> "$OUT/mpi_pieces.log" 2>&1
   echo "exit $?"
-  timeout 60 "$M/bin/mpsk" run inputs/dam_break_2d.toml -o /tmp/mpi_whole $pieces \
+  timeout 60 mpirun -np 1 --oversubscribe --bind-to none "$M/bin/mpsk" run inputs/dam_break_2d.toml -o /tmp/mpi_whole $pieces \
     --set simulation.end_time=0.1 > /dev/null 2>&1
   grep -E "done:" "$OUT/mpi_pieces.log"
-  "$M/bin/mpsk" compare "$(ls /tmp/mpi_whole/frame_*.h5 | tail -1)" \
+  one compare "$(ls /tmp/mpi_whole/frame_*.h5 | tail -1)" \
     "$(ls /tmp/mpi_pieces/frame_0*.h5 | grep -v rank | tail -1)"
   echo "== --halo-transfer direct (refused unless this OpenMPI reads CUDA memory)"
   timeout 60 mpirun -np 2 --oversubscribe --bind-to none "$M/bin/mpsk" run $deck -o /tmp/mpi_d \
