@@ -843,6 +843,63 @@ CLAIMS += [
 ]
 
 
+# perf/README.md's finest residuals (2026-12-24, sixth session, one H200): kernel reports, the
+# benchmark records and the runs' last lines.
+FINE = "docs/data/fine-residual-2026-12-24/"
+
+
+def fine_ms(rel, kernel):
+    return kernel_ms("../fine-residual-2026-12-24/" + rel, kernel)
+
+
+def fine_bench(label, key):
+    with open(os.path.join(ROOT, FINE + "h200_call1_bench_study_" + label + ".json")) as f:
+        return json.load(f)[key]
+
+
+def fine_log(rel, pattern, nth=0):
+    with open(os.path.join(ROOT, FINE + rel)) as f:
+        return float(re.findall(pattern, f.read())[nth])
+
+
+WALL = r"in ([\d.]+) s wall"
+DEPTH = r"maximum depth ([\d.]+) mm"
+FINE_ROW = r"\| the fine matrix's products \(16\.6 cycle \+ 9\.3 CG a step\) \| ([\d.]+) \| ([\d.]+) \+ ([\d.]+) \| ([\d.]+) \+ ([\d.]+) \|"
+DINV_ROW = r"\| D\^-1 \(and the rounded values\) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|"
+STEP_ROW = r"\| a step \(`mpsk_bench`\) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|"
+MEM_ROW = r"\| device memory measured \(GB\) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|"
+KK = "KokkosSparse::spmv<NoTranspose,Dynamic>"
+FR = "mpsk::Amg::fineResidual"
+CLAIMS += [
+    ("perf/README.md", (FINE_ROW, 1), lambda: fine_ms("h200_call1_kernels_study_landed.txt", KK)),
+    ("perf/README.md", (FINE_ROW, 2), lambda: fine_ms("h200_call1_kernels_study_double.txt", FR)),
+    ("perf/README.md", (FINE_ROW, 3), lambda: fine_ms("h200_call1_kernels_study_double.txt", KK)),
+    ("perf/README.md", (FINE_ROW, 4), lambda: fine_ms("h200_call1_kernels_study_single.txt", FR)),
+    ("perf/README.md", (FINE_ROW, 5), lambda: fine_ms("h200_call1_kernels_study_single.txt", KK)),
+    ("perf/README.md", (DINV_ROW, 1), lambda: fine_ms("h200_call1_kernels_study_landed.txt", "mpsk::Preconditioner::inverseDiagonal")),
+    ("perf/README.md", (DINV_ROW, 2), lambda: fine_ms("h200_call1_kernels_study_double.txt", "mpsk::Preconditioner::inverseDiagonal")),
+    ("perf/README.md", (DINV_ROW, 3), lambda: fine_ms("h200_call1_kernels_study_single.txt", "mpsk::Amg::singleValues")),
+    ("perf/README.md", r"Kokkos Kernels' ([\d.]+) ms, mpsk's", lambda: fine_ms("h200_call1_kernels_study_landed.txt", KK) / 25.9),
+    ("perf/README.md", r"mpsk's ([\d.]+) in double", lambda: fine_ms("h200_call1_kernels_study_double.txt", FR) / 16.6),
+    ("perf/README.md", r"and ([\d.]+) in single precision,", lambda: fine_ms("h200_call1_kernels_study_single.txt", FR) / 16.6),
+    ("perf/README.md", r"With 16 lanes a row it took ([\d.]+) ms", lambda: fine_ms("h200_call3_kernels_study_lanes16.txt", FR)),
+    ("perf/README.md", r"and with 8\n([\d.]+) \(call 3", lambda: fine_ms("h200_call3_kernels_study_lanes8.txt", FR)),
+    ("perf/README.md", r"\| landed \| ([\d.]+) s, ([\d.]+) s \|", lambda: fine_log("h200_call1_output.txt", WALL, 0)),
+    ("perf/README.md", (r"\| landed \| ([\d.]+) s, ([\d.]+) s \|", 2), lambda: fine_log("h200_call2_study2_landed.log", WALL)),
+    ("perf/README.md", r"\| own product, double \| ([\d.]+) s \| ([\d.]+) \| ([\d.]+) mm", lambda: fine_log("h200_call2_study2_double.log", WALL)),
+    ("perf/README.md", (r"\| own product, double \| ([\d.]+) s \| ([\d.]+) \| ([\d.]+) mm", 3), lambda: fine_log("h200_call2_study2_double.log", DEPTH)),
+    ("perf/README.md", r"\| own product, single \(the CUDA default\) \| ([\d.]+) s, ([\d.]+) s \| [\d.]+ \| ([\d.]+) mm", lambda: fine_log("h200_call1_output.txt", WALL, 1)),
+    ("perf/README.md", (r"\| own product, single \(the CUDA default\) \| ([\d.]+) s, ([\d.]+) s \| [\d.]+ \| ([\d.]+) mm", 2), lambda: fine_log("h200_call2_study2_single.log", WALL)),
+    ("perf/README.md", (r"\| own product, single \(the CUDA default\) \| ([\d.]+) s, ([\d.]+) s \| [\d.]+ \| ([\d.]+) mm", 3), lambda: fine_log("h200_call2_study2_single.log", DEPTH)),
+    ("perf/README.md", r"\| landed \| [\d.]+ s, [\d.]+ s \| [\d.]+ \| ([\d.]+) mm", lambda: fine_log("h200_call2_study2_landed.log", DEPTH)),
+    ("perf/README.md", r"23 ms \(736 steps\) in\n([\d.]+) s, CG", lambda: fine_log("h200_call1_crater_r8_single.log", WALL)),
+    ("perf/README.md", r"s, CG ([\d.]+) a step, crater [\d.]+ mm \(\+4\.2 %", lambda: fine_log("h200_call1_crater_r8_single.log", r"CG iterations mean ([\d.]+)")),
+    ("perf/README.md", r"a step, crater ([\d.]+) mm \(\+4\.2 %", lambda: fine_log("h200_call1_crater_r8_single.log", DEPTH)),
+]
+for g, label in enumerate(("landed", "double", "single")):
+    CLAIMS.append(("perf/README.md", (STEP_ROW, g + 1), lambda l=label: 1e3 * fine_bench(l, "seconds_per_step")))
+    CLAIMS.append(("perf/README.md", (MEM_ROW, g + 1), lambda l=label: 1e-9 * fine_bench(l, "memory_measured_bytes")))
+
 def main():
     failures, checked = [], 0
     texts = {}
