@@ -896,6 +896,13 @@ CLAIMS += [
     ("perf/README.md", r"s, CG ([\d.]+) a step, crater [\d.]+ mm \(\+4\.2 %", lambda: fine_log("h200_call1_crater_r8_single.log", r"CG iterations mean ([\d.]+)")),
     ("perf/README.md", r"a step, crater ([\d.]+) mm \(\+4\.2 %", lambda: fine_log("h200_call1_crater_r8_single.log", DEPTH)),
 ]
+CLAIMS += [
+    ("docs/accuracy-cost.md", r"R/l0 = 8 took ([\d.]+) s \(CG [\d.]+, crater [\d.]+ mm, \+4\.2 %\): 0\.73", lambda: fine_log("h200_call1_crater_r8_single.log", WALL)),
+    ("docs/accuracy-cost.md", r"R/l0 = 8 took [\d.]+ s \(CG ([\d.]+), crater [\d.]+ mm, \+4\.2 %\): 0\.73", lambda: fine_log("h200_call1_crater_r8_single.log", r"CG iterations mean ([\d.]+)")),
+    ("docs/accuracy-cost.md", r"R/l0 = 8 took [\d.]+ s \(CG [\d.]+, crater ([\d.]+) mm, \+4\.2 %\): 0\.73", lambda: fine_log("h200_call1_crater_r8_single.log", DEPTH)),
+    ("docs/accuracy-cost.md", r"\+4\.2 %\): ([\d.]+)× the fourth session", lambda: fine_log("h200_call1_crater_r8_single.log", WALL) / 196.09),
+    ("docs/accuracy-cost.md", r"first 40 ms at R/l0 = 5 in ([\d.]+) s", lambda: fine_log("h200_call1_output.txt", WALL, 1)),
+]
 for g, label in enumerate(("landed", "double", "single")):
     CLAIMS.append(("perf/README.md", (STEP_ROW, g + 1), lambda l=label: 1e3 * fine_bench(l, "seconds_per_step")))
     CLAIMS.append(("perf/README.md", (MEM_ROW, g + 1), lambda l=label: 1e-9 * fine_bench(l, "memory_measured_bytes")))

@@ -1,8 +1,9 @@
 // The smoothed-aggregation multigrid preconditioner (pressure.preconditioner = "amg"): CG's
 // iterations do not grow as the tank is refined, the cycle is symmetric positive definite (what
 // CG needs) also with a hierarchy kept from an earlier matrix and on a rank's owned block, the
-// hierarchy follows its particles through sorts and removals, and a set-up started afresh is the
-// set-up a new preconditioner makes, bit for bit.
+// hierarchy follows its particles through sorts and removals, a set-up started afresh is the
+// set-up a new preconditioner makes, bit for bit, and the finest level's residuals sum in double
+// from A's values as stored or in single precision, at the same iterations.
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/pressure/solvers/multigrid_parts.hpp"
 #include "mpsk/scene/geometry.hpp"

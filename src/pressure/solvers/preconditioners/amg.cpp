@@ -7,7 +7,9 @@
 // positive definite whatever the coarse levels hold, so a hierarchy built for an earlier matrix of
 // the same size stays a valid CG preconditioner; it is rebuilt when CG's iterations grow by half
 // over those of the solve right after the last build. On several ranks each rank cycles on the
-// block of its owned rows and columns (block Jacobi between ranks).
+// block of its owned rows and columns (block Jacobi between ranks). The finest level's residuals
+// run mpsk's own product, from A's values rounded to single precision by default on a GPU
+// (pressure.multigrid_values; sums in double).
 #include "mpsk/core/row_lanes.hpp"
 #include "mpsk/parallel/ghost_exchange.hpp"
 #include "mpsk/pressure/solvers/multigrid_parts.hpp"
