@@ -159,16 +159,105 @@ template <int Dim> void CraterProbe<Dim>::coverCandidates(const Particles<Dim>& 
 template class CraterProbe<2>;
 template class CraterProbe<3>;
 
+template <int Dim>
+KineticEnergySplit kineticEnergyBelowAndAbove(const Particles<Dim>& p, double mass, double split) {
+  using Policy = Kokkos::RangePolicy<ExecSpace>;
+  auto u = p.velocity;
+  auto x = p.position;
+  auto type = p.type;
+  KineticEnergySplit e;
+  Kokkos::parallel_reduce(
+      "mpsk::CraterProbe::kineticEnergyBelow", Policy(0, p.owned),
+      KOKKOS_LAMBDA(int i, double& k) {
+        if (type(i) == Fluid && x(i, Dim - 1) < split)
+          k += 0.5 * mass * load<Dim>(u, i).norm2();
+      },
+      e.below);
+  Kokkos::parallel_reduce(
+      "mpsk::CraterProbe::kineticEnergyAbove", Policy(0, p.owned),
+      KOKKOS_LAMBDA(int i, double& k) {
+        if (type(i) == Fluid && !(x(i, Dim - 1) < split))
+          k += 0.5 * mass * load<Dim>(u, i).norm2();
+      },
+      e.above);
+  return e;
+}
+
+template <int Dim> double fastestDownwardSpeed(const Particles<Dim>& p) {
+  auto u = p.velocity;
+  auto type = p.type;
+  double fastest = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::CraterProbe::fastestDownward", Kokkos::RangePolicy<ExecSpace>(0, p.owned),
+      KOKKOS_LAMBDA(int i, double& v) {
+        if (type(i) == Fluid)
+          v = math::max(v, -u(i, Dim - 1));
+      },
+      Kokkos::Max<double>(fastest));
+  return math::max(fastest, 0.0); // Kokkos::Max starts from the lowest double: no fluid
+}
+
+template <int Dim>
+FallingFluid fallingFluid(const Particles<Dim>& p, double mass, double threshold) {
+  using Policy = Kokkos::RangePolicy<ExecSpace>;
+  auto u = p.velocity;
+  auto x = p.position;
+  auto type = p.type;
+  FallingFluid f;
+  Kokkos::parallel_reduce(
+      "mpsk::CraterProbe::poolKinetic", Policy(0, p.owned),
+      KOKKOS_LAMBDA(int i, double& k) {
+        if (type(i) == Fluid && !(-u(i, Dim - 1) > threshold))
+          k += 0.5 * mass * load<Dim>(u, i).norm2();
+      },
+      f.pool_kinetic);
+  Kokkos::parallel_reduce(
+      "mpsk::CraterProbe::fallingKinetic", Policy(0, p.owned),
+      KOKKOS_LAMBDA(int i, double& k) {
+        if (type(i) == Fluid && -u(i, Dim - 1) > threshold)
+          k += 0.5 * mass * load<Dim>(u, i).norm2();
+      },
+      f.falling_kinetic);
+  double lowest = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::CraterProbe::lowestFalling", Policy(0, p.owned),
+      KOKKOS_LAMBDA(int i, double& z) {
+        if (type(i) == Fluid && -u(i, Dim - 1) > threshold)
+          z = math::min(z, x(i, Dim - 1));
+      },
+      Kokkos::Min<double>(lowest));
+  // Kokkos::Min starts from the largest double: that value means no falling fluid.
+  f.lowest = lowest < std::numeric_limits<double>::max() ? lowest
+                                                         : std::numeric_limits<double>::infinity();
+  return f;
+}
+
+template double fastestDownwardSpeed<2>(const Particles<2>&);
+template double fastestDownwardSpeed<3>(const Particles<3>&);
+template FallingFluid fallingFluid<2>(const Particles<2>&, double, double);
+template FallingFluid fallingFluid<3>(const Particles<3>&, double, double);
+template KineticEnergySplit kineticEnergyBelowAndAbove<2>(const Particles<2>&, double, double);
+template KineticEnergySplit kineticEnergyBelowAndAbove<3>(const Particles<3>&, double, double);
+
 namespace detail {
 
 // The crater probe as the run sees it (crater.csv): sampled after every step, so that the run's
-// maximum depth is the per-step one, and written at every frame.
+// maximum depth is the per-step one, and written at every frame, with the kinetic energy of the
+// fluid below the pool's surface (level + l0/2) and above it. Until contact (falling fluid within
+// 1.5 l0 of the top layer's centres, a gap of half a spacing: wider than a step's travel at
+// Courant 1) it also follows, every step, the pool's kinetic energy over the falling fluid's:
+// a pool that is not at rest before the impact (issue 25: below 1 %).
 template <int Dim> class CraterDepth final : public Probe<Dim> {
 public:
   explicit CraterDepth(const Deck& d)
-      : _probe(*d.crater, craterSurfaceLevel(d), d.re_number_density, d.l0) {}
+      : _probe(*d.crater, craterSurfaceLevel(d), d.re_number_density, d.l0),
+        _mass(d.density * std::pow(d.l0, Dim)), _split(_probe.level() + 0.5 * d.l0),
+        _contact_height(_probe.level() + 1.5 * d.l0) {}
   std::string file() const override { return "crater.csv"; }
-  std::vector<std::string> columns() const override { return {"crater_depth", "crater_floor_z"}; }
+  std::vector<std::string> columns() const override {
+    return {"crater_depth", "crater_floor_z", "kinetic_energy_below_surface",
+            "kinetic_energy_above_surface"};
+  }
   void begin(const Simulation<Dim>& sim) override { _last = sample(sim); }
   void afterStep(const Simulation<Dim>& sim) override {
     _last = sample(sim);
@@ -176,16 +265,35 @@ public:
       _max_depth = _last->depth;
       _max_time = sim.time();
     }
+    if (!_contact) {
+      const FallingFluid f = falling(sim);
+      if (f.lowest < _contact_height) {
+        _contact = sim.time();
+        return;
+      }
+      if (f.falling_kinetic > 0.0 &&
+          (!_pool_ratio || f.pool_kinetic / f.falling_kinetic > *_pool_ratio)) {
+        _pool_ratio = f.pool_kinetic / f.falling_kinetic;
+        _pool_ratio_time = sim.time();
+      }
+    }
   }
-  std::vector<double> row(const Simulation<Dim>&) override {
+  std::vector<double> row(const Simulation<Dim>& sim) override {
     if (!_last)
       return {};
-    return {_last->depth, _last->z_min};
+    const KineticEnergySplit e = energies(sim);
+    return {_last->depth, _last->z_min, e.below, e.above};
   }
   void save(Checkpoint& c) const override {
     if (_max_depth) {
       c.scalars["max_crater_depth"] = *_max_depth;
       c.scalars["max_crater_time"] = _max_time;
+    }
+    if (_contact)
+      c.scalars["crater_contact_time"] = *_contact;
+    if (_pool_ratio) {
+      c.scalars["pool_kinetic_ratio"] = *_pool_ratio;
+      c.scalars["pool_kinetic_ratio_time"] = _pool_ratio_time;
     }
     if (_last) {
       c.scalars["crater_depth"] = _last->depth;
@@ -201,13 +309,27 @@ public:
     if (c.has("crater_depth"))
       _last = CraterSample{c.scalar("crater_depth"), c.scalar("crater_z_min"),
                            c.scalar("crater_found") != 0.0};
+    if (c.has("crater_contact_time"))
+      _contact = c.scalar("crater_contact_time");
+    if (c.has("pool_kinetic_ratio")) {
+      _pool_ratio = c.scalar("pool_kinetic_ratio");
+      _pool_ratio_time = c.scalar("pool_kinetic_ratio_time");
+    }
   }
   std::string summary() const override {
     if (!_max_depth)
       return {};
-    char line[128];
-    std::snprintf(line, sizeof line, "crater: maximum depth %.4g mm at t = %.4g s (crater.csv)",
-                  1e3 * *_max_depth, _max_time);
+    char line[320];
+    int n =
+        std::snprintf(line, sizeof line, "crater: maximum depth %.4g mm at t = %.4g s (crater.csv)",
+                      1e3 * *_max_depth, _max_time);
+    if (_pool_ratio && n > 0 && n < int(sizeof line))
+      std::snprintf(
+          line + n, sizeof line - n,
+          "\ncrater: pool kinetic energy before contact at most %.4g %% of the falling "
+          "fluid's (at t = %.4g s; contact, falling fluid within 1.5 l0 of the top layer, at "
+          "t = %.4g s)",
+          100.0 * *_pool_ratio, _pool_ratio_time, _contact ? *_contact : NAN);
     return line;
   }
 
@@ -226,10 +348,22 @@ private:
     return s;
   }
 
+  KineticEnergySplit energies(const Simulation<Dim>& sim) const {
+    const KineticEnergySplit e = kineticEnergyBelowAndAbove(sim.particles(), _mass, _split);
+    return {sim.globalSum(e.below), sim.globalSum(e.above)};
+  }
+  FallingFluid falling(const Simulation<Dim>& sim) const {
+    const double threshold = 0.5 * sim.globalMax(fastestDownwardSpeed(sim.particles()));
+    const FallingFluid f = fallingFluid(sim.particles(), _mass, threshold);
+    return {sim.globalSum(f.pool_kinetic), sim.globalSum(f.falling_kinetic),
+            sim.globalMin(f.lowest)};
+  }
+
   CraterProbe<Dim> _probe;
+  double _mass, _split, _contact_height;
   std::optional<CraterSample> _last;
-  std::optional<double> _max_depth;
-  double _max_time = 0.0;
+  std::optional<double> _max_depth, _contact, _pool_ratio;
+  double _max_time = 0.0, _pool_ratio_time = 0.0;
 };
 
 } // namespace detail

@@ -354,9 +354,12 @@ template <int Dim> RunSummary runLoop(Simulation<Dim>& sim, const RunOptions& op
   }
   sum.phases = sim.phaseTimes();
   sum.solver_line = sim.ppeSolver().summary();
-  for (const auto& p : probes)
-    if (std::string line = p->summary(); !line.empty())
-      sum.probe_lines.push_back(line);
+  for (const auto& p : probes) {
+    std::istringstream lines(p->summary());
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty())
+        sum.probe_lines.push_back(line);
+  }
   return sum;
 }
 

@@ -166,7 +166,9 @@ TEST(Probes, TheDeckMakesOnlyTheProbesItAsksFor) {
   const auto both = makeProbes<2>(crater);
   ASSERT_EQ(both.size(), 2u);
   EXPECT_EQ(both[1]->file(), "crater.csv");
-  EXPECT_EQ(both[1]->columns(), (std::vector<std::string>{"crater_depth", "crater_floor_z"}));
+  EXPECT_EQ(both[1]->columns(), (std::vector<std::string>{"crater_depth", "crater_floor_z",
+                                                          "kinetic_energy_below_surface",
+                                                          "kinetic_energy_above_surface"}));
   EXPECT_NE(describeProbes(crater).find("crater(axis 0.1"), std::string::npos)
       << describeProbes(crater);
 }
@@ -184,6 +186,52 @@ TEST(Probes, EnergiesOfAMovingBlockAreTheAnalyticSums) {
   EXPECT_NEAR(row[0], 10.0, 1e-12);
   EXPECT_NEAR(row[1], 9.81, 1e-12);
   EXPECT_DOUBLE_EQ(row[2], 1.0);
+}
+
+// The same block split at z = 0.05 m: rows k = 0..4 (100 particles, 0.05 J each) lie below,
+// k = 5..9 above; a split above the block leaves none over it.
+TEST(Probes, KineticEnergySplitsAtAHeightIntoTheAnalyticSums) {
+  const Deck deck = parseDeck(moving_block, "block.toml");
+  Simulation<2> sim(deck, buildParticles(deck));
+  const double mass = deck.density * deck.l0 * deck.l0;
+  const KineticEnergySplit half = kineticEnergyBelowAndAbove(sim.particles(), mass, 0.05);
+  EXPECT_NEAR(half.below, 5.0, 1e-12);
+  EXPECT_NEAR(half.above, 5.0, 1e-12);
+  const KineticEnergySplit over = kineticEnergyBelowAndAbove(sim.particles(), mass, 0.2);
+  EXPECT_NEAR(over.below, 10.0, 1e-12);
+  EXPECT_EQ(over.above, 0.0);
+}
+
+// A pool of ten particles of mass m, nine drifting sideways at 0.1 m/s and one sinking at 0.3 m/s,
+// one of them risen to 0.9 m, and a drop of three falling at 2 m/s from 1.0-1.2 m: the falling
+// fluid is the drop (faster down than half of 2 m/s), 3 m 2^2 / 2 = 6 m; the pool keeps the
+// sinking and the risen particle, 9 m 0.1^2 / 2 + m 0.3^2 / 2 = 0.09 m; the drop's lowest is 1.0.
+TEST(Probes, FallingFluidIsTheDropAndThePoolTheRest) {
+  ParticleSeed s;
+  s.dim = 2;
+  const auto add = [&](double x, double z, double ux, double uz) {
+    s.position.insert(s.position.end(), {x, z});
+    s.velocity.insert(s.velocity.end(), {ux, uz});
+    s.type.push_back(Fluid);
+  };
+  for (int i = 0; i < 9; ++i)
+    add(0.1 * i, i == 4 ? 0.9 : 0.0, 0.1, 0.0);
+  add(0.95, 0.0, 0.0, -0.3);
+  for (int k = 0; k < 3; ++k)
+    add(0.5, 1.0 + 0.1 * k, 0.0, -2.0);
+  s.position.insert(s.position.end(), {0.0, 2.0}); // a wall particle moving down is no fluid
+  s.velocity.insert(s.velocity.end(), {0.0, -5.0});
+  s.type.push_back(Wall);
+  const Particles<2> p = Particles<2>::fromSeed(s);
+  const double m = 0.5;
+  EXPECT_DOUBLE_EQ(fastestDownwardSpeed(p), 2.0);
+  const FallingFluid f = fallingFluid(p, m, 1.0);
+  EXPECT_NEAR(f.falling_kinetic, 6.0 * m, 1e-12);
+  EXPECT_NEAR(f.pool_kinetic, 0.09 * m, 1e-12);
+  EXPECT_DOUBLE_EQ(f.lowest, 1.0);
+  const FallingFluid none = fallingFluid(p, m, 3.0);
+  EXPECT_EQ(none.falling_kinetic, 0.0);
+  EXPECT_TRUE(std::isinf(none.lowest));
 }
 
 } // namespace

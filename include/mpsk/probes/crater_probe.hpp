@@ -21,6 +21,25 @@ struct CraterSample {
 // The height of the initial top particle layer of the pool under the axis (deck default).
 double craterSurfaceLevel(const Deck& deck);
 
+// Kinetic energy of the fluid below and above the height `split`, summed over this rank's owned
+// particles of mass `mass`.
+struct KineticEnergySplit {
+  double below = 0.0, above = 0.0;
+};
+template <int Dim>
+KineticEnergySplit kineticEnergyBelowAndAbove(const Particles<Dim>& p, double mass, double split);
+
+// Before an impact, the falling fluid is the fluid moving down faster than `threshold` (half the
+// fastest downward speed: a pool's particles, even those risen above its surface, move far slower)
+// and the pool is the rest: their kinetic energies and the falling fluid's lowest height
+// (infinity: none), over this rank's owned particles.
+struct FallingFluid {
+  double pool_kinetic = 0.0, falling_kinetic = 0.0, lowest = 0.0;
+};
+template <int Dim> double fastestDownwardSpeed(const Particles<Dim>& p);
+template <int Dim>
+FallingFluid fallingFluid(const Particles<Dim>& p, double mass, double threshold);
+
 template <int Dim> class CraterProbe {
 public:
   CraterProbe(const CraterProbeSettings& s, double level, double re_number_density, double l0);

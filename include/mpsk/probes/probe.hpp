@@ -28,7 +28,8 @@ public:
   // The row at a frame (after the frame was taken) or at its interval (collective; rank 0 writes
   // it). Empty: no row.
   virtual std::vector<double> row(const Simulation<Dim>&) = 0;
-  // What a checkpoint carries of the probe, and its line in the run's summary (empty: none).
+  // What a checkpoint carries of the probe, and its lines in the run's summary (empty: none;
+  // several separated by '\n').
   virtual void save(Checkpoint&) const {}
   virtual void restore(const Checkpoint&) {}
   virtual std::string summary() const { return {}; }
