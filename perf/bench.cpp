@@ -1,7 +1,8 @@
 // mpsk_bench: runs a deck for a fixed number of steps and prints one JSON record: time per step
 // and per particle-step, the share of each phase, CG iterations, measured device memory, and the
-// bandwidth of the PPE's SpMV and of a plain copy kernel run in the same process (the roof).
-// Each phase also gets a floor: the bytes it must move (perf/README.md) over the copy bandwidth.
+// bandwidth of the PPE's SpMV and of copies run in the same process (the roof: the faster of a
+// plain copy kernel and Kokkos::deep_copy). Each phase also gets a floor: the bytes it must move
+// (perf/README.md) over the roof.
 #include "mpsk/app/memory_estimate.hpp"
 #include "mpsk/core/errors.hpp"
 #include "mpsk/core/memory_meter.hpp"
@@ -59,6 +60,30 @@ double copyBandwidth(std::size_t bytes_per_array) {
   Kokkos::deep_copy(b, 1.0);
   copyKernel(a, b); // first touch
   return 2.0 * 8.0 * double(n) / bestOf(10, [&]() { copyKernel(a, b); });
+}
+
+double readKernel(const Scalars& b) {
+  double sum = 0.0;
+  Kokkos::parallel_reduce(
+      "mpsk::Bench::read", Kokkos::RangePolicy<ExecSpace>(0, b.extent(0)),
+      KOKKOS_LAMBDA(std::size_t i, double& s) { s += b(i); }, sum);
+  return sum;
+}
+
+// Second opinions on the roof, same arrays: Kokkos::deep_copy (the vendor's device-to-device copy
+// on a GPU) and a read-only sum (8 bytes an entry), so that a capped copy kernel shows.
+struct RoofCheck {
+  double deep_copy = 0.0, read = 0.0;
+};
+RoofCheck roofCheck(std::size_t bytes_per_array) {
+  const std::size_t n = bytes_per_array / sizeof(double);
+  Scalars a("mpsk::Bench::roof_a", n), b("mpsk::Bench::roof_b", n);
+  Kokkos::deep_copy(b, 1.0);
+  Kokkos::deep_copy(a, b);
+  RoofCheck r;
+  r.deep_copy = 2.0 * 8.0 * double(n) / bestOf(10, [&]() { Kokkos::deep_copy(a, b); });
+  r.read = 8.0 * double(n) / bestOf(10, [&]() { readKernel(b); });
+  return r;
 }
 
 // Wall time per kernel label (Kokkos Tools callbacks, fenced: serialises the GPU, so only for
@@ -190,6 +215,10 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   const double spmv_bytes = 12.0 * nnz + 4.0 * (rows + 1) + 16.0 * rows;
   const double copy_bw =
       std::max(copy_before, copyBandwidth(std::size_t(o.copy_mib * 1024 * 1024)));
+  // The floors' roof: the faster of the copy kernel and the vendor's copy (on one H100 the kernel
+  // reached 0.58 of cudaMemcpy's 2.84 TB/s, 2026-12-24; on the host they agree).
+  const RoofCheck roof = roofCheck(std::size_t(o.copy_mib * 1024 * 1024));
+  const double roof_bw = std::max(copy_bw, roof.deep_copy);
 
   // Bytes each phase must move per step (perf/README.md derives them).
   const double n = counts.total(), d = Dim, pairs = sim.neighbours().list().pairs;
@@ -224,14 +253,17 @@ template <int Dim> std::string bench(const Deck& deck, const Options& o) {
   r.num("memory_measured_bytes", peak_memory);
   r.num("memory_estimated_bytes", estimateMemoryBytes(deck, counts, sceneDomain(deck, seed)));
   r.num("copy_bandwidth", copy_bw);
+  r.num("deep_copy_bandwidth", roof.deep_copy);
+  r.num("read_bandwidth", roof.read);
+  r.num("roof_bandwidth", roof_bw);
   r.num("spmv_seconds", spmv_s);
   r.num("spmv_bandwidth", spmv_bytes / spmv_s);
-  r.num("spmv_over_floor", spmv_s / (spmv_bytes / copy_bw));
+  r.num("spmv_over_floor", spmv_s / (spmv_bytes / roof_bw));
   std::ostringstream ph;
   ph << "{";
   double floor_total = 0.0;
   for (int p = 0; p < PhaseCount; ++p) {
-    const double t = phases.seconds(Phase(p)) / o.steps, f = floor_bytes[p] / copy_bw;
+    const double t = phases.seconds(Phase(p)) / o.steps, f = floor_bytes[p] / roof_bw;
     floor_total += f;
     ph << (p ? ", " : "") << '"' << phaseName(Phase(p)) << "\": {\"seconds_per_step\": " << t
        << ", \"share\": " << (wall > 0 ? phases.seconds(Phase(p)) / wall : 0.0)
