@@ -17,9 +17,10 @@ constexpr double openmp_explicit = 2.5e-6;
 constexpr double openmp_threads = 2.0;
 constexpr double thread_speedup = 1.48; // 1 -> 2 threads, 2.3e4-particle tank
 
-// CUDA, H200 (perf/baselines/cuda-h200.json, 2026-12-15): everything but the solve 27-49 ns per
-// particle-step (31 on the study scene).
-constexpr double cuda_explicit = 3.1e-8;
+// CUDA: everything but the solve, 27-49 ns per particle-step on one H200 (perf/baselines/
+// cuda-h200.json, 2026-12-15); since the row lanes 21.1 (4.8e6-particle tank) and 24.3 ns (study
+// scene) on one H100 (mpsk_bench, 2026-12-24, docs/data/crater-settled-h100-2026-12-24/).
+constexpr double cuda_explicit = 2.4e-8;
 
 } // namespace
 
@@ -66,7 +67,7 @@ CostEstimate estimateRunCost(const Deck& deck, const SceneCounts& counts, double
   } else if (backend == "Cuda") {
     e.seconds = e.particle_steps * (cuda_explicit + solve.seconds);
     std::ostringstream s;
-    s << "CUDA figures measured on one H200 (perf/README.md): " << cuda_explicit * 1e9
+    s << "CUDA figures measured on one H200 and one H100 (perf/README.md): " << cuda_explicit * 1e9
       << " ns per particle-step outside CG, " << solve.basis
       << "; scenes under ~1e5 particles are launch-bound and slower" << on_ranks
       << "; expect a factor 2 either way";

@@ -107,30 +107,36 @@ max = [0.025, 0.025, 0.007]
   EXPECT_GT(*sgs.seconds, *cuda.seconds);
 }
 
-// The multigrid on CUDA, fitted to the study scene's first 40 ms on one H200: 55.0 s for 800
-// steps, 8.5 iterations a step (2026-12-24, docs/data/multigrid-cuda-h200-2026-12-24/). The same
-// scene timed over 5 steps by perf/run_benchmarks.py took 56.3 ns per particle-step against the
-// run's 76.5, so the model is good to about 30 %: a factor 2 on the scene it was fitted to, as for
-// Jacobi, and 30 % on the hydrostatic 3D tank at l0 = 1.25 mm it was not fitted to (4,838,656
-// particles: 62.5 ns per particle-step, 9 iterations, same card and day).
+// The multigrid on CUDA, fitted to three runs on one H100 (2026-12-24,
+// docs/data/crater-settled-h100-2026-12-24/): the study scene's first 40 ms in 41.74 s (800 steps,
+// 898,485 particles, 11.7 iterations a step), R/l0 = 8's 23 ms in 140.77 s (736 steps, 3,118,603
+// particles, 13.3 iterations) and the hydrostatic 3D tank at l0 = 1.25 mm (4,838,660 particles,
+// 42.9 ns per particle-step, 8.1 iterations). The model holds one flat count, 10, for all of them,
+// 19 % above the tank's and 25 % below R/l0 = 8's; its cost per iteration, 2.8 ns, is within 7 %
+// of each run's (2.60-2.89) and its 24 ns outside the solve within 13 % (21.1-24.3): each run
+// within 35 % per step.
 TEST(CostModel, CudaMultigridFromTheMeasuredFigures) {
-  const auto deck = [](double l0) {
+  const auto deck = [](double l0, double dt, double end_time) {
     std::ostringstream t;
-    t << "[simulation]\ndim = 3\nl0 = " << l0 << "\ndt = 5e-5\nend_time = 0.04\n"
-      << "[pressure]\npreconditioner = \"amg\"\n[[geometry.fluid]]\nshape = \"box\"\n"
+    t << "[simulation]\ndim = 3\nl0 = " << l0 << "\ndt = " << dt << "\nend_time = " << end_time
+      << "\n[pressure]\npreconditioner = \"amg\"\n[[geometry.fluid]]\nshape = \"box\"\n"
       << "min = [0.0, 0.0, 0.0]\nmax = [0.025, 0.025, 0.007]\n";
     return parseDeck(t.str(), "amg.toml");
   };
-  const SceneCounts study{538652, 134882, 224951}, tank{4096000, 364832, 377824};
-  const CostEstimate e = estimateRunCost(deck(0.0002), study, 1.0, "Cuda", 1);
+  const SceneCounts study{547360, 134882, 216243}, r8{2242103, 341792, 534708},
+      tank{4096000, 364832, 377824};
+  const CostEstimate e = estimateRunCost(deck(0.0002, 5e-5, 0.04), study, 1.0, "Cuda", 1);
   ASSERT_TRUE(e.seconds);
   EXPECT_EQ(e.steps, 800);
-  EXPECT_GT(*e.seconds, 55.0 / 2);
-  EXPECT_LT(*e.seconds, 55.0 * 2);
-  EXPECT_NEAR(e.cg_iterations, 8.5, 1e-9);
-  const CostEstimate t = estimateRunCost(deck(0.00125), tank, 1.0, "Cuda", 1);
+  EXPECT_NEAR(*e.seconds / 41.74, 1.0, 0.35);
+  EXPECT_NEAR(e.cg_iterations, 10.0, 1e-9);
+  const CostEstimate f = estimateRunCost(deck(0.000125, 3.125e-5, 0.023), r8, 1.0, "Cuda", 1);
+  ASSERT_TRUE(f.seconds);
+  EXPECT_EQ(f.steps, 736);
+  EXPECT_NEAR(*f.seconds / 140.77, 1.0, 0.35);
+  const CostEstimate t = estimateRunCost(deck(0.00125, 5e-5, 0.04), tank, 1.0, "Cuda", 1);
   ASSERT_TRUE(t.seconds);
-  EXPECT_NEAR(*t.seconds / t.particle_steps / 62.5e-9, 1.0, 0.30);
+  EXPECT_NEAR(*t.seconds / t.particle_steps / 42.9e-9, 1.0, 0.35);
   EXPECT_EQ(t.basis.find("measured on the other backend"), std::string::npos) << t.basis;
 }
 

@@ -865,15 +865,18 @@ PreconditionerModel amgPreconditioner() {
   // particles, 2D tank 10). With the filtered prolongator (2026-12-24, quiet, same machine,
   // docs/data/amg_cost_openmp_2026-12-24/) each costs 3.82, 3.89 and 4.48 Jacobi iterations on
   // the coarse drop and the 3D tank at l0 = 5 and 2.5 mm: 4.0 (4.8 before the filter).
-  // CUDA, one H200 (2026-12-24, docs/data/multigrid-cuda-h200-2026-12-24/): the study scene's
-  // 40 ms in 55.0 s, 8.5 iterations a step; less the 31 ns per particle-step outside the solve,
-  // 5.35 ns per particle and iteration, the hierarchy's set-up included: 7.6 Jacobi iterations.
+  // CUDA, one H100 with the finest residuals in single precision (2026-12-24, mpsk_bench and
+  // runs, docs/data/crater-settled-h100-2026-12-24/): the solve costs 2.60 (study scene) and 2.68
+  // ns (4.8e6-particle tank) per particle and iteration over a benchmark's steps, 2.89 over the
+  // study scene's 40 ms with its hierarchy set-ups: 2.8 ns, 4.0 Jacobi iterations (0.7 ns). The
+  // iterations are flat but not one number: 8.1 (tank), 11.1-13.3 (the impact at R/l0 = 4-8,
+  // 11.7 over the study's 40 ms): 10.
   return {"amg",
           [](const Deck&) {
             return RelativeCost{1.0, 4.0, 9.0};
           },
           [](const Deck&) {
-            return RelativeCost{1.0, 7.6, 8.5};
+            return RelativeCost{1.0, 4.0, 10.0};
           },
           // Four vectors a level, and at the set-up's peak (its products) a multiple of the
           // PPE's bytes: with the filtered prolongator 0.51-0.62 on the 3D tank from 1.2e5 to
