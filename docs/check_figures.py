@@ -907,6 +907,109 @@ for g, label in enumerate(("landed", "double", "single")):
     CLAIMS.append(("perf/README.md", (STEP_ROW, g + 1), lambda l=label: 1e3 * fine_bench(l, "seconds_per_step")))
     CLAIMS.append(("perf/README.md", (MEM_ROW, g + 1), lambda l=label: 1e-9 * fine_bench(l, "memory_measured_bytes")))
 
+
+# docs/validation.md's settled pool (one H100, 2026-12-24): each table row against its run's log
+# ("| 5 | settled | 0.1904 % | ... | 23.57 s | 42.6 s | 11.4 | 4.394 mm (18.10 ms) | +6.8 % | 12 |").
+SETTLED = "docs/data/crater-settled-h100-2026-12-24/"
+
+
+def settled_log(name, pattern):
+    call = 3 if name.startswith("r8") else 2
+    with open(os.path.join(ROOT, SETTLED + f"h100_call{call}_{name}.log")) as f:
+        return float(re.search(pattern, f.read()).group(1))
+
+
+for r in (4, 5, 6, 8):
+    for start, name in (("lattice", f"r{r}"), ("settled", f"r{r}s")):
+        ROW = (rf"\| {r} \| {start} \| ([\d.]+) % \|[^|]*\| ([\d.]+) s \| ([\d.]+) s \| ([\d.]+) \| "
+               rf"([\d.]+) mm \(([\d.]+) ms\) \| ([+−-][\d.]+) % \| (\d+) \|")
+        CLAIMS += [
+            ("docs/validation.md", (ROW, 1), lambda n=name: settled_log(n, r"at most ([\d.]+) %")),
+            ("docs/validation.md", (ROW, 2), lambda n=name: settled_log(n, r"in ([\d.]+) s wall")),
+            ("docs/validation.md", (ROW, 3), lambda n=name: (lambda m, s: 60 * m + s)(
+                settled_log(n, r"real\t(\d+)m"), settled_log(n, r"real\t\d+m([\d.]+)s"))),
+            ("docs/validation.md", (ROW, 4), lambda n=name: settled_log(n, r"CG iterations mean ([\d.]+)")),
+            ("docs/validation.md", (ROW, 5), lambda n=name: settled_log(n, r"maximum depth ([\d.]+) mm")),
+            ("docs/validation.md", (ROW, 6), lambda n=name: 1e3 * settled_log(n, r"maximum depth [\d.]+ mm at t = ([\d.]+) s")),
+            ("docs/validation.md", (ROW, 7), lambda n=name: 100 * (settled_log(n, r"maximum depth ([\d.]+) mm") / 4.115 - 1)),
+            ("docs/validation.md", (ROW, 8), lambda n=name: settled_log(n, r"(\d+) fluid particles left") if "left the domain" in open(os.path.join(ROOT, SETTLED + f"h100_call{3 if n.startswith('r8') else 2}_{n}.log")).read() else 0),
+        ]
+    SPEED = rf"\| {r} \| settled \| [\d.]+ % \| ([\d.]+) m/s \(([\d.]+) √\(g l0\)\)"
+    CLAIMS += [
+        ("docs/validation.md", (SPEED, 1), lambda n=f"r{r}s": settled_log(n, r"last tenth ([\d.]+) m/s")),
+        ("docs/validation.md", (SPEED, 2), lambda n=f"r{r}s": settled_log(n, r"m/s \(([\d.]+) sqrt")),
+    ]
+
+
+# perf/README.md's roof (2026-12-24, seventh session, one H100): the benchmark records of call 1.
+def settled_bench(which, key):
+    with open(os.path.join(ROOT, SETTLED + f"h100_call1_bench_{which}.json")) as f:
+        return json.load(f)[key]
+
+
+YARD = r"\| `mpsk_bench`'s copy kernel \(Kokkos 3\.4, RangePolicy, `a\(i\) = b\(i\)`\) \| ([\d.]+) \| ([\d.]+) \|"
+DEEP = r"\| `Kokkos::deep_copy` \(cudaMemcpy on the device\) \| ([\d.]+) \| ([\d.]+) \|"
+READ = r"\| a read-only sum \(Kokkos 3\.4 reduction\) \| ([\d.]+) \| ([\d.]+) \|"
+for pattern, key in ((YARD, "copy_bandwidth"), (DEEP, "deep_copy_bandwidth"), (READ, "read_bandwidth")):
+    CLAIMS += [
+        ("perf/README.md", (pattern, 1), lambda k=key: settled_bench("study", k) / 1e9),
+        ("perf/README.md", (pattern, 2), lambda k=key: settled_bench("tank", k) / 1e9),
+    ]
+CLAIMS += [
+    ("perf/README.md", r"The tank's SpMV moved ([\d.]+) GB/s", lambda: settled_bench("tank", "spmv_bandwidth") / 1e9),
+    ("perf/README.md", r"the study scene's SpMV, ([\d.]+) GB/s, is at", lambda: settled_bench("study", "spmv_bandwidth") / 1e9),
+    ("perf/README.md", r"GB/s, is at ([\d.]+) of\ncudaMemcpy", lambda: settled_bench("study", "spmv_bandwidth") / settled_bench("study", "deep_copy_bandwidth")),
+    ("perf/README.md", r"The kernel reaches ([\d.]+) of the vendor's copy", lambda: settled_bench("study", "copy_bandwidth") / settled_bench("study", "deep_copy_bandwidth")),
+    ("perf/README.md", r"40 ms \(800 steps, 4 ms frames\): ([\d.]+) s, CG", lambda: fine_log("../crater-settled-h100-2026-12-24/h100_call1_output.txt", WALL, 2)),
+    ("perf/README.md", r"`mpsk_bench`, 20 steps: ([\d.]+) ms a step", lambda: 1e3 * settled_bench("study", "seconds_per_step")),
+    ("perf/README.md", r"([\d.]+) ns per particle-step, 8\.1 iterations", lambda: 1e9 * settled_bench("tank", "seconds_per_particle_step")),
+]
+
+
+# docs/accuracy-cost.md's settled-pool rows: the same logs.
+for r in (4, 5, 6, 8):
+    for start, name in (("lattice", f"r{r}"), ("settled", f"r{r}s")):
+        AC = (rf"\| {r} \| {start} \| [\d,]+ \| [^|]+ \| ([\d.]+) s \| ([\d.]+) s \| ([\d.]+) \| "
+              rf"([\d.]+) % \| ([\d.]+) mm \|")
+        CLAIMS += [
+            ("docs/accuracy-cost.md", (AC, 1), lambda n=name: settled_log(n, r"in ([\d.]+) s wall")),
+            ("docs/accuracy-cost.md", (AC, 3), lambda n=name: settled_log(n, r"CG iterations mean ([\d.]+)")),
+            ("docs/accuracy-cost.md", (AC, 4), lambda n=name: settled_log(n, r"at most ([\d.]+) %")),
+            ("docs/accuracy-cost.md", (AC, 5), lambda n=name: settled_log(n, r"maximum depth ([\d.]+) mm")),
+        ]
+
+
+# perf/README.md's 9.15e6 tank (call 5).
+def tank_phase(rel, what):
+    with open(os.path.join(ROOT, SETTLED + rel)) as f:
+        r = json.load(f)
+    solve = r["phases"]["solve"]["seconds_per_step"]
+    return {"outside": 1e9 * (r["seconds_per_step"] - solve) / r["particles"],
+            "iteration": 1e9 * solve / r["cg_iterations_mean"] / r["particles"],
+            "step": 1e9 * r["seconds_per_particle_step"], "cg": r["cg_iterations_mean"],
+            "gb": r["memory_measured_bytes"] / 1e9, "est": r["memory_estimated_bytes"] / 1e9,
+            "kb": r["memory_measured_bytes"] / r["particles"] / 1e3}[what]
+
+
+T1 = "h100_call5_bench_tank1mm.json"
+T125 = "h100_call1_bench_tank.json"
+TANK = r"particle-step \(4\.8e6: ([\d.]+), \+7 %\), CG ([\d.]+) \(([\d.]+)\), ([\d.]+) ns per particle and iteration \(([\d.]+)\),\n  ([\d.]+) ns outside the solve \(([\d.]+)\), ([\d.]+) GB of device memory \(estimate ([\d.]+) GB\), ([\d.]+) KB a"
+CLAIMS += [
+    ("perf/README.md", r"\(9,152,260 particles, call 5\)\*\*: ([\d.]+) ns per", lambda: tank_phase(T1, "step")),
+    ("perf/README.md", (TANK, 1), lambda: tank_phase(T125, "step")),
+    ("perf/README.md", (TANK, 2), lambda: tank_phase(T1, "cg")),
+    ("perf/README.md", (TANK, 3), lambda: tank_phase(T125, "cg")),
+    ("perf/README.md", (TANK, 4), lambda: tank_phase(T1, "iteration")),
+    ("perf/README.md", (TANK, 5), lambda: tank_phase(T125, "iteration")),
+    ("perf/README.md", (TANK, 6), lambda: tank_phase(T1, "outside")),
+    ("perf/README.md", (TANK, 7), lambda: tank_phase(T125, "outside")),
+    ("perf/README.md", (TANK, 8), lambda: tank_phase(T1, "gb")),
+    ("perf/README.md", (TANK, 9), lambda: tank_phase(T1, "est")),
+    ("perf/README.md", (TANK, 10), lambda: tank_phase(T1, "kb")),
+    ("perf/README.md", r"\(`gatherPairs`\) ([\d.]+), the PPE", lambda: kernel_ms("../crater-settled-h100-2026-12-24/h100_call5_kernels_tank1mm.txt", "mpsk::Neighbours::gatherPairs")),
+    ("perf/README.md", r"rows ([\d.]+) \(`fillRows`\)", lambda: kernel_ms("../crater-settled-h100-2026-12-24/h100_call5_kernels_tank1mm.txt", "mpsk::PPE::fillRows")),
+]
+
 def main():
     failures, checked = [], 0
     texts = {}
