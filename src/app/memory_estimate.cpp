@@ -51,9 +51,13 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
     if (m.enabled(deck) && m.bytesPerParticle)
       bytes += n * m.bytesPerParticle(deck);
   bytes += n * 8.0 * pressureSourceModel(deck).arrays; // the source's own arrays
+  // Cells of half the cutoff on a GPU (core/neighbours.cpp; whole cutoffs with a periodic axis
+  // or on the host, where this counts up to 8x their few bytes a cell).
+  const bool periodic = deck.periodic[0] || deck.periodic[1] || deck.periodic[2];
+  const double cell = deck.largestRadius() * deck.l0 / (periodic ? 1.0 : 2.0);
   double cells = 1.0;
   for (int k = 0; k < d; ++k)
-    cells *= std::ceil((domain[1][k] - domain[0][k]) / (deck.largestRadius() * deck.l0));
+    cells *= std::ceil((domain[1][k] - domain[0][k]) / cell);
   bytes += cells * 8; // cell starts and fill counters
   if (ghosts >= 0) {
     // Ghost records sent and received (the fields that travel, the source's history) and the

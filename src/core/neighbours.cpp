@@ -13,6 +13,17 @@ template <int Dim>
 NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
                                       const Periodic<Dim>& periodic)
     : _domain(domain), _cutoff(cutoff), _periodic(periodic), _binning(periodic) {
+  // On a GPU, cells of half the cutoff and a 5-cell stencil: fewer candidates than cutoff cells
+  // and 3 (one H100: the 4.8e6-particle tank's step 0.87x, 2026-12-24); on two CPU cores the
+  // longer stencil loop cost more than the tests saved (coarse drop 1.04x). Periodic axes keep
+  // whole cutoff cells (their wrap assumes the 3-cell stencil).
+  constexpr bool gpu =
+      !Kokkos::SpaceAccessibility<ExecSpace::memory_space, Kokkos::HostSpace>::accessible;
+  bool any_periodic = false;
+  for (int d = 0; d < Dim; ++d)
+    any_periodic = any_periodic || periodic.length[d] > 0.0;
+  _reach = gpu && !any_periodic ? 2 : 1;
+  const double cell = cutoff / _reach;
   long total = 1;
   for (int d = 0; d < Dim; ++d) {
     const double extent = domain.hi[d] - domain.lo[d];
@@ -26,8 +37,8 @@ NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
                                     "neighbour radii long");
       _inv_cell[d] = _cells_per_axis[d] / extent;
     } else {
-      _cells_per_axis[d] = std::max(1, static_cast<int>(std::ceil(extent / cutoff)));
-      _inv_cell[d] = 1.0 / cutoff;
+      _cells_per_axis[d] = std::max(1, static_cast<int>(std::ceil(extent / cell)));
+      _inv_cell[d] = 1.0 / cell;
     }
     total *= _cells_per_axis[d];
     _first_cell[d] = 0;
@@ -49,7 +60,7 @@ template <int Dim> void NeighbourSearch<Dim>::binOnly(int axis, double lo, doubl
   // Whole cells of the domain's grid, so that a particle falls in the cell it would there.
   const double extent = _domain.hi[axis] - _domain.lo[axis];
   const int whole = periodic ? static_cast<int>(std::lround(extent * _inv_cell[axis]))
-                             : std::max(1, static_cast<int>(std::ceil(extent / _cutoff)));
+                             : std::max(1, static_cast<int>(std::ceil(extent * _inv_cell[axis])));
   // Narrowed, nothing in the stretch is a periodic image of anything else: no wrapping.
   _binning.length[axis] = all ? _periodic.length[axis] : 0.0;
   const double from = (std::max(lo, _domain.lo[axis]) - _domain.lo[axis]) * _inv_cell[axis];
@@ -75,6 +86,7 @@ template <int Dim> struct CellGrid {
   Kokkos::Array<int, Dim> n;
   Kokkos::Array<int, Dim> first; // the domain's cell that is this grid's first
   Periodic<Dim> periodic;
+  int reach; // cells a stencil reaches each way: the cutoff over the cell size
 
   // The domain grid's cell less `first`, clamped: beyond a narrowed grid's faces only its
   // outermost cells (binOnly).
@@ -88,15 +100,18 @@ template <int Dim> struct CellGrid {
       idx = idx * n[d] + c[d];
     return idx;
   }
-  // Calls f(j) for every particle j in the 3^Dim cells around cell coordinates c that can hold
-  // one within the cutoff of xi: a cell whose face is a cutoff or more from xi is skipped (a
-  // quarter of the 3D stencil on average; its particles would all fail the distance test, so
-  // the lists are the same). Outermost cells also hold clamped particles, all beyond their face.
+  // Calls f(j) for every particle j in the (2 reach + 1)^Dim cells around cell coordinates c
+  // that can hold one within the cutoff of xi: a cell whose nearest face is a cutoff or more from
+  // xi is skipped (its particles would all fail the distance test, so the lists are the same).
+  // Outermost cells also hold clamped particles, all beyond their face.
   template <class F>
   KOKKOS_INLINE_FUNCTION void forEachNearby(const int* c, const double* xi, double cut2,
                                             const Indices& start, const Indices& members,
                                             F&& f) const {
-    constexpr int stencil = Dim == 2 ? 9 : 27;
+    const int width = 2 * reach + 1;
+    int stencil = 1;
+    for (int d = 0; d < Dim; ++d)
+      stencil *= width;
     double below[Dim], above[Dim]; // xi's distance to its own cell's lower and upper faces
     for (int d = 0; d < Dim; ++d) {
       const double face = lo[d] + (c[d] + first[d]) / inv_cell[d];
@@ -109,10 +124,12 @@ template <int Dim> struct CellGrid {
       bool inside = true;
       double gap2 = 0.0;
       for (int d = 0; d < Dim; ++d) {
-        const int o = rest % 3 - 1;
-        rest /= 3;
+        const int o = rest % width - reach;
+        rest /= width;
         nb[d] = c[d] + o;
-        gap2 += o < 0 ? below[d] * below[d] : o > 0 ? above[d] * above[d] : 0.0;
+        const double h = 1.0 / inv_cell[d];
+        const double g = o < 0 ? below[d] + (-o - 1) * h : o > 0 ? above[d] + (o - 1) * h : 0.0;
+        gap2 += g * g;
         if (periodic.length[d] > 0.0)
           nb[d] = (nb[d] + n[d]) % n[d];
         inside = inside && nb[d] >= 0 && nb[d] < n[d];
@@ -130,7 +147,7 @@ template <int Dim> struct CellGrid {
 
 template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _first_cell, _binning};
+  detail::CellGrid<Dim> grid{_domain.lo, _inv_cell, _cells_per_axis, _first_cell, _binning, _reach};
   const Box<Dim> dom = _domain;
 
   if (static_cast<int>(_cell_of.extent(0)) < n) {

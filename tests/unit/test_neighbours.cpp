@@ -149,8 +149,9 @@ TEST(Neighbours, NarrowedGridGivesTheWholeGridsLists) {
   const Box<3> box = unitCube();
   NeighbourSearch<3> whole(box, 0.1), narrow(box, 0.1);
   narrow.binOnly(0, 0.4, 0.6);
-  EXPECT_EQ(whole.cells(), 1000);
-  EXPECT_EQ(narrow.cells(), 200);
+  const int k = whole.cellsPerCutoff(); // half-cutoff cells on a GPU
+  EXPECT_EQ(whole.cells(), 1000 * k * k * k);
+  EXPECT_EQ(narrow.cells(), 200 * k * k * k);
   ASSERT_EQ(whole.build(x, n), -1);
   ASSERT_EQ(narrow.build(x, n), -1);
   ASSERT_EQ(narrow.list().pairs, whole.list().pairs);

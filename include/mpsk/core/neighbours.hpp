@@ -35,6 +35,7 @@ public:
   const Indices& cellOrder() const { return _cell_particles; }
   double cutoff() const { return _cutoff; }
   int cells() const { return _total_cells; }
+  int cellsPerCutoff() const { return _reach; } // 2 on a GPU without periodic axes, else 1
   const Box<Dim>& domain() const { return _domain; }
   const Periodic<Dim>& periodic() const { return _periodic; }
 
@@ -47,6 +48,7 @@ private:
   Kokkos::Array<int, Dim> _first_cell;  // the domain's cell that is the grid's first (binOnly)
   Kokkos::Array<int, Dim> _cells_per_axis;
   int _total_cells = 0;
+  int _reach = 1;          // cells per cutoff: the stencil spans 2 reach + 1 cells an axis
   Indices _cell_of;        // cell of each particle
   Indices _cell_start;     // CRS offsets into _cell_particles
   Indices _cell_fill;      // scratch cursor per cell
