@@ -1010,6 +1010,21 @@ CLAIMS += [
     ("perf/README.md", r"rows ([\d.]+) \(`fillRows`\)", lambda: kernel_ms("../crater-settled-h100-2026-12-24/h100_call5_kernels_tank1mm.txt", "mpsk::PPE::fillRows")),
 ]
 
+
+# perf/README.md's half-cutoff cells (call 7).
+C7 = "../crater-settled-h100-2026-12-24/h100_call7_"
+GP = r"\| study scene, `gatherPairs` \(kernel report, ms a step\) \| ([\d.]+) \| ([\d.]+) \|"
+STEP7 = r"\(4,838,660 particles\): a step \| ([\d.]+) ms \| ([\d.]+) ms \|"
+OUT7 = r"\| the tank outside the solve \(ns per particle-step\) \| ([\d.]+) \| ([\d.]+) \|"
+MEM7 = r"\| the tank's device memory \| ([\d.]+) GB \| ([\d.]+) GB \|"
+for g, v in ((1, "main"), (2, "subcells")):
+    CLAIMS += [
+        ("perf/README.md", (GP, g), lambda v=v: kernel_ms(C7 + f"k_study_{v}.txt", "mpsk::Neighbours::gatherPairs")),
+        ("perf/README.md", (STEP7, g), lambda v=v: 1e3 * tank_phase(f"h100_call7_b_tank_{v}.json", "step") * 4838660e-9),
+        ("perf/README.md", (OUT7, g), lambda v=v: tank_phase(f"h100_call7_b_tank_{v}.json", "outside")),
+        ("perf/README.md", (MEM7, g), lambda v=v: tank_phase(f"h100_call7_b_tank_{v}.json", "gb")),
+    ]
+
 def main():
     failures, checked = [], 0
     texts = {}
