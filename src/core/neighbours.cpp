@@ -19,10 +19,7 @@ NeighbourSearch<Dim>::NeighbourSearch(const Box<Dim>& domain, double cutoff,
   // whole cutoff cells (their wrap assumes the 3-cell stencil).
   constexpr bool gpu =
       !Kokkos::SpaceAccessibility<ExecSpace::memory_space, Kokkos::HostSpace>::accessible;
-  bool any_periodic = false;
-  for (int d = 0; d < Dim; ++d)
-    any_periodic = any_periodic || periodic.length[d] > 0.0;
-  _reach = gpu && !any_periodic ? 2 : 1;
+  _reach = gpu && !periodic.any() ? 2 : 1;
   const double cell = cutoff / _reach;
   long total = 1;
   for (int d = 0; d < Dim; ++d) {

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 namespace mpsk {
 
@@ -159,28 +161,41 @@ template <int Dim> void CraterProbe<Dim>::coverCandidates(const Particles<Dim>& 
 template class CraterProbe<2>;
 template class CraterProbe<3>;
 
-template <int Dim>
-KineticEnergySplit kineticEnergyBelowAndAbove(const Particles<Dim>& p, double mass, double split) {
+namespace detail {
+
+// Kinetic energy of the owned fluid where in_part(i) holds, and of the rest.
+template <int Dim, class InPart>
+std::pair<double, double> kineticEnergyInAndOut(const Particles<Dim>& p, double mass,
+                                                InPart in_part) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   auto u = p.velocity;
-  auto x = p.position;
   auto type = p.type;
-  KineticEnergySplit e;
+  double in = 0.0, out = 0.0;
   Kokkos::parallel_reduce(
-      "mpsk::CraterProbe::kineticEnergyBelow", Policy(0, p.owned),
+      "mpsk::CraterProbe::kineticEnergyIn", Policy(0, p.owned),
       KOKKOS_LAMBDA(int i, double& k) {
-        if (type(i) == Fluid && x(i, Dim - 1) < split)
+        if (type(i) == Fluid && in_part(i))
           k += 0.5 * mass * load<Dim>(u, i).norm2();
       },
-      e.below);
+      in);
   Kokkos::parallel_reduce(
-      "mpsk::CraterProbe::kineticEnergyAbove", Policy(0, p.owned),
+      "mpsk::CraterProbe::kineticEnergyOut", Policy(0, p.owned),
       KOKKOS_LAMBDA(int i, double& k) {
-        if (type(i) == Fluid && !(x(i, Dim - 1) < split))
+        if (type(i) == Fluid && !in_part(i))
           k += 0.5 * mass * load<Dim>(u, i).norm2();
       },
-      e.above);
-  return e;
+      out);
+  return {in, out};
+}
+
+} // namespace detail
+
+template <int Dim>
+KineticEnergySplit kineticEnergyBelowAndAbove(const Particles<Dim>& p, double mass, double split) {
+  auto x = p.position;
+  const auto [below, above] = detail::kineticEnergyInAndOut(
+      p, mass, KOKKOS_LAMBDA(int i) { return x(i, Dim - 1) < split; });
+  return {below, above};
 }
 
 template <int Dim> double fastestDownwardSpeed(const Particles<Dim>& p) {
@@ -199,30 +214,19 @@ template <int Dim> double fastestDownwardSpeed(const Particles<Dim>& p) {
 
 template <int Dim>
 FallingFluid fallingFluid(const Particles<Dim>& p, double mass, double threshold) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
   auto u = p.velocity;
   auto x = p.position;
   auto type = p.type;
   FallingFluid f;
-  Kokkos::parallel_reduce(
-      "mpsk::CraterProbe::poolKinetic", Policy(0, p.owned),
-      KOKKOS_LAMBDA(int i, double& k) {
-        if (type(i) == Fluid && !(-u(i, Dim - 1) > threshold))
-          k += 0.5 * mass * load<Dim>(u, i).norm2();
-      },
-      f.pool_kinetic);
-  Kokkos::parallel_reduce(
-      "mpsk::CraterProbe::fallingKinetic", Policy(0, p.owned),
-      KOKKOS_LAMBDA(int i, double& k) {
-        if (type(i) == Fluid && -u(i, Dim - 1) > threshold)
-          k += 0.5 * mass * load<Dim>(u, i).norm2();
-      },
-      f.falling_kinetic);
+  const auto falling = KOKKOS_LAMBDA(int i) {
+    return -u(i, Dim - 1) > threshold;
+  };
+  std::tie(f.falling_kinetic, f.pool_kinetic) = detail::kineticEnergyInAndOut(p, mass, falling);
   double lowest = 0.0;
   Kokkos::parallel_reduce(
-      "mpsk::CraterProbe::lowestFalling", Policy(0, p.owned),
+      "mpsk::CraterProbe::lowestFalling", Kokkos::RangePolicy<ExecSpace>(0, p.owned),
       KOKKOS_LAMBDA(int i, double& z) {
-        if (type(i) == Fluid && -u(i, Dim - 1) > threshold)
+        if (type(i) == Fluid && falling(i))
           z = math::min(z, x(i, Dim - 1));
       },
       Kokkos::Min<double>(lowest));
