@@ -30,6 +30,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace {
@@ -179,6 +180,13 @@ int check(const Deck& deck, int slab_axis) {
               periodic.empty() ? "" : (", periodic along " + periodic).c_str());
   std::printf("memory      %.1f MiB estimated on the device\n",
               estimateMemoryBytes(deck, c, dom) / (1024.0 * 1024.0));
+  // 32-bit offsets index the neighbour lists and the pressure matrix (core/neighbours.cpp).
+  const double pairs = estimateNeighbourPairs(deck, c) + double(c.total());
+  if (pairs > double(std::numeric_limits<int>::max()))
+    std::printf("limit       about %.3g neighbour pairs and diagonal entries, more than the %d "
+                "that 32-bit offsets hold: the run would stop at its first neighbour search; use "
+                "fewer particles\n",
+                pairs, std::numeric_limits<int>::max());
 #ifdef MPSK_ENABLE_MPI
   if (Runtime::ranks() > 1) {
     const SlabLayout s = chooseSlabs(seed, Runtime::ranks(), dom, deck.periodic,

@@ -2,6 +2,7 @@
 
 #include "mpsk/config/model_entry.hpp"
 #include "mpsk/core/lattice.hpp"
+#include "mpsk/core/neighbours.hpp"
 #include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/pressure/source_registry.hpp"
 
@@ -10,15 +11,18 @@
 
 namespace mpsk {
 
+double estimateNeighbourPairs(const Deck& deck, const SceneCounts& c) {
+  const double nb = latticeConstants(deck.dim, deck.largestRadius(), deck.l0).neighbours;
+  return nb * (c.fluid + c.wall + 0.75 * c.dummy);
+}
+
 double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
                            const std::array<Vec3, 2>& domain, long ghosts) {
   const int d = deck.dim;
   const double n = double(c.total());
   const double slack = 1.125; // capacity growth of the lists and CG vectors
-  // Neighbour pairs: a full sphere for fluid and wall particles, about 3/4 of one for dummy
-  // particles (the outer layers see nothing beyond the tank).
   const double nb = latticeConstants(d, deck.largestRadius(), deck.l0).neighbours;
-  const double pairs = nb * (c.fluid + c.wall + 0.75 * c.dummy);
+  const double pairs = estimateNeighbourPairs(deck, c);
   // PPE entries: fluid rows hold the Laplacian stencil, wall rows about half of it (their dummy
   // neighbours carry no unknown), dummy and free-surface rows only the diagonal.
   const double lap = latticeConstants(d, deck.re_laplacian, deck.l0).neighbours + 1.0;
@@ -34,9 +38,11 @@ double estimateMemoryBytes(const Deck& deck, const SceneCounts& c,
   bytes += n * (4 + 4 + 8);   // PPE connectivity and component parents, right-hand side
   bytes += n * 8 * d;         // the largest array once more while particles are permuted
   bytes += pairs * 4 * slack; // neighbour indices
-  bytes += n * (1.25 * nb + 4) * 4 * slack; // fixed-capacity rows of the one-pass pair search
-  bytes += nnz * 12 * slack;                // PPE column indices and values
-  LinearSystemSize system;                  // what the solver and its preconditioner hold
+  // Fixed-capacity rows of the one-pass pair search, a pass of at most 2^20 particles at a time.
+  bytes +=
+      std::min(n, double(NeighbourSearch<3>::default_rows_per_pass)) * (1.25 * nb + 4) * 4 * slack;
+  bytes += nnz * 12 * slack; // PPE column indices and values
+  LinearSystemSize system;   // what the solver and its preconditioner hold
   system.rows = n;
   system.nonzeros = nnz;
   system.decomposed = decomposed;

@@ -1,11 +1,14 @@
 #include "mpsk/core/neighbours.hpp"
 
+#include "mpsk/core/errors.hpp"
 #include "mpsk/core/row_lanes.hpp"
 
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace mpsk {
 
@@ -140,7 +143,36 @@ template <int Dim> struct CellGrid {
   }
 };
 
+// The pair count as the lists hold it: 32-bit offsets, which the pressure matrix's (at most the
+// pairs and a diagonal a row) share.
+int checkedPairs(long pairs, int particles) {
+  const long most = std::numeric_limits<int>::max() - long(particles);
+  if (pairs > most)
+    throw RunError(ExitInternal, "neighbour search: " + std::to_string(particles) +
+                                     " particles have at least " + std::to_string(pairs) +
+                                     " neighbour pairs, more than the " + std::to_string(most) +
+                                     " that the 32-bit offsets of the lists and the pressure "
+                                     "matrix hold: use fewer particles "
+                                     "(about 1.8e7 in 3D at a 3.1 l0 radius)");
+  return static_cast<int>(pairs);
+}
+
 } // namespace detail
+
+// Room for `pairs` neighbour indices, keeping the first `kept`; a list that must grow takes the
+// pairs so far times `projection` (the particles over those listed) and an eighth more.
+template <int Dim>
+void NeighbourSearch<Dim>::reserveIndices(int pairs, int kept, double projection) {
+  if (static_cast<int>(_list.indices.extent(0)) >= pairs)
+    return;
+  const double wanted = std::max(double(pairs), pairs * projection) * 1.125;
+  Indices grown(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::indices"),
+                static_cast<int>(std::min(wanted, double(std::numeric_limits<int>::max()))));
+  if (kept > 0)
+    Kokkos::deep_copy(Kokkos::subview(grown, Kokkos::make_pair(0, kept)),
+                      Kokkos::subview(_list.indices, Kokkos::make_pair(0, kept)));
+  _list.indices = grown;
+}
 
 template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
@@ -224,38 +256,76 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
       c[d] = math::min(grid.coord(xi[d], d), grid.n[d] - 1);
     }
   };
-  // One pass into fixed-capacity rows; a particle with more neighbours than the capacity only
-  // counts them, and the build then falls back to counting first and filling second.
-  int max_count = _capacity + 1;
-  if (_capacity > 0) {
-    const long slots = long(n) * _capacity;
+  // One pass into fixed-capacity rows, at most `_rows_per_pass` particles at a time, each pass
+  // compacted to CRS before the next: the scratch stays a pass's rows whatever the particle
+  // count. A particle with more neighbours than the capacity sends the build back to counting
+  // every row first and filling second.
+  int pairs = 0;
+  bool gathered = _capacity > 0;
+  if (gathered) {
+    const int rows = std::min(n, _rows_per_pass);
+    const long slots = long(rows) * _capacity;
+    if (long(_scratch.extent(0)) < slots)
+      _scratch = Indices(); // freed before the larger one is allocated
     if (long(_scratch.extent(0)) < slots)
       _scratch =
           Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::scratch"),
                   slots + slots / 8);
     auto scratch = _scratch;
     const int cap = _capacity;
-    max_count = 0;
-    Kokkos::parallel_reduce(
-        "mpsk::Neighbours::gatherPairs", Policy(0, n),
-        KOKKOS_LAMBDA(int i, int& most) {
-          int c[Dim];
-          double xi[Dim];
-          cellCoords(i, c, xi);
-          const long base = long(i) * cap;
-          int count = 0;
-          grid.forEachNearby(c, xi, cut2, cell_start, members, [&](int j) {
-            if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2) {
-              if (count < cap)
-                scratch(base + count) = j;
-              ++count;
-            }
+    for (int first = 0; first < n; first += rows) {
+      const int last = std::min(n, first + rows);
+      int most = 0;
+      Kokkos::parallel_reduce(
+          "mpsk::Neighbours::gatherPairs", Policy(first, last),
+          KOKKOS_LAMBDA(int i, int& m) {
+            int c[Dim];
+            double xi[Dim];
+            cellCoords(i, c, xi);
+            const long base = long(i - first) * cap;
+            int count = 0;
+            grid.forEachNearby(c, xi, cut2, cell_start, members, [&](int j) {
+              if (j != i && separation<Dim>(x, i, j, grid.periodic).norm2() < cut2) {
+                if (count < cap)
+                  scratch(base + count) = j;
+                ++count;
+              }
+            });
+            offsets(i) = count;
+            m = math::max(m, count);
+          },
+          Kokkos::Max<int>(most));
+      if (most > cap) {
+        gathered = false;
+        break;
+      }
+      const int before = pairs;
+      long added = 0;
+      Kokkos::parallel_scan(
+          "mpsk::Neighbours::pairOffsets", Policy(first, last + 1),
+          KOKKOS_LAMBDA(int i, long& sum, bool final) {
+            const int count = i < last ? offsets(i) : 0;
+            if (final)
+              offsets(i) = static_cast<int>(before + sum);
+            sum += count;
+          },
+          added);
+      pairs = detail::checkedPairs(before + added, n);
+      reserveIndices(pairs, before, double(n) / last);
+      auto indices = _list.indices;
+      forEachRow(
+          "mpsk::Neighbours::compactPairs", last - first,
+          KOKKOS_LAMBDA(int r, const RowLanes& lanes) {
+            const int i = first + r;
+            const long base = long(r) * cap;
+            const int start = offsets(i);
+            lanes.forEach(offsets(i + 1) - start,
+                          [&](int k) { indices(start + k) = scratch(base + k); });
           });
-          offsets(i) = count;
-          most = math::max(most, count);
-        },
-        Kokkos::Max<int>(max_count));
-  } else {
+    }
+  }
+  if (!gathered) {
+    int max_count = 0;
     Kokkos::parallel_reduce(
         "mpsk::Neighbours::countPairs", Policy(0, n),
         KOKKOS_LAMBDA(int i, int& most) {
@@ -271,37 +341,21 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
           most = math::max(most, count);
         },
         Kokkos::Max<int>(max_count));
-  }
-  const bool gathered = _capacity > 0 && max_count <= _capacity;
-  // Room for a quarter more neighbours than the most seen: compression between builds.
-  if (!gathered)
+    // Room for a quarter more neighbours than the most seen: compression between builds.
     _capacity = max_count + max_count / 4 + 4;
-  int pairs = 0;
-  Kokkos::parallel_scan(
-      "mpsk::Neighbours::pairOffsets", Policy(0, n + 1),
-      KOKKOS_LAMBDA(int i, int& sum, bool final) {
-        const int count = i < n ? offsets(i) : 0;
-        if (final)
-          offsets(i) = sum;
-        sum += count;
-      },
-      pairs);
-  if (static_cast<int>(_list.indices.extent(0)) < pairs)
-    _list.indices =
-        Indices(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Neighbours::indices"),
-                pairs + pairs / 8);
-  auto indices = _list.indices;
-  if (gathered) {
-    auto scratch = _scratch;
-    const int cap = _capacity;
-    forEachRow(
-        "mpsk::Neighbours::compactPairs", n, KOKKOS_LAMBDA(int i, const RowLanes& lanes) {
-          const long base = long(i) * cap;
-          const int first = offsets(i);
-          lanes.forEach(offsets(i + 1) - first,
-                        [&](int k) { indices(first + k) = scratch(base + k); });
-        });
-  } else {
+    long total = 0;
+    Kokkos::parallel_scan(
+        "mpsk::Neighbours::pairOffsets", Policy(0, n + 1),
+        KOKKOS_LAMBDA(int i, long& sum, bool final) {
+          const int count = i < n ? offsets(i) : 0;
+          if (final)
+            offsets(i) = static_cast<int>(sum);
+          sum += count;
+        },
+        total);
+    pairs = detail::checkedPairs(total, n);
+    reserveIndices(pairs, 0, 1.0);
+    auto indices = _list.indices;
     Kokkos::parallel_for(
         "mpsk::Neighbours::fillPairs", Policy(0, n), KOKKOS_LAMBDA(int i) {
           int c[Dim];

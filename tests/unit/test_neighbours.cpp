@@ -1,38 +1,32 @@
 // Cell-binned CRS neighbour lists equal an O(N^2) search on random particles, 2D and 3D, also
 // through periodic faces (nearest images).
+#include "mpsk/core/errors.hpp"
 #include "mpsk/core/neighbours.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace {
 
 using namespace mpsk;
 
-template <int Dim> void matchesBruteForce(int n, double cutoff, Periodic<Dim> per = {}) {
-  std::mt19937 rng(1234 + Dim);
-  std::uniform_real_distribution<double> uni(-0.3, 0.7);
-  Vectors<Dim> x("x", n);
-  auto hx = Kokkos::create_mirror_view(x);
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < Dim; ++d)
-      hx(i, d) = uni(rng);
-  Kokkos::deep_copy(x, hx);
-  Box<Dim> box;
-  for (int d = 0; d < Dim; ++d) {
-    box.lo[d] = -0.3;
-    box.hi[d] = per.length[d] > 0.0 ? 0.7 : 0.7 + 1e-9;
-  }
-  NeighbourSearch<Dim> search(box, cutoff, per);
-  ASSERT_EQ(search.build(x, n), -1);
+// The search's lists hold exactly the pairs an O(N^2) search finds; returns the most neighbours
+// a particle has.
+template <int Dim>
+int expectBruteForceLists(const NeighbourSearch<Dim>& search, const Vectors<Dim>& x, int n,
+                          double cutoff, Periodic<Dim> per = {}) {
+  auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
   const auto& nl = search.list();
   auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
   auto idx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.indices);
   long pairs = 0;
+  int most = 0;
   for (int i = 0; i < n; ++i) {
     std::vector<int> expected;
     for (int j = 0; j < n; ++j) {
@@ -50,11 +44,36 @@ template <int Dim> void matchesBruteForce(int n, double cutoff, Periodic<Dim> pe
     }
     std::vector<int> got(idx.data() + off(i), idx.data() + off(i + 1));
     std::sort(got.begin(), got.end());
-    ASSERT_EQ(got, expected) << "particle " << i;
+    EXPECT_EQ(got, expected) << "particle " << i;
+    if (got != expected)
+      break;
     pairs += expected.size();
+    most = std::max(most, int(expected.size()));
   }
   EXPECT_EQ(nl.pairs, pairs);
   EXPECT_GT(pairs, 5L * n); // the test must exercise real neighbourhoods
+  return most;
+}
+
+template <int Dim> void matchesBruteForce(int n, double cutoff, Periodic<Dim> per = {}) {
+  std::mt19937 rng(1234 + Dim);
+  std::uniform_real_distribution<double> uni(-0.3, 0.7);
+  Vectors<Dim> x("x", n);
+  auto hx = Kokkos::create_mirror_view(x);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d)
+      hx(i, d) = uni(rng);
+  Kokkos::deep_copy(x, hx);
+  Box<Dim> box;
+  for (int d = 0; d < Dim; ++d) {
+    box.lo[d] = -0.3;
+    box.hi[d] = per.length[d] > 0.0 ? 0.7 : 0.7 + 1e-9;
+  }
+  NeighbourSearch<Dim> search(box, cutoff, per);
+  ASSERT_EQ(search.build(x, n), -1); // the first build counts, then fills
+  expectBruteForceLists(search, x, n, cutoff, per);
+  ASSERT_EQ(search.build(x, n), -1); // later builds gather in one pass
+  expectBruteForceLists(search, x, n, cutoff, per);
 }
 
 TEST(Neighbours, MatchBruteForce2D) {
@@ -136,6 +155,61 @@ TEST(Neighbours, ListsAreDeterministic) {
   ASSERT_EQ(a.list().pairs, b.list().pairs);
   for (int k = 0; k < a.list().pairs; ++k)
     ASSERT_EQ(ia(k), ib(k));
+}
+
+// The one-pass search gathers a few rows at a time into scratch of that many rows: 3,000
+// particles in passes of 257 rows (12 passes, the last one short) give the brute-force lists in
+// the order one whole pass gives them, holding at most 257 rows of 1.25 the most neighbours + 4
+// slots (and an eighth more). Packed closer, they overflow the capacity in a pass and the build
+// counts every row again; the next build gathers with the larger capacity.
+TEST(Neighbours, PassesOfFewRowsGiveTheWholePassLists) {
+  const int n = 3000, rows = 257;
+  const double cutoff = 0.15;
+  const Box<3> box = unitCube();
+  Vectors<3> x = randomParticles(n, 11);
+  NeighbourSearch<3> passes(box, cutoff), whole(box, cutoff);
+  passes.setRowsPerPass(rows);
+  ASSERT_EQ(passes.rowsPerPass(), rows);
+  for (int build = 0; build < 2; ++build) {
+    ASSERT_EQ(passes.build(x, n), -1);
+    ASSERT_EQ(whole.build(x, n), -1);
+  }
+  const int most = expectBruteForceLists(passes, x, n, cutoff);
+  EXPECT_LE(passes.scratchSlots(), long(rows) * (most + most / 4 + 4) * 9 / 8);
+  EXPECT_GT(whole.scratchSlots(), long(n) * most); // a whole pass holds every row
+  auto ip = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), passes.list().indices);
+  auto iw = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), whole.list().indices);
+  ASSERT_EQ(passes.list().pairs, whole.list().pairs);
+  for (int k = 0; k < whole.list().pairs; ++k)
+    ASSERT_EQ(ip(k), iw(k)) << "entry " << k;
+
+  // Packed into 0.6 of the cube: 4.6x the neighbours, more than the capacity allows.
+  auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d)
+      hx(i, d) *= 0.6;
+  Kokkos::deep_copy(x, hx);
+  ASSERT_EQ(passes.build(x, n), -1);
+  const int packed = expectBruteForceLists(passes, x, n, cutoff);
+  EXPECT_GT(packed, most + most / 4 + 4); // the overflow really happened
+  ASSERT_EQ(passes.build(x, n), -1);
+  expectBruteForceLists(passes, x, n, cutoff);
+  EXPECT_LE(passes.scratchSlots(), long(rows) * (packed + packed / 4 + 4) * 9 / 8);
+}
+
+// 32-bit offsets index the lists and the pressure matrix (the pairs and a diagonal a row): a
+// scene beyond them (about 1.8e7 particles in 3D at 3.1 l0) is refused with its counts.
+TEST(Neighbours, PairsBeyondThirtyTwoBitOffsetsAreRefused) {
+  const long most = std::numeric_limits<int>::max();
+  EXPECT_EQ(detail::checkedPairs(most - 10, 10), int(most - 10));
+  try {
+    detail::checkedPairs(most - 9, 10);
+    FAIL() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("10 particles have at least 2147483638 neighbour pairs"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // A rank's search bins only its slab and halo (binOnly): particles in 0.4 <= x < 0.6 of a unit

@@ -13,4 +13,8 @@ namespace mpsk {
 double estimateMemoryBytes(const Deck& deck, const SceneCounts& counts,
                            const std::array<Vec3, 2>& domain, long ghosts = -1);
 
+// Neighbour pairs the search will list: a full sphere for fluid and wall particles, about 3/4 of
+// one for dummy particles (the outer layers see nothing beyond the tank).
+double estimateNeighbourPairs(const Deck& deck, const SceneCounts& counts);
+
 } // namespace mpsk

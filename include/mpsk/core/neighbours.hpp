@@ -1,7 +1,8 @@
 #pragma once
 // Cell binning (count, scan, fill) and CRS neighbour lists, rebuilt every step: O(N). The pair
-// search runs once per build: candidates go to a fixed-capacity scratch row per particle and are
-// compacted to CRS; the capacity comes from the previous build (two passes when it overflows).
+// search runs once per build: candidates go to fixed-capacity scratch rows, a pass of at most
+// `rowsPerPass()` particles at a time, each compacted to CRS; the capacity comes from the previous
+// build (two passes over every row when it overflows).
 #include "mpsk/core/types.hpp"
 
 namespace mpsk {
@@ -14,6 +15,12 @@ struct NeighbourList {
   int particles = 0;
   int pairs = 0;
 };
+
+namespace detail {
+// `pairs` as an int, or a RunError when it and a diagonal entry a particle exceed the
+// 32-bit offsets of the lists and the pressure matrix.
+int checkedPairs(long pairs, int particles);
+} // namespace detail
 
 template <int Dim> class NeighbourSearch {
 public:
@@ -36,6 +43,11 @@ public:
   double cutoff() const { return _cutoff; }
   int cells() const { return _total_cells; }
   int cellsPerCutoff() const { return _reach; } // 2 on a GPU without periodic axes, else 1
+  // Particles a pass of the one-pass search gathers: its scratch holds that many rows.
+  static constexpr int default_rows_per_pass = 1 << 20;
+  int rowsPerPass() const { return _rows_per_pass; }
+  void setRowsPerPass(int rows) { _rows_per_pass = rows > 0 ? rows : default_rows_per_pass; }
+  long scratchSlots() const { return long(_scratch.extent(0)); } // neighbour slots held
   const Box<Dim>& domain() const { return _domain; }
   const Periodic<Dim>& periodic() const { return _periodic; }
 
@@ -55,6 +67,8 @@ private:
   Indices _cell_particles; // particles grouped by cell
   Indices _scratch;        // `_capacity` neighbour slots per particle
   int _capacity = 0;       // 0 until the first build has counted
+  int _rows_per_pass = default_rows_per_pass;
+  void reserveIndices(int pairs, int kept, double projection);
   NeighbourList _list;
 };
 
