@@ -724,10 +724,10 @@ private:
 
   // The damping from the largest eigenvalue of D^-1 A, estimated afresh or (a kept hierarchy)
   // the last estimate's: the matrix changes little from one step to the next.
-  void smootherWeights(Level& l, bool estimate = true) {
+  void smootherWeights(Level& l, bool estimate = true, bool single = true) {
     const int n = l.a.numRows();
     reserve(l.weight, n, "mpsk::Amg::weight");
-    if (l.finest && _single_values)
+    if (l.finest && _single_values && single)
       singleValuesAndInverseDiagonal(l.a, l.single, l.weight);
     else
       inverseDiagonal(l.a, l.weight);
@@ -745,7 +745,7 @@ private:
     CrsMatrix strong = strongGraph(fine, strength);
     while (true) {
       Level& l = _levels.back();
-      smootherWeights(l);
+      smootherWeights(l, true, false);
       const int n = l.a.numRows();
       allocate(l, n);
       if (n <= coarse_rows || static_cast<int>(_levels.size()) == max_levels)
@@ -763,6 +763,10 @@ private:
       _levels.push_back(Level{next});
     }
     _direct = _levels.back().a.numRows() <= coarse_rows && _cholesky.factor(_levels.back().a);
+    // The finest values in single precision once the products are done: made before them, they
+    // added 0.5 KB a particle to the set-up's peak (one H200, the 9.15e6 tank, 2026-12-25).
+    if (_single_values)
+      smootherWeights(_levels[0], false);
   }
 
   // P = (I - w D^-1 A) P_tent, on the finest level from A filtered: its weak entries widen P and
@@ -891,14 +895,15 @@ PreconditionerModel amgPreconditioner() {
           // one (3.6e3), 1.1 and 1.9 GiB on the 3D tank at 2.3e4 and 1.2e5, and within 1.4 GiB
           // from 7e5 to 4.8e6: 650 MiB plus 1,000 a decade above 5,563 rows, at most 2,000, 0.4 of
           // it in 2D, scaled by the threads.
-          [](const Deck& d, const LinearSystemSize& s) {
+          // The finest values in single precision (4 bytes an entry) are made after the set-up's
+          // products and are smaller than what those hold: they never add to the peak.
+          [](const Deck&, const LinearSystemSize& s) {
             const double fill = 0.9;
-            const double single = multigridSingleValues(d) ? s.nonzeros * 4 : 0.0;
             const double pool_mib =
                 (s.dim == 3 ? 1.0 : 0.4) *
                 std::min(2000.0, 650.0 + 1000.0 * std::max(0.0, std::log10(std::max(1.0, s.rows) /
                                                                            5563.0)));
-            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill + single) * s.slack * s.owned +
+            return (s.rows * 8 * 4 + s.nonzeros * 12 * 1.1 * fill) * s.slack * s.owned +
                    pool_mib * 1048576.0 * s.device_threads / 270336.0;
           },
           [](const PreconditionerSettings& s) -> std::unique_ptr<Preconditioner> {
