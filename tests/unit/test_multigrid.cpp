@@ -755,6 +755,28 @@ TEST(Multigrid, GalerkinProductRepeatsBitForBit) {
   }
 }
 
+// The coarse operator in row blocks (a big scene's set-up holds one block's A P at a time): on
+// the 3D tank in blocks of a third of its rows and one row more (the last block short), the
+// pattern of P^T (A P) taken whole and its values within the round-off of the blocks' sums.
+TEST(Multigrid, GalerkinProductInRowBlocksIsTheWholeOne) {
+  const Deck deck = parseDeck(tank_deck_3d, "tank3d");
+  Simulation<3> sim(deck, buildParticles(deck));
+  assembleTankPpe(sim, deck);
+  const CrsMatrix& a = sim.ppe().matrix();
+  const int n = a.numRows();
+  int count = 0;
+  const auto labels = detail::amg::aggregate(detail::amg::strongGraph(a, 0.8), count);
+  const CrsMatrix p = detail::amg::smoothedProlongator(
+      a, detail::amg::tentativeProlongator(labels, n, count), labels, 0.7);
+  const CrsMatrix r = detail::amg::transpose(p);
+  const Rows whole = rowsOf(HostCrs(detail::amg::multiply(r, detail::amg::multiply(a, p))));
+  const CrsMatrix blocked = detail::amg::galerkinProduct(a, p, r, n / 3 + 1);
+  EXPECT_EQ(blocked.numRows(), count);
+  EXPECT_EQ(blocked.numCols(), count);
+  expectSameMatrix(blocked, whole, "three row blocks");
+  expectSameMatrix(detail::amg::galerkinProduct(a, p, r, n), whole, "one block");
+}
+
 TEST(Multigrid, DenseAccumulatorProductMatchesTheHost) {
   expectGalerkinProductMatchesTheHost(detail::amg::Accumulator::Dense, "dense");
 }

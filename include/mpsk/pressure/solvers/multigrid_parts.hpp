@@ -38,5 +38,8 @@ enum class Accumulator { Backend, Hashed, Dense, Memory };
 // The sparse product A B.
 CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b,
                    Accumulator accumulator = Accumulator::Backend);
+// The coarse operator R A P (R = P^T): P^T (A P) when A has at most `rows` rows, else the sum of
+// P_b^T (A_b P) over blocks b of that many rows, so that only a block's A P is held at a time.
+CrsMatrix galerkinProduct(const CrsMatrix& a, const CrsMatrix& p, const CrsMatrix& r, int rows);
 
 } // namespace mpsk::detail::amg

@@ -23,6 +23,7 @@
 // the distance-2 aggregation's.
 #include <KokkosKernels_Handle.hpp>
 
+#include <KokkosSparse_spadd.hpp>
 #include <KokkosSparse_spgemm.hpp>
 
 #include <KokkosGraph_MIS2.hpp>
@@ -369,6 +370,53 @@ CrsMatrix multiply(const CrsMatrix& a, const CrsMatrix& b, Accumulator accumulat
 #endif
   }
   return c;
+}
+
+namespace {
+
+// Rows first .. last - 1 of a, their entries shared with it.
+CrsMatrix rowBlock(const CrsMatrix& a, int first, int last) {
+  const int m = last - first;
+  auto rows = a.graph.row_map;
+  int base = 0, end = 0;
+  Kokkos::deep_copy(base, Kokkos::subview(rows, first));
+  Kokkos::deep_copy(end, Kokkos::subview(rows, last));
+  Rows map(Kokkos::view_alloc(Kokkos::WithoutInitializing, "mpsk::Amg::block_rows"), m + 1);
+  Kokkos::parallel_for(
+      "mpsk::Amg::blockRows", Policy(0, m + 1),
+      KOKKOS_LAMBDA(int i) { map(i) = rows(first + i) - base; });
+  const auto span = Kokkos::make_pair(base, end);
+  return CrsMatrix("mpsk::Amg::block", m, a.numCols(), end - base, Kokkos::subview(a.values, span),
+                   map, Kokkos::subview(a.graph.entries, span));
+}
+
+// x + y, the columns in order on a GPU (as multiply leaves them).
+CrsMatrix add(const CrsMatrix& x, const CrsMatrix& y) {
+  using Handle = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, ExecSpace,
+                                                                  MemSpace, MemSpace>;
+  constexpr bool host_memory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+  Handle h;
+  h.create_spadd_handle(!host_memory); // the host's hashed products leave rows unsorted
+  CrsMatrix c;
+  KokkosSparse::spadd_symbolic(&h, x, y, c);
+  KokkosSparse::spadd_numeric(&h, 1.0, x, 1.0, y, c);
+  return c;
+}
+
+} // namespace
+
+CrsMatrix galerkinProduct(const CrsMatrix& a, const CrsMatrix& p, const CrsMatrix& r, int rows) {
+  const int n = a.numRows();
+  if (n <= rows)
+    return multiply(r, multiply(a, p));
+  CrsMatrix sum;
+  for (int first = 0; first < n; first += rows) {
+    const int last = std::min(n, first + rows);
+    const CrsMatrix part =
+        multiply(transpose(rowBlock(p, first, last)), multiply(rowBlock(a, first, last), p));
+    sum = first == 0 ? part : add(sum, part);
+  }
+  return sum;
 }
 
 // P^T, its rows sorted so that the products that read it sum in a fixed order.
@@ -718,6 +766,9 @@ private:
   // theirs at r_e = 3.1 l0, 0.44 at 2.1 l0); measured best of 0.3, 0.5, 0.8 on the coarse drop.
   static constexpr double strength = 0.8;
   static constexpr int max_levels = 12;
+  // Fine rows a block of the Galerkin product takes: A P, the set-up's largest product, was 1.2 KB
+  // a particle of the 9.15e6 tank's peak whole (one H100, 2026-12-25).
+  static constexpr int galerkin_rows = 1 << 20;
   // The finest level's prolongator is smoothed with the entries of at least half the largest:
   // the two nearest shells (w = 2.1 and 1.19 at r_e = 3.1 l0), against 0.3 and 0.8 measured.
   static constexpr double prolongator_strength = 0.5;
@@ -758,7 +809,7 @@ private:
       const CrsMatrix tentative_t = transpose(tentative);
       l.p = prolongator(l, tentative, labels, _levels.size() == 1);
       l.r = transpose(l.p);
-      CrsMatrix next = multiply(l.r, multiply(l.a, l.p));
+      CrsMatrix next = galerkinProduct(l.a, l.p, l.r, galerkin_rows);
       strong = coarseGraph(strong, tentative, tentative_t);
       _levels.push_back(Level{next});
     }
