@@ -400,7 +400,9 @@ CrsMatrix add(const CrsMatrix& x, const CrsMatrix& y) {
   CrsMatrix c;
   KokkosSparse::spadd_symbolic(&h, x, y, c);
   KokkosSparse::spadd_numeric(&h, 1.0, x, 1.0, y, c);
-  return c;
+  // Kokkos Kernels 3.4 sizes c's columns from its entries before they are filled: x's instead.
+  return CrsMatrix("mpsk::Amg::sum", x.numRows(), x.numCols(), c.nnz(), c.values, c.graph.row_map,
+                   c.graph.entries);
 }
 
 } // namespace
