@@ -1025,6 +1025,66 @@ for g, v in ((1, "main"), (2, "subcells")):
         ("perf/README.md", (MEM7, g), lambda v=v: tank_phase(f"h100_call7_b_tank_{v}.json", "gb")),
     ]
 
+# perf/README.md's device memory and the half cells on both cards (2026-12-25).
+MEM = "docs/data/memory-and-rebuilds-2026-12-25/"
+
+
+def mem_log(name, pattern, nth=0):
+    with open(os.path.join(ROOT, MEM + name)) as f:
+        return float(re.findall(pattern, f.read())[nth])
+
+
+def mem_bench(name, what):
+    with open(os.path.join(ROOT, MEM + name)) as f:
+        r = json.load(f)
+    solve = r["phases"]["solve"]["seconds_per_step"]
+    return {"outside": 1e9 * (r["seconds_per_step"] - solve) / r["particles"],
+            "step": 1e9 * r["seconds_per_particle_step"], "ms": 1e3 * r["seconds_per_step"],
+            "cg": r["cg_iterations_mean"], "gb": r["memory_measured_bytes"] / 1e9,
+            "est": r["memory_estimated_bytes"] / 1e9,
+            "b": r["memory_measured_bytes"] / r["particles"]}[what]
+
+
+BUILDS = r"built \d+ times in ([\d.]+) s"
+CLAIMS += [
+    ("perf/README.md", r"the study scene's bench ([\d.]+) ms a step \(", lambda: mem_bench("h200_call1_bench_study.json", "ms")),
+    ("perf/README.md", r"a step \(([\d.]+) ns outside the solve\); the hydrostatic", lambda: mem_bench("h200_call1_bench_study.json", "outside")),
+    ("perf/README.md", r"\(9,152,260 particles\) ([\d.]+) ns per particle-step, CG", lambda: mem_bench("h200_call1_bench_tank1mm.json", "step")),
+    ("perf/README.md", r"CG 8\.7, \*\*([\d.]+) ns outside the solve\*\*", lambda: mem_bench("h200_call1_bench_tank1mm.json", "outside")),
+    ("perf/README.md", r"the study's 40 ms in ([\d.]+) s \(CG 11\.6\), R/l0", lambda: mem_log("h200_call1_study40.log", WALL)),
+    ("perf/README.md", r"23 ms in ([\d.]+) s \(CG 13\.2\)\. On the H100", lambda: mem_log("h200_call2_r8.log", WALL)),
+    ("perf/README.md", r"\| study scene, 40 ms \| [\d.]+ s, CG [\d.]+ \| ([\d.]+) s, CG", lambda: mem_log("h100_call5_study40.log", WALL)),
+    ("perf/README.md", r"\| study scene, 40 ms \| [\d.]+ s, CG [\d.]+ \| [\d.]+ s, CG ([\d.]+)", lambda: mem_log("h100_call5_study40.log", r"CG iterations mean ([\d.]+)")),
+    ("perf/README.md", r"\| R/l0 = 8, 23 ms \| [\d.]+ s, CG [\d.]+ \| ([\d.]+) s, CG", lambda: mem_log("h100_call5_r8.log", WALL)),
+    ("perf/README.md", r"\| study bench, a step \| [\d.]+ ms \| ([\d.]+) ms", lambda: mem_bench("h100_call4_bench_study.json", "ms")),
+    ("perf/README.md", r"\| tank 9\.15e6, ns per particle-step \| [\d.]+ \| ([\d.]+) \|", lambda: mem_bench("h100_call4_bench_tank1mm.json", "step")),
+    ("perf/README.md", r"\| tank 9\.15e6, outside the solve \| [\d.]+ ns \| ([\d.]+) ns", lambda: mem_bench("h100_call4_bench_tank1mm.json", "outside")),
+    ("perf/README.md", r"call 6\): ([\d.]+) s against 133\.15", lambda: mem_log("h100_call6_r8.log", WALL)),
+    ("perf/README.md", r"\(the builds ([\d.]+) against 6\.34 s\)", lambda: mem_log("h100_call6_r8.log", BUILDS)),
+    ("perf/README.md", r"\(the builds 6\.92 against ([\d.]+) s\)", lambda: mem_log("h100_call5_r8.log", BUILDS)),
+    ("perf/README.md", r"6\.34 s\), CG 13\.3, crater ([\d.]+) mm", lambda: mem_log("h100_call6_r8.log", DEPTH)),
+    ("perf/README.md", r"`mpsk check`'s estimate, ([\d.]+) GB, is", lambda: mem_bench("h100_call6_bench_tank1mm.json", "est")),
+    ("perf/README.md", r"GB, is ([\d.]+)× the final measurement", lambda: mem_bench("h100_call6_bench_tank1mm.json", "est") / mem_bench("h100_call6_bench_tank1mm.json", "gb")),
+    ("perf/README.md", r"peaks at ([\d.]+) GB with the passes", lambda: mem_bench("host_b21cf83_tank125.json", "gb")),
+    ("perf/README.md", r"with the passes \(([\d,]+) B a particle", lambda: mem_bench("host_b21cf83_tank125.json", "b")),
+    ("perf/README.md", r"and at\n([\d.]+) GB with the blocks \(([\d,]+) B", lambda: mem_bench("host_08c0eb9_tank125.json", "gb")),
+    ("perf/README.md", (r"and at\n([\d.]+) GB with the blocks \(([\d,]+) B", 2), lambda: mem_bench("host_08c0eb9_tank125.json", "b")),
+    ("perf/README.md", r"study 11\.6 → ([\d.]+), R/l0", lambda: mem_log("h200_call3_study40.log", r"CG iterations mean ([\d.]+)")),
+    ("perf/README.md", r"R/l0 = 8 13\.2 → ([\d.]+)\)", lambda: mem_log("h200_call3_r8.log", r"CG iterations mean ([\d.]+)")),
+    ("perf/README.md", r"both runs took longer: 38\.49 → ([\d.]+) s", lambda: mem_log("h200_call3_study40.log", WALL)),
+    ("perf/README.md", r"s and 130\.59 → ([\d.]+) s\.", lambda: mem_log("h200_call3_r8.log", WALL)),
+]
+for label, rec in (("d29a63b \\(call 1\\) \\| H200", "h200_call1_bench_tank1mm.json"),
+                   ("\\+ the pair search's scratch in passes \\(call 3\\) \\| H200", "h200_call3_bench_tank1mm.json"),
+                   ("\\+ the single values after the products \\(7fab99d, call 4\\) \\| H100", "h100_call4_bench_tank1mm.json"),
+                   ("\\+ the coarse operator in row blocks \\(08c0eb9, call 6\\) \\| H100", "h100_call6_bench_tank1mm.json")):
+    ROW = r"\| " + label + r" \| ([\d.]+) GB \| ([\d,]+) B \|"
+    CLAIMS += [
+        ("perf/README.md", (ROW, 1), lambda r=rec: mem_bench(r, "gb")),
+        ("perf/README.md", (ROW, 2), lambda r=rec: mem_bench(r, "b")),
+    ]
+
+
 def main():
     failures, checked = [], 0
     texts = {}
