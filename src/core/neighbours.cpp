@@ -157,6 +157,22 @@ int checkedPairs(long pairs, int particles) {
   return static_cast<int>(pairs);
 }
 
+// The counts in offsets(first .. last - 1) become the rows' starts after the `before` pairs
+// already listed; returns the pairs listed through row last - 1.
+int scanRowStarts(const Indices& offsets, int first, int last, int before, int particles) {
+  long added = 0;
+  Kokkos::parallel_scan(
+      "mpsk::Neighbours::pairOffsets", Kokkos::RangePolicy<ExecSpace>(first, last + 1),
+      KOKKOS_LAMBDA(int i, long& sum, bool final) {
+        const int count = i < last ? offsets(i) : 0;
+        if (final)
+          offsets(i) = static_cast<int>(before + sum);
+        sum += count;
+      },
+      added);
+  return checkedPairs(before + added, particles);
+}
+
 } // namespace detail
 
 // Room for `pairs` neighbour indices, keeping the first `kept`; a list that must grow takes the
@@ -300,17 +316,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
         break;
       }
       const int before = pairs;
-      long added = 0;
-      Kokkos::parallel_scan(
-          "mpsk::Neighbours::pairOffsets", Policy(first, last + 1),
-          KOKKOS_LAMBDA(int i, long& sum, bool final) {
-            const int count = i < last ? offsets(i) : 0;
-            if (final)
-              offsets(i) = static_cast<int>(before + sum);
-            sum += count;
-          },
-          added);
-      pairs = detail::checkedPairs(before + added, n);
+      pairs = detail::scanRowStarts(offsets, first, last, before, n);
       reserveIndices(pairs, before, double(n) / last);
       auto indices = _list.indices;
       forEachRow(
@@ -343,17 +349,7 @@ template <int Dim> int NeighbourSearch<Dim>::build(const Vectors<Dim>& x, int n)
         Kokkos::Max<int>(max_count));
     // Room for a quarter more neighbours than the most seen: compression between builds.
     _capacity = max_count + max_count / 4 + 4;
-    long total = 0;
-    Kokkos::parallel_scan(
-        "mpsk::Neighbours::pairOffsets", Policy(0, n + 1),
-        KOKKOS_LAMBDA(int i, long& sum, bool final) {
-          const int count = i < n ? offsets(i) : 0;
-          if (final)
-            offsets(i) = static_cast<int>(sum);
-          sum += count;
-        },
-        total);
-    pairs = detail::checkedPairs(total, n);
+    pairs = detail::scanRowStarts(offsets, 0, n, 0, n);
     reserveIndices(pairs, 0, 1.0);
     auto indices = _list.indices;
     Kokkos::parallel_for(

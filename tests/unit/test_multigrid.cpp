@@ -703,19 +703,32 @@ TEST(Multigrid, AggregatesADenseLatticeGraph) {
   EXPECT_EQ(*std::min_element(size.begin(), size.end()) > 0, true);
 }
 
-// P^T (A P) on the 3D tank's first level with one of Kokkos Kernels' accumulators, against the
-// host's product (each accumulator its own test: on a GPU a failing one can end the process).
-void expectGalerkinProductMatchesTheHost(detail::amg::Accumulator accumulator, const char* name) {
+// The 3D tank's PPE and its first level's prolongator P (and R = P^T) over `aggregates`
+// aggregates: the operands of the Galerkin product tests.
+struct TankFirstLevel {
+  CrsMatrix a, p, r;
+  int aggregates = 0;
+};
+
+TankFirstLevel tankFirstLevel() {
   const Deck deck = parseDeck(tank_deck_3d, "tank3d");
   Simulation<3> sim(deck, buildParticles(deck));
   assembleTankPpe(sim, deck);
-  const CrsMatrix& a = sim.ppe().matrix();
+  TankFirstLevel l;
+  l.a = sim.ppe().matrix(); // its views outlive the simulation
+  const auto labels = detail::amg::aggregate(detail::amg::strongGraph(l.a, 0.8), l.aggregates);
+  l.p = detail::amg::smoothedProlongator(
+      l.a, detail::amg::tentativeProlongator(labels, l.a.numRows(), l.aggregates), labels, 0.7);
+  l.r = detail::amg::transpose(l.p);
+  return l;
+}
+
+// P^T (A P) on the 3D tank's first level with one of Kokkos Kernels' accumulators, against the
+// host's product (each accumulator its own test: on a GPU a failing one can end the process).
+void expectGalerkinProductMatchesTheHost(detail::amg::Accumulator accumulator, const char* name) {
+  const TankFirstLevel l = tankFirstLevel();
+  const CrsMatrix &a = l.a, &p = l.p, &r = l.r;
   const int n = a.numRows();
-  int count = 0;
-  const auto labels = detail::amg::aggregate(detail::amg::strongGraph(a, 0.8), count);
-  const CrsMatrix p = detail::amg::smoothedProlongator(
-      a, detail::amg::tentativeProlongator(labels, n, count), labels, 0.7);
-  const CrsMatrix r = detail::amg::transpose(p);
   const auto start = std::chrono::steady_clock::now();
   const CrsMatrix ap = detail::amg::multiply(a, p, accumulator);
   const CrsMatrix rap = detail::amg::multiply(r, ap, accumulator);
@@ -737,15 +750,8 @@ void expectGalerkinProductMatchesTheHost(detail::amg::Accumulator accumulator, c
 // bit for bit (on a GPU, Kokkos Kernels' hashed accumulator adds a long row's products in the order
 // its threads arrive and places columns as they insert them).
 TEST(Multigrid, GalerkinProductRepeatsBitForBit) {
-  const Deck deck = parseDeck(tank_deck_3d, "tank3d");
-  Simulation<3> sim(deck, buildParticles(deck));
-  assembleTankPpe(sim, deck);
-  const CrsMatrix& a = sim.ppe().matrix();
-  int count = 0;
-  const auto labels = detail::amg::aggregate(detail::amg::strongGraph(a, 0.8), count);
-  const CrsMatrix p = detail::amg::smoothedProlongator(
-      a, detail::amg::tentativeProlongator(labels, a.numRows(), count), labels, 0.7);
-  const CrsMatrix r = detail::amg::transpose(p);
+  const TankFirstLevel l = tankFirstLevel();
+  const CrsMatrix &a = l.a, &p = l.p, &r = l.r;
   const HostCrs first(detail::amg::multiply(r, detail::amg::multiply(a, p)));
   for (int again = 0; again < 3; ++again) {
     const HostCrs next(detail::amg::multiply(r, detail::amg::multiply(a, p)));
@@ -759,16 +765,9 @@ TEST(Multigrid, GalerkinProductRepeatsBitForBit) {
 // the 3D tank in blocks of a third of its rows and one row more (the last block short), the
 // pattern of P^T (A P) taken whole and its values within the round-off of the blocks' sums.
 TEST(Multigrid, GalerkinProductInRowBlocksIsTheWholeOne) {
-  const Deck deck = parseDeck(tank_deck_3d, "tank3d");
-  Simulation<3> sim(deck, buildParticles(deck));
-  assembleTankPpe(sim, deck);
-  const CrsMatrix& a = sim.ppe().matrix();
-  const int n = a.numRows();
-  int count = 0;
-  const auto labels = detail::amg::aggregate(detail::amg::strongGraph(a, 0.8), count);
-  const CrsMatrix p = detail::amg::smoothedProlongator(
-      a, detail::amg::tentativeProlongator(labels, n, count), labels, 0.7);
-  const CrsMatrix r = detail::amg::transpose(p);
+  const TankFirstLevel l = tankFirstLevel();
+  const CrsMatrix &a = l.a, &p = l.p, &r = l.r;
+  const int n = a.numRows(), count = l.aggregates;
   const Rows whole = rowsOf(HostCrs(detail::amg::multiply(r, detail::amg::multiply(a, p))));
   const CrsMatrix blocked = detail::amg::galerkinProduct(a, p, r, n / 3 + 1);
   EXPECT_EQ(blocked.numRows(), count);
