@@ -58,8 +58,9 @@ def knobs(case, sizes):
             yield "l0", f"{l0:g}", [f"simulation.l0={l0}"]
         for dt in [2e-3, 5e-4]:
             yield "dt", f"{dt:g}", [f"simulation.dt={dt}"]
-        for s in ["kondo2011", "mixed"]:
+        for s in ["kondo2011", "mixed", "ecs"]:
             yield "source", s, [f'pressure.source="{s}"']
+        yield from PPE_OPTIONS
         yield "gradient", "iribe", ['operators.gradient="iribe"']
         for r in [2.1, 4.0]:
             yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
@@ -82,8 +83,9 @@ def knobs(case, sizes):
             yield "l0", f"{l0:g}", [f"simulation.l0={l0}"]
         for c in [0.1, 0.4]:
             yield "courant", f"{c:g}", [f"simulation.courant={c}"]
-        for s in ["kondo2011", "mixed"]:
+        for s in ["kondo2011", "mixed", "ecs"]:
             yield "source", s, [f'pressure.source="{s}"']
+        yield from PPE_OPTIONS
         yield "gradient", "iribe", ['operators.gradient="iribe"']
         for r in [3.1]:
             yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
@@ -109,6 +111,7 @@ def knobs(case, sizes):
         yield "dt", "1e-4", ["simulation.dt=1e-4"]
         for r in [2.1, 3.1]:
             yield "radius_laplacian", f"{r:g}", [f"operators.radius_laplacian={r}"]
+        yield "laplacian", "higher_order", ['pressure.laplacian="higher_order"']
     elif case == "laplace":
         yield "reference", "defaults", []
         yield "l0", "0.001", ["simulation.l0=0.001"]
@@ -138,6 +141,10 @@ def knobs(case, sizes):
         yield "sigma", "0.02361", ["effects.surface_tension.sigma=0.02361"]
         yield "gradient", "standard", ['operators.gradient="standard"']
         yield "source", "standard", ['pressure.source="standard"']
+        yield "source", "ecs", ['pressure.source="ecs"']
+        yield from PPE_OPTIONS
+        # The drop's mass (issue 25): whole shells nearest the sphere's volume (geometry.fluid.1).
+        yield "fill", "volume", ['geometry.fluid.1.fill="volume"']
         for m in ["jacobi", "amg"]:
             yield "preconditioner", m, [f'pressure.preconditioner="{m}"']
         if sizes == "full":
@@ -145,6 +152,11 @@ def knobs(case, sizes):
             for l0 in ["0.0005", "0.00033333333333333", "0.00025"]:
                 yield "l0", l0[:8], [f"simulation.l0={l0}"]
 
+
+# The PPE's options that depart from the spec (docs/models.md, docs/validation-core.md "A quiet
+# start"): the higher-order Laplacian and a surface particle's Dirichlet head.
+PPE_OPTIONS = [("laplacian", "higher_order", ['pressure.laplacian="higher_order"']),
+               ("surface_depth", "0.5", ["pressure.surface_depth=0.5"])]
 
 QUIET = ['pressure.source="mixed"', 'operators.gradient="iribe"', "operators.surface_beta=0.95",
          "effects.collision={distance=0.9,restitution=0.2}"]
