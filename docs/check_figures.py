@@ -1171,6 +1171,87 @@ for lead, rel, cols in (("tank l0 = 5 mm, pass 1 | 115,456", "bench_tank_0.005_a
         CLAIMS.append(("perf/README.md", (pat, g + 1), lambda r=rel, g=g: hl_h200(r, g)))
 
 
+# docs/accuracy-cost.md's table of the whole reduced study of 2026-12-25 (8c69e2b): every row's
+# error, run time and CG mean against the CSV, found after the table's heading.
+ACC_25 = "docs/data/accuracy_cost_openmp_2026-12-25.csv"
+ACC_25_HEAD = r"## The table of 2026-12-25 \(generated from accuracy_cost_openmp_2026-12-25\.csv\)[\s\S]*?"
+if os.path.exists(os.path.join(ROOT, ACC_25)):
+    for r in table(ACC_25):
+        if r["exit_code"] != "0" or r["error"] in ("", "nan"):
+            continue
+        lead = ACC_25_HEAD + r"\| " + re.escape(f"{r['case']} | {r['knob']} | {r['value']}") + r" \| "
+        pattern = lead + r"([\d.]+) \| [\d.-]+ \| ([\d.]+) \| [\d.-]+ \| [\d.-]+ \| ([\d.-]+) \|"
+        for g, key in enumerate(("error", "run_seconds", "cg_iterations_mean")):
+            if r[key] in ("", "-"):
+                continue
+            CLAIMS.append((ACC, (pattern, g + 1), lambda r=r, k=key: float(r[k])))
+
+
+def acc25(case, knob, value, key):
+    return float(row(ACC_25, case=case, knob=knob, value=value)[key])
+
+
+def acc25_ratio(case, knob, value, key="run_seconds"):
+    return acc25(case, knob, value, key) / acc25(case, "reference", "defaults", key)
+
+
+def acc25_drop_spread():
+    rows = [r for r in table(ACC_25) if r["case"] == "drop" and r["knob"] not in ("reference", "preconditioner")]
+    ref = acc25("drop", "reference", "defaults", "crater_mm")
+    moved = [abs(float(r["crater_mm"]) - ref) for r in rows]
+    hist = [float(r["history_error"]) for r in rows]
+    return min(moved), max(moved), min(hist), max(hist)
+
+
+if os.path.exists(os.path.join(ROOT, ACC_25)):
+    HL = "laplacian", "higher_order"
+    CLAIMS += [
+        (ACC, r"rows\): (\d+) runs in [\d,]+ s, every row", lambda: len(table(ACC_25))),
+        (ACC, r"rows\): \d+ runs in ([\d,]+) s, every row", lambda: sum(float(r["wall_seconds"]) for r in table(ACC_25))),
+        (ACC, r"hydrostatic error: ([\d.]+)\n  against", lambda: acc25("hydrostatic", *HL, "error")),
+        (ACC, r"hydrostatic error: [\d.]+\n  against ([\d.]+) at", lambda: acc25("hydrostatic", "reference", "defaults", "error")),
+        (ACC, r"against [\d.]+ at ([\d.]+)× the time; the dam break's front", lambda: acc25_ratio("hydrostatic", *HL)),
+        (ACC, r"the dam break's front error ([\d.]+) against", lambda: acc25("dam_break", *HL, "error")),
+        (ACC, r"the dam break's front error [\d.]+ against ([\d.]+) at", lambda: acc25("dam_break", "reference", "defaults", "error")),
+        (ACC, r"the dam break's front error [\d.]+ against [\d.]+ at ([\d.]+)×", lambda: acc25_ratio("dam_break", *HL)),
+        (ACC, r"\(CG ([\d.]+) against [\d.]+\); Poiseuille", lambda: acc25("dam_break", *HL, "cg_iterations_mean")),
+        (ACC, r"\(CG [\d.]+ against ([\d.]+)\); Poiseuille", lambda: acc25("dam_break", "reference", "defaults", "cg_iterations_mean")),
+        (ACC, r"Poiseuille as before \(([\d.]+): the channel", lambda: acc25("poiseuille", *HL, "error")),
+        (ACC, r"the coarse drop's crater ([\d.]+) mm against [\d.]+ at", lambda: acc25("drop", *HL, "crater_mm")),
+        (ACC, r"the coarse drop's crater [\d.]+ mm against ([\d.]+) at", lambda: acc25("drop", "reference", "defaults", "crater_mm")),
+        (ACC, r"mm against [\d.]+ at\n  ([\d.]+)× \(CG", lambda: acc25_ratio("drop", *HL)),
+        (ACC, r"× \(CG ([\d.]+) against [\d.]+\)\.", lambda: acc25("drop", *HL, "cg_iterations_mean")),
+        (ACC, r"× \(CG [\d.]+ against ([\d.]+)\)\.", lambda: acc25("drop", "reference", "defaults", "cg_iterations_mean")),
+        (ACC, r"`surface_depth = 0\.5`\*\*: hydrostatic ([\d.]+) \(it", lambda: acc25("hydrostatic", "surface_depth", "0.5", "error")),
+        (ACC, r"docs/validation-core\.md\), dam break\n  ([\d.]+), the coarse", lambda: acc25("dam_break", "surface_depth", "0.5", "error")),
+        (ACC, r"the coarse drop's crater ([\d.]+) mm, all at", lambda: acc25("drop", "surface_depth", "0.5", "crater_mm")),
+        (ACC, r"all at ([\d.]+)–[\d.]+× the time", lambda: min(acc25_ratio(c, "surface_depth", "0.5") for c in ("hydrostatic", "dam_break", "drop"))),
+        (ACC, r"all at [\d.]+–([\d.]+)× the time", lambda: max(acc25_ratio(c, "surface_depth", "0.5") for c in ("hydrostatic", "dam_break", "drop"))),
+        (ACC, r"compensating source\*\*: hydrostatic ([\d.]+), [\d.]+×", lambda: acc25("hydrostatic", "source", "ecs", "error")),
+        (ACC, r"compensating source\*\*: hydrostatic [\d.]+, ([\d.]+)×", lambda: acc25("hydrostatic", "source", "ecs", "error") / acc25("hydrostatic", "reference", "defaults", "error")),
+        (ACC, r"the dam break stops at step\n  (\d+) with", lambda: float(re.search(r"step (\d+)", row(ACC_25, case="dam_break", knob="source", value="ecs")["note"]).group(1))),
+        (ACC, r"as the mixed source does at step (\d+)", lambda: float(re.search(r"step (\d+)", row(ACC_25, case="dam_break", knob="source", value="mixed")["note"]).group(1))),
+        (ACC, r"the coarse drop's crater ([\d.]+) mm at [\d.]+×\.", lambda: acc25("drop", "source", "ecs", "crater_mm")),
+        (ACC, r"the coarse drop's crater [\d.]+ mm at ([\d.]+)×\.", lambda: acc25_ratio("drop", "source", "ecs")),
+        (ACC, r"\((\d+) particles more than the points inside R\)", lambda: acc25("drop", "fill", "volume", "particles") - acc25("drop", "reference", "defaults", "particles")),
+        (ACC, r"inside R\) reads ([\d.]+) mm at", lambda: acc25("drop", "fill", "volume", "crater_mm")),
+        (ACC, r"reads [\d.]+ mm at\n  ([\d.]+)× the time", lambda: acc25_ratio("drop", "fill", "volume")),
+        (ACC, r"moves by ([\d.]+)–[\d.]+ mm with the knobs", lambda: acc25_drop_spread()[0]),
+        (ACC, r"moves by [\d.]+–([\d.]+) mm with the knobs", lambda: acc25_drop_spread()[1]),
+        (ACC, r"histories lie ([\d.]+)–[\d.]+ of the reference's", lambda: acc25_drop_spread()[2]),
+        (ACC, r"histories lie [\d.]+–([\d.]+) of the reference's", lambda: acc25_drop_spread()[3]),
+        (ACC, r"\|P − σ/R\| / \(σ/R\) is ([\d.]+) \(the", lambda: acc25("laplace", "model", "kondo2007", "error")),
+        (ACC, r"mode-2\n  period is ([\d.]+) from Rayleigh's", lambda: acc25("oscillation", "model", "kondo2007", "error")),
+        (ACC, r"at R/l0 = 10, against ([\d.]+) with the curvature", lambda: acc25("oscillation", "reference", "defaults", "error")),
+        (ACC, r"hydrostatic reference takes ([\d.]+) CG iterations", lambda: acc25("hydrostatic", "reference", "defaults", "cg_iterations_mean")),
+        (ACC, r"a step instead of ([\d.]+), and its error", lambda: float(row("docs/data/accuracy_cost_openmp.csv", case="hydrostatic", knob="reference")["cg_iterations_mean"])),
+        (ACC, r"and its error reads ([\d.]+)\n  \(", lambda: acc25("hydrostatic", "reference", "defaults", "error")),
+        (ACC, r"\n  \(([\d.]+) then\)", lambda: float(row("docs/data/accuracy_cost_openmp.csv", case="hydrostatic", knob="reference")["error"])),
+        (ACC, r"the dam break's error is unchanged \(([\d.]+)\)", lambda: float(row("docs/data/accuracy_cost_openmp.csv", case="dam_break", knob="reference")["error"])),
+        (ACC, r"and the coarse drop's crater too\n  \(([\d.]+) mm, to the digit\)", lambda: float(row("docs/data/accuracy_cost_openmp.csv", case="drop", knob="reference")["crater_mm"])),
+    ]
+
+
 def main():
     failures, checked = [], 0
     texts = {}
