@@ -36,6 +36,27 @@ struct HostCrs {
     }
     return std::sqrt(rr / bb);
   }
+  // 2^-24 || |A| |x| || / ||b||: how far the relative residual of A rounded to single precision
+  // may lie from A's (each entry rounded within 2^-24 of itself).
+  double singleRounding(const std::vector<double>& b, const std::vector<double>& x) const {
+    double mm = 0.0, bb = 0.0;
+    for (int i = 0; i < n(); ++i) {
+      double magnitude = 0.0;
+      for (int k = rows[i]; k < rows[i + 1]; ++k)
+        magnitude += std::abs(vals[k] * x[cols[k]]);
+      mm += magnitude * magnitude;
+      bb += b[i] * b[i];
+    }
+    return std::ldexp(std::sqrt(mm / bb), -24) * 1.0000001;
+  }
+  // CG's contract against A: the true relative residual within 10x the tolerance of the matrix it
+  // solved, which is A rounded to single precision when the multigrid holds single values (a
+  // GPU's default: CG's products read them), so against A within that plus singleRounding.
+  double contractBound(const std::vector<double>& b, const std::vector<double>& x, double tolerance,
+                       const PreconditionerSettings& s) const {
+    const bool single = s.kind == "amg" && s.single_values;
+    return 10.0 * tolerance + (single ? singleRounding(b, x) : 0.0);
+  }
   void expectSymmetricPositiveDiagonal() const {
     std::map<std::pair<int, int>, double> entries;
     for (int i = 0; i < n(); ++i)

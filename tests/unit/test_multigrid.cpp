@@ -92,7 +92,9 @@ TankSolve solveTank(double l0) {
     Scalars x("x", n);
     const SolveResult res = solver->solve(a, sim.ppe().rhs(), x);
     EXPECT_TRUE(res.converged) << kind << " at l0 = " << l0;
-    EXPECT_LT(host.trueRelativeResidual(b, toHost(x, n)), 10 * deck.tolerance) << kind;
+    const auto xh = toHost(x, n);
+    EXPECT_LT(host.trueRelativeResidual(b, xh), host.contractBound(b, xh, deck.tolerance, {kind}))
+        << kind;
     (std::string(kind) == "amg" ? out.amg : out.jacobi) = res.iterations;
   }
   std::printf("l0 %g: %d fluid, CG iterations jacobi %d, amg %d\n", l0, out.fluid, out.jacobi,
@@ -375,6 +377,8 @@ max = [0.2, 0.2, 0.2]
 // twice that; with values rounded to single precision the same holds against the host's sum of
 // the rounded values, and that sum differs from A's by about 2^-24 sum |a_k x_k| (each rounding
 // within 2^-24 |a_k|), which the double one must not. D^-1 from the same pass is inverseDiagonal's.
+// CG's product y = A x from the single values (the solver reads them when the cycle holds them)
+// is bounded the same way.
 TEST(Multigrid, FinestResidualSumsInDoubleFromStoredOrSingleValues) {
   const Deck deck = parseDeck(tank_deck_3d, "tank");
   Simulation<3> sim(deck, buildParticles(deck));
@@ -384,15 +388,16 @@ TEST(Multigrid, FinestResidualSumsInDoubleFromStoredOrSingleValues) {
   const HostCrs host(a);
   const Scalars x = randomVector(n, 7), b = randomVector(n, 8);
   const auto xh = toHost(x, n), bh = toHost(b, n);
-  detail::amg::SingleValues single;
+  SingleValues single;
   Scalars inverse("inverse", n), reference_inverse("reference_inverse", n);
   detail::amg::singleValuesAndInverseDiagonal(a, single, inverse);
   inverseDiagonal(a, reference_inverse);
   EXPECT_EQ(toHost(inverse, n), toHost(reference_inverse, n));
-  Scalars t("t", n), ts("ts", n);
+  Scalars t("t", n), ts("ts", n), ys("ys", n);
   detail::amg::fineResidual(a, b, x, t);
   detail::amg::fineResidual(a, single, b, x, ts);
-  const auto th = toHost(t, n), tsh = toHost(ts, n);
+  detail::product(a, single, x, ys);
+  const auto th = toHost(t, n), tsh = toHost(ts, n), ysh = toHost(ys, n);
   int longest = 0;
   double largest_rounding = 0.0; // over rows, |single sum - double sum| / sum |a_k x_k|
   for (int i = 0; i < n; ++i) {
@@ -407,6 +412,7 @@ TEST(Multigrid, FinestResidualSumsInDoubleFromStoredOrSingleValues) {
     const double order = 2.0 * m * std::ldexp(magnitude, -53) + std::ldexp(std::abs(bh[i]), -52);
     ASSERT_NEAR(th[i], bh[i] - ax, order) << "row " << i;
     ASSERT_NEAR(tsh[i], bh[i] - ax_single, order) << "row " << i;
+    ASSERT_NEAR(ysh[i], ax_single, 2.0 * m * std::ldexp(magnitude, -53)) << "row " << i;
     ASSERT_LE(std::abs(ax_single - ax), std::ldexp(magnitude, -24) * 1.0000001) << "row " << i;
     if (magnitude > 0.0)
       largest_rounding = std::max(largest_rounding, std::abs(tsh[i] - th[i]) / magnitude);
@@ -416,10 +422,41 @@ TEST(Multigrid, FinestResidualSumsInDoubleFromStoredOrSingleValues) {
 }
 
 // With the finest level in single precision the cycle stays symmetric positive definite and CG
-// converges to the same true residual in about as many iterations: the cycle differs from the
-// double one by ~2^-24 relative, far below what changes CG's rate, so at most one iteration more
-// or fewer (where the residual crosses the tolerance). On the 2D tank at three sizes and the 3D
-// tank.
+// converges in about as many iterations: the cycle differs from the double one by ~2^-24
+// relative, far below what changes CG's rate, so at most one iteration more or fewer (where the
+// residual crosses the tolerance). CG then solves the matrix of single values A_s (its products
+// read them): its reported true residual is A_s's, within 10x the tolerance and within the sums'
+// round-off (m 2^-53 |A_s||x| a row, twice for two orders) of the host's; against A itself the
+// residual may exceed that by ||(A - A_s) x|| <= 2^-24 || |A| |x| || (each entry rounded within
+// 2^-24 of itself), and no more. On the 2D tank at three sizes and the 3D tank.
+// ||b - A x|| / ||b|| with A's values as stored and rounded to single precision, the bound on
+// two summation orders' difference, and 2^-24 || |A| |x| || / ||b||.
+struct RoundedResiduals {
+  double stored = 0.0, single = 0.0, order = 0.0, rounding = 0.0;
+};
+
+RoundedResiduals roundedResiduals(const HostCrs& a, const std::vector<double>& b,
+                                  const std::vector<double>& x) {
+  double rr = 0.0, rs = 0.0, bb = 0.0, mm = 0.0, worst = 0.0;
+  for (int i = 0; i < a.n(); ++i) {
+    double ax = 0.0, as = 0.0, magnitude = 0.0;
+    const int m = a.rows[i + 1] - a.rows[i];
+    for (int k = a.rows[i]; k < a.rows[i + 1]; ++k) {
+      ax += a.vals[k] * x[a.cols[k]];
+      as += double(float(a.vals[k])) * x[a.cols[k]];
+      magnitude += std::abs(a.vals[k] * x[a.cols[k]]);
+    }
+    rr += (b[i] - ax) * (b[i] - ax);
+    rs += (b[i] - as) * (b[i] - as);
+    bb += b[i] * b[i];
+    mm += magnitude * magnitude;
+    worst += std::pow(2.0 * m * std::ldexp(magnitude, -53) + std::ldexp(std::abs(b[i]), -52), 2);
+  }
+  const double nb = std::sqrt(bb);
+  return {std::sqrt(rr) / nb, std::sqrt(rs) / nb, std::sqrt(worst) / nb,
+          std::ldexp(std::sqrt(mm), -24) * 1.0000001 / nb};
+}
+
 TEST(Multigrid, SinglePrecisionFinestLevelKeepsCgsIterations) {
   const auto check = [](auto& sim, const Deck& deck, const char* what) {
     assembleTankPpe(sim, deck);
@@ -428,6 +465,7 @@ TEST(Multigrid, SinglePrecisionFinestLevelKeepsCgsIterations) {
     const HostCrs host(a);
     const auto b = toHost(sim.ppe().rhs(), n);
     int iterations[2] = {};
+    std::vector<double> pressures[2];
     for (const bool single : {true, false}) {
       auto m = makePreconditioner({"amg", 2, single});
       m->compute(a);
@@ -437,11 +475,29 @@ TEST(Multigrid, SinglePrecisionFinestLevelKeepsCgsIterations) {
       Scalars x("x", n);
       const SolveResult res = solver->solve(a, sim.ppe().rhs(), x);
       EXPECT_TRUE(res.converged) << what << (single ? " single" : " double");
-      EXPECT_LT(host.trueRelativeResidual(b, toHost(x, n)), 10 * deck.tolerance) << what;
+      const auto xh = toHost(x, n);
+      const RoundedResiduals e = roundedResiduals(host, b, xh);
+      if (single) {
+        std::printf("%s, single values: residual of A_s %.3g, of A %.3g, rounding bound %.3g\n",
+                    what, e.single, e.stored, e.rounding);
+        EXPECT_LT(e.single, 10 * deck.tolerance) << what;
+        EXPECT_NEAR(res.relative_residual, e.single, e.order) << what;
+        EXPECT_LE(e.stored, 10 * deck.tolerance + e.rounding) << what;
+      } else {
+        EXPECT_LT(e.stored, 10 * deck.tolerance) << what;
+        EXPECT_NEAR(res.relative_residual, e.stored, e.order) << what;
+      }
       iterations[single] = res.iterations;
+      pressures[single] = xh;
     }
-    std::printf("%s: CG iterations, finest level single %d, double %d\n", what, iterations[1],
-                iterations[0]);
+    double largest = 0.0, apart = 0.0; // how far the two matrices' pressures lie apart
+    for (int i = 0; i < n; ++i) {
+      largest = std::max(largest, std::abs(pressures[0][i]));
+      apart = std::max(apart, std::abs(pressures[1][i] - pressures[0][i]));
+    }
+    std::printf("%s: CG iterations, finest level single %d, double %d; pressures apart by %.3g "
+                "of the largest\n",
+                what, iterations[1], iterations[0], apart / largest);
     EXPECT_NEAR(iterations[1], iterations[0], 1) << what;
   };
   for (const char* l0 : {"0.01", "0.005", "0.0025"}) {
@@ -805,7 +861,10 @@ TEST(Multigrid, SolvesThe3dTank) {
     Scalars x("x", n);
     const SolveResult res = solver->solve(a, sim.ppe().rhs(), x);
     EXPECT_TRUE(res.converged) << m;
-    EXPECT_LT(host.trueRelativeResidual(b, toHost(x, n)), 10 * deck.tolerance) << m;
+    const auto xh = toHost(x, n);
+    EXPECT_LT(host.trueRelativeResidual(b, xh),
+              host.contractBound(b, xh, deck.tolerance, {m == 0 ? "jacobi" : "amg"}))
+        << m;
     iterations[m] = res.iterations;
   }
   std::printf("3D tank, %d rows: CG iterations jacobi %d, amg %d\n", n, iterations[0],

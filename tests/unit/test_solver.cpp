@@ -6,6 +6,7 @@
 #include "mpsk/core/operators.hpp"
 #include "mpsk/io/deck_parser.hpp"
 #include "mpsk/parallel/halo.hpp"
+#include "mpsk/pressure/solvers/solver_registry.hpp"
 #include "mpsk/scene/geometry.hpp"
 #include "mpsk/stepping/simulation.hpp"
 #include "ppe_fixture.hpp"
@@ -38,8 +39,10 @@ void solveTankPpeToItsContract(Simulation<2>& sim, const Deck& deck, StepReport&
   const int n = sim.particles().count;
   const HostCrs a(sim.ppe().matrix());
   a.expectSymmetricPositiveDiagonal();
-  res = a.trueRelativeResidual(toHost(sim.ppe().rhs(), n), toHost(sim.particles().pressure, n));
-  EXPECT_LT(res, 10 * deck.tolerance);
+  const auto b = toHost(sim.ppe().rhs(), n), x = toHost(sim.particles().pressure, n);
+  res = a.trueRelativeResidual(b, x);
+  EXPECT_LT(res, a.contractBound(b, x, deck.tolerance,
+                                 {deck.preconditioner, 2, multigridSingleValues(deck)}));
 }
 
 TEST(PressureSolver, TrueResidualBelowToleranceOnAssembledPpe) {
@@ -151,7 +154,9 @@ TEST(PressureSolver, PreconditionersMeetToleranceAndBeatJacobi) {
     const SolveResult res = solver->solve(sim.ppe().matrix(), sim.ppe().rhs(), x);
     const std::string name = solver->name();
     EXPECT_TRUE(res.converged) << name;
-    EXPECT_LT(host.trueRelativeResidual(b, toHost(x, n)), 10 * deck.tolerance) << name;
+    const auto xh = toHost(x, n);
+    EXPECT_LT(host.trueRelativeResidual(b, xh), host.contractBound(b, xh, deck.tolerance, m))
+        << name;
     iterations[name] = res.iterations;
   }
   const int jacobi = iterations["cg+jacobi"];

@@ -46,9 +46,15 @@ public:
       result.converged = true;
       return result;
     }
+    // The matrix the preconditioner holds in single precision, if it does: CG solves that one.
+    const SingleValues single = _m->singleValues(a);
     refresh(xs);
-    Kokkos::deep_copy(r, bs);
-    KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r); // r = b - A x
+    if (single.extent(0) > 0) {
+      residual(a, single, bs, xs, r);
+    } else {
+      Kokkos::deep_copy(r, bs);
+      KokkosSparse::spmv("N", -1.0, a, xs, 1.0, r); // r = b - A x
+    }
     _m->apply(a, r, z);
     Kokkos::deep_copy(p, z);
     double rz = dot(r, z);
@@ -56,7 +62,10 @@ public:
     int it = 0;
     while (r_norm > _tolerance * b_norm && it < _max_iterations) {
       refresh(p);
-      KokkosSparse::spmv("N", 1.0, a, p, 0.0, ap);
+      if (single.extent(0) > 0)
+        product(a, single, p, ap);
+      else
+        KokkosSparse::spmv("N", 1.0, a, p, 0.0, ap);
       const double pap = dot(p, ap);
       if (!(pap > 0.0))
         break; // not positive definite along p, or NaN: report non-convergence
@@ -73,7 +82,7 @@ public:
     _m->solved(it);
     refresh(xs); // the ghosts' pressures, which the gradient reads
     // The recursive residual drifts: report the true one.
-    return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, it, _halo);
+    return trueResidualResult(a, bs, xs, r, b_norm, _tolerance, it, _halo, single);
   }
 
 private:

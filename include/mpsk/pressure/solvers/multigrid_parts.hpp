@@ -25,7 +25,6 @@ CrsMatrix smoothedProlongator(const CrsMatrix& a, const CrsMatrix& tentative, co
 CrsMatrix coarseGraph(const CrsMatrix& strong, const CrsMatrix& tentative,
                       const CrsMatrix& tentative_t);
 // The finest level's values in single precision (`values` grown to hold them), and D^-1.
-using SingleValues = DeviceView<float*>;
 void singleValuesAndInverseDiagonal(const CrsMatrix& a, SingleValues& values, Scalars inverse);
 // t = b - A x on the finest level, A's entries as stored or from `values`, summed in double.
 void fineResidual(const CrsMatrix& a, const Scalars& b, const Scalars& x, const Scalars& t);

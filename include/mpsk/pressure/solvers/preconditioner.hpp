@@ -24,6 +24,8 @@ namespace mpsk {
 class GhostExchange;
 
 using CrsMatrix = KokkosSparse::CrsMatrix<double, int, DeviceType, void, int>;
+// A matrix's values rounded to single precision, in its entries' order.
+using SingleValues = DeviceView<float*>;
 
 class Preconditioner {
 public:
@@ -43,6 +45,11 @@ public:
   // is row order(i) of the last one, for i < kept, and the others are gone. A set-up that can
   // follow its rows keeps itself; the rest set up afresh.
   virtual void renumbered(const Indices& /*order*/, int /*kept*/) { setUpAfresh(); }
+  // A's values in single precision when the preconditioner holds them for A itself (amg's finest
+  // level with single values, one rank), else an empty view. The solver's products and its true
+  // residual then read them too, so that CG solves the matrix it preconditions and reads 4 bytes
+  // an entry instead of 8 (perf/README.md, "CG's products from the single values").
+  virtual SingleValues singleValues(const CrsMatrix& /*a*/) const { return {}; }
   // Matrix-vector products one application costs (for the performance model).
   virtual int spmvPerApply() const { return 0; }
   // A line for the run's summary (what its set-ups cost), or nothing.
@@ -63,8 +70,9 @@ constexpr bool single_values_by_default =
 struct PreconditionerSettings {
   std::string kind = "jacobi"; // a name in preconditionerModels() (solver_registry.hpp)
   int degree = 2;              // polynomial degree (even)
-  // amg: the finest level's residuals read the matrix's values rounded to single precision
-  // (4 bytes an entry instead of 8; sums and vectors stay double)
+  // amg: the finest level's residuals, and CG's products and true residual with them, read the
+  // matrix's values rounded to single precision (4 bytes an entry instead of 8; sums and vectors
+  // stay double)
   bool single_values = single_values_by_default;
 };
 

@@ -47,10 +47,19 @@ double norm(const Scalars& v, const GhostExchange* halo);
 // What every solver reports: the true residual ||b - A x|| / ||b|| (computed in the work vector r,
 // n entries), converged when it is within 10x the tolerance (round-off lets the true residual sit
 // slightly above a recursive one that met the target; NaN never converges). With a halo the norm
-// runs over every rank's owned rows (x's ghost entries must hold their owners' values).
+// runs over every rank's owned rows (x's ghost entries must hold their owners' values). With
+// `single`, A's entries are read from it (the matrix the solver solved), summed in double.
 SolveResult trueResidualResult(const CrsMatrix& a, const Scalars& b, const Scalars& x,
                                const Scalars& r, double b_norm, double tolerance, int iterations,
-                               const GhostExchange* halo = nullptr);
+                               const GhostExchange* halo = nullptr,
+                               const SingleValues& single = {});
+
+// y = A x and t = b - A x with A's entries read from `values` (A's own or single ones), each row
+// summed in double in its entries' order.
+void product(const CrsMatrix& a, const SingleValues& values, const Scalars& x, const Scalars& y);
+void residual(const CrsMatrix& a, const Scalars& b, const Scalars& x, const Scalars& t);
+void residual(const CrsMatrix& a, const SingleValues& values, const Scalars& b, const Scalars& x,
+              const Scalars& t);
 } // namespace detail
 
 std::unique_ptr<PressureSolver> makeCgSolver(const PreconditionerSettings& preconditioner,

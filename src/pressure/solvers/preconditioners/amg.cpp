@@ -659,33 +659,13 @@ void singleValuesAndInverseDiagonal(const CrsMatrix& a, SingleValues& values, Sc
       });
 }
 
-namespace {
-
-// t = b - A x with A's entries read from `values`, summed in double in each row's order.
-template <class Values>
-void residualWith(const CrsMatrix& a, const Values& values, const Scalars& b, const Scalars& x,
-                  const Scalars& t) {
-  auto rows = a.graph.row_map;
-  auto cols = a.graph.entries;
-  forEachRow(
-      "mpsk::Amg::fineResidual", a.numRows(), KOKKOS_LAMBDA(int i, RowLanes lanes) {
-        const int first = rows(i);
-        const double ax = lanes.sum<double>(rows(i + 1) - first, [&](int k, double& s) {
-          s += static_cast<double>(values(first + k)) * x(cols(first + k));
-        });
-        lanes.once([&] { t(i) = b(i) - ax; });
-      });
-}
-
-} // namespace
-
 void fineResidual(const CrsMatrix& a, const Scalars& b, const Scalars& x, const Scalars& t) {
-  residualWith(a, a.values, b, x, t);
+  detail::residual(a, b, x, t);
 }
 
 void fineResidual(const CrsMatrix& a, const SingleValues& values, const Scalars& b,
                   const Scalars& x, const Scalars& t) {
-  residualWith(a, values, b, x, t);
+  detail::residual(a, values, b, x, t);
 }
 
 namespace {
@@ -783,6 +763,13 @@ public:
                   builds(Cause::Renumbered), builds(Cause::Size), builds(Cause::Iterations),
                   _followed);
     return line;
+  }
+
+  // One rank only: with ghosts the finest level is the owned block, not the whole of A.
+  SingleValues singleValues(const CrsMatrix& a) const override {
+    if (_levels.empty() || _halo || _levels[0].a.numRows() != a.numRows())
+      return {};
+    return _levels[0].single;
   }
 
   void apply(const CrsMatrix& a, const Scalars& r, const Scalars& z) override {
