@@ -20,8 +20,8 @@ ModelEntry cgSolverEntry() {
         d.preconditioner = s.choice("preconditioner", default_preconditioner,
                                     {"jacobi", "polynomial", "sgs", "amg", "none"});
         d.polynomial_degree = s.integer("polynomial_degree", 2, 2, 16, "an even degree in [2, 16]");
-        // amg: its finest level's residuals from the matrix's values rounded to single precision
-        // (sums and vectors in double; CG's own products and its true residual in double).
+        // amg: its finest level's residuals, and CG's products and true residual with them, from
+        // the matrix's values rounded to single precision (sums and vectors in double).
         if (s.has("multigrid_values")) // absent: the backend's choice, made where it is known
           d.multigrid_values = s.choice("multigrid_values", "double", {"single", "double"});
         if (d.polynomial_degree % 2 != 0) // odd degrees lose definiteness where D^-1 A reaches 2
