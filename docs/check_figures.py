@@ -1252,6 +1252,57 @@ if os.path.exists(os.path.join(ROOT, ACC_25)):
     ]
 
 
+# perf/README.md's "CG's products from the single values": the unit test's printed figures.
+SINGLE_CG = "docs/data/single-values-cg-2026-12-25/host_unit_single.txt"
+
+
+def single_cg(tank, what):
+    text = open(os.path.join(ROOT, SINGLE_CG)).read()
+    head = re.escape(tank)
+    pats = {"res_s": head + r", single values: residual of A_s ([\d.e+-]+)",
+            "res_a": head + r", single values: .*?of A ([\d.e+-]+)",
+            "bound": head + r", single values: .*?rounding bound ([\d.e+-]+)",
+            "it_s": head + r": CG iterations, finest level single (\d+)",
+            "it_d": head + r": CG iterations, finest level single \d+, double (\d+)",
+            "apart": head + r": CG iterations.*?apart by ([\d.e+-]+)"}
+    return float(re.search(pats[what], text).group(1))
+
+
+for label, tank in (("2D, l0 = 10 mm", "2D tank, l0 = 0.01"), ("2D, l0 = 5 mm", "2D tank, l0 = 0.005"),
+                    ("2D, l0 = 2.5 mm", "2D tank, l0 = 0.0025"), ("3D, l0 = 10 mm", "3D tank")):
+    pat = (r"\| " + re.escape(label) + r" \| (\d+) / (\d+) \| ([\d.]+)e-10 \| ([\d.]+)e-0(\d) \| "
+           r"([\d.]+)e-0(\d) \| ([\d.]+)e-0(\d) \|")
+    CLAIMS += [
+        ("perf/README.md", (pat, 1), lambda t=tank: single_cg(t, "it_s")),
+        ("perf/README.md", (pat, 2), lambda t=tank: single_cg(t, "it_d")),
+        ("perf/README.md", (pat, 3), lambda t=tank: single_cg(t, "res_s") * 1e10),
+    ]
+    for g, what in ((4, "res_a"), (6, "bound"), (8, "apart")):
+        # the mantissa at the exponent the table prints (the exponent group follows it)
+        def derive(t=tank, w=what, g=g, pat=pat):
+            m = re.search(pat, open(os.path.join(ROOT, "perf/README.md"), encoding="utf-8").read())
+            return single_cg(t, w) * 10 ** int(m.group(g + 1))
+        CLAIMS.append(("perf/README.md", (pat, g), derive))
+
+
+def kernel_ms_file(rel, label, what="ms"):
+    for l in open(os.path.join(ROOT, rel)):
+        if l.split()[:2] == ["kernel", label]:
+            m = re.search(r"([\d.]+) ms per step,\s+([\d.]+) calls", l)
+            return float(m.group(1) if what == "ms" else m.group(2))
+
+
+K1MM = "docs/data/crater-settled-h100-2026-12-24/h100_call5_kernels_tank1mm.txt"
+CLAIMS += [
+    ("perf/README.md", r"Kokkos Kernels' products took ([\d.]+) ms a step, most of them CG's",
+     lambda: kernel_ms_file(K1MM, "KokkosSparse::spmv<NoTranspose,Dynamic>")),
+    ("perf/README.md", r"beside ([\d.]+) ms of the cycle's single-precision residuals",
+     lambda: kernel_ms_file(K1MM, "mpsk::Amg::fineResidual")),
+    ("perf/README.md", r"single-precision residuals\n\(([\d.]+) a step\)",
+     lambda: kernel_ms_file(K1MM, "mpsk::Amg::fineResidual", "calls")),
+]
+
+
 def main():
     failures, checked = [], 0
     texts = {}
